@@ -1,0 +1,78 @@
+"""Cell models: the internal dynamics of one CPG cell (paper §6, eq. 14).
+
+A cell model is any object with
+
+* ``dim``: the number of state variables of one cell (s in eq. 9),
+* ``rhs(u)``: the vector field for cells stacked as ``u`` of shape ``(dim, N)``,
+* ``jacobian(u)``: its derivative, shape ``(dim, dim, N)`` (``J[p, q, i]`` = d rhs_p / d u_q
+  for cell i),
+* ``equilibrium()``: a state of one cell, shape ``(dim,)``, with ``rhs = 0`` (the stand).
+
+The network (``cpg_ros.network``) only uses this interface, so another cell type can be
+added here without touching it.
+"""
+
+import math
+
+import numpy as np
+
+
+class FitzHughNagumo:
+    """FitzHugh–Nagumo cell, eq. (14) of the paper.
+
+    x' = c (x + y - x^3 / 3),  y' = -(x - a + b y) / c.
+    """
+
+    dim = 2
+    variables = ('x', 'y')
+
+    def __init__(self, a=0.02, b=0.2, c=0.44):
+        for name, value in (('a', a), ('b', b), ('c', c)):
+            if not math.isfinite(value):
+                raise ValueError(f'FitzHugh-Nagumo parameter {name}={value!r} is not finite')
+        if c == 0.0:
+            raise ValueError('FitzHugh-Nagumo parameter c=0 divides by zero in eq. (14)')
+        self.a = float(a)
+        self.b = float(b)
+        self.c = float(c)
+
+    def __repr__(self):
+        return f'FitzHughNagumo(a={self.a}, b={self.b}, c={self.c})'
+
+    def rhs(self, u):
+        x, y = u[0], u[1]
+        c = self.c
+        out = np.empty_like(u)
+        out[0] = c * (x + y - x * x * x / 3.0)
+        out[1] = -(x - self.a + self.b * y) / c
+        return out
+
+    def jacobian(self, u):
+        x = u[0]
+        c = self.c
+        jac = np.empty((2, 2) + x.shape)
+        jac[0, 0] = c * (1.0 - x * x)
+        jac[0, 1] = c
+        jac[1, 0] = -1.0 / c
+        jac[1, 1] = -self.b / c
+        return jac
+
+    def equilibrium(self):
+        """The stand: the real root of eq. (14) with x' = y' = 0.
+
+        y = (a - x) / b, so x solves -x^3/3 + (1 - 1/b) x + a/b = 0 (b != 0), or
+        x = a (b = 0, then x^3/3 = x + y fixes y). Where several roots exist, the one
+        nearest zero is taken.
+        """
+        a, b = self.a, self.b
+        if b == 0.0:
+            x = a
+            y = x ** 3 / 3.0 - x
+            return np.array([x, y])
+        roots = np.roots([-1.0 / 3.0, 0.0, 1.0 - 1.0 / b, a / b])
+        real = roots[np.abs(roots.imag) < 1e-9].real
+        x = float(real[np.argmin(np.abs(real))])
+        return np.array([x, (a - x) / b])
+
+
+CELL_MODELS = {'fitzhugh_nagumo': FitzHughNagumo}

@@ -1,0 +1,200 @@
+"""The ``cpg`` command: offline work on the network, and talking to a running node.
+
+Each subcommand is a function ``cmd_<name>(args)`` registered in ``SUBCOMMANDS`` with its
+argument set-up; errors raise ``CliError`` (or a library ``ValueError``/``KeyError``) and
+become a one-line message and exit status 2.
+"""
+
+import argparse
+import json
+import sys
+
+import numpy as np
+
+from . import gaits as gait_mod
+from .simulation import paper_initial_condition, settle
+from .stability import modes
+from .symmetry import circular_distance, format_fraction, primary_patterns
+
+
+class CliError(Exception):
+    pass
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise CliError(message)
+
+
+def _legs(value):
+    try:
+        legs = int(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'legs must be a whole number, got {value!r}') from None
+    if legs < 2 or legs % 2 or legs > 400:
+        raise argparse.ArgumentTypeError(f'legs must be even and in 2..400, got {legs}')
+    return legs
+
+
+def _positive(value):
+    try:
+        v = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'expected a number, got {value!r}') from None
+    if not np.isfinite(v) or v <= 0:
+        raise argparse.ArgumentTypeError(f'expected a positive number, got {value!r}')
+    return v
+
+
+def _library(args):
+    return gait_mod.load_library(getattr(args, 'gaits_file', None))
+
+
+def _gait(args):
+    lib = _library(args)
+    if args.gait == gait_mod.STAND:
+        raise CliError('stand has no oscillation to simulate or analyse')
+    try:
+        return lib.get(args.legs, args.gait)
+    except KeyError as exc:
+        raise CliError(exc.args[0]) from None
+
+
+def _pattern_grid(pattern):
+    """Rows of leg-cell phases laid out as Tables 1-2 (front pair on top, left | right)."""
+    fr = pattern.fractions
+    rows = []
+    for p in reversed(range(pattern.n_pairs * 2)):
+        rows.append((format_fraction(fr[2 * p]), format_fraction(fr[2 * p + 1])))
+    return rows
+
+
+def cmd_gaits(args):
+    lib = _library(args)
+    n = args.legs // 2
+    pats = primary_patterns(n)
+    stored = lib.gaits(args.legs)
+    by_pattern = {}
+    for name, g in stored.items():
+        by_pattern.setdefault(g.pattern.name, []).append(name)
+    print(f'Primary Hopf patterns for {args.legs} legs ({4 * n} cells), eq. (12); '
+          f'phases of cells 1..{4 * n}, front pair on top, left | right:')
+    for pat in pats:
+        grid = '  '.join(f'{lft}|{rgt}' for lft, rgt in _pattern_grid(pat))
+        have = ', '.join(by_pattern.get(pat.name, [])) or '-'
+        print(f'  U{pat.j},{pat.k} {pat.name:<16} waves {format_fraction(pat.waves):>4}  '
+              f'gaits: {have:<12} cells top->bottom: {grid}')
+    print(f'Gaits with parameters for {args.legs} legs in {lib.path}: '
+          + ', '.join(lib.names(args.legs)))
+    return 0
+
+
+def cmd_simulate(args):
+    gait = _gait(args)
+    net = gait.network()
+    res = settle(net, paper_initial_condition(net), duration=args.duration)
+    legs = args.legs
+    if not res.oscillating:
+        out = {'gait': gait.name, 'legs': legs, 'oscillating': False,
+               'amplitude': float(np.max(res.amplitudes))}
+        if args.json:
+            print(json.dumps(out))
+        else:
+            print(f'{gait.name}: no oscillation after {args.duration} time units '
+                  f'(amplitude {out["amplitude"]:.3g})')
+        return 1
+    ref = gait.pattern.phases
+    dist = circular_distance(res.phases, ref)
+    out = {'gait': gait.name, 'legs': legs, 'pattern': gait.pattern.name,
+           'oscillating': True, 'period': res.period,
+           'amplitude': float(res.amplitudes[0]),
+           'leg_phases': [float(v) for v in res.phases[:legs]],
+           'expected_leg_phases': [float(v) for v in ref[:legs]],
+           'max_leg_error': float(np.max(dist[:legs])),
+           'max_cell_error': float(np.max(dist))}
+    if args.json:
+        print(json.dumps(out))
+        return 0
+    print(f'{gait.name} ({legs} legs, pattern {gait.pattern.name}): period '
+          f'{res.period:.4f} model time units, x amplitude {res.amplitudes[0]:.4f}')
+    print('  leg  cell  phase    expected  error')
+    for i in range(legs):
+        side = 'L' if i % 2 == 0 else 'R'
+        print(f'  {side}{i // 2 + 1:<3} {i + 1:>4}  {res.phases[i]:.4f}   {ref[i]:.4f}    '
+              f'{dist[i]:.4f}')
+    print(f'  largest error: legs {out["max_leg_error"]:.4f}, all {net.cells} cells '
+          f'{out["max_cell_error"]:.4f} cycle')
+    return 0
+
+
+def cmd_analyze(args):
+    gait = _gait(args)
+    net = gait.network()
+    print(f'Modes at the stand for {gait.name} ({args.legs} legs): leading eigenvalue of '
+          'each U_jk, sorted by growth rate')
+    print('  mode     pattern           growth rate   frequency (cycles/unit)  period')
+    for m in modes(net):
+        per = f'{1.0 / m.frequency:.3f}' if m.frequency > 0 else '-'
+        mark = '  <- intended' if m.pattern == gait.pattern else ''
+        print(f'  U{m.pattern.j},{m.pattern.k:<5} {m.pattern.name:<16} {m.growth_rate:+.6f}'
+              f'     {m.frequency:.6f}                {per}{mark}')
+    return 0
+
+
+def _add_common(p, gait=False):
+    p.add_argument('--legs', type=_legs, default=4, help='number of legs (even, default 4)')
+    p.add_argument('--gaits-file', default=None, help='gait library (default: the package\'s)')
+    if gait:
+        p.add_argument('--gait', required=True, help='gait name from the library')
+
+
+def _setup_gaits(p):
+    _add_common(p)
+
+
+def _setup_simulate(p):
+    _add_common(p, gait=True)
+    p.add_argument('--duration', type=_positive, default=3000.0,
+                   help='model time units to simulate (default 3000)')
+    p.add_argument('--json', action='store_true', help='print one JSON object')
+
+
+def _setup_analyze(p):
+    _add_common(p, gait=True)
+
+
+SUBCOMMANDS = {
+    'gaits': (_setup_gaits, cmd_gaits, 'predicted patterns (Tables 1-2) and stored gaits'),
+    'simulate': (_setup_simulate, cmd_simulate, 'simulate a gait from the paper\'s start'),
+    'analyze': (_setup_analyze, cmd_analyze, 'growth rate and frequency of every mode'),
+}
+
+
+def build_parser():
+    parser = _Parser(prog='cpg', description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest='command', parser_class=_Parser)
+    for name, (setup, _, helptext) in SUBCOMMANDS.items():
+        setup(sub.add_parser(name, help=helptext, description=helptext))
+    return parser
+
+
+def main(argv=None):
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+        if not args.command:
+            parser.print_help()
+            return 2
+        return SUBCOMMANDS[args.command][1](args)
+    except (CliError, gait_mod.GaitFileError, ValueError, KeyError) as exc:
+        msg = exc.args[0] if exc.args else str(exc)
+        print(f'cpg: error: {msg}', file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:  # output piped into head and the like
+        return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

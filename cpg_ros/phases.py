@@ -1,0 +1,68 @@
+"""Period, amplitude and relative phases of periodic signals (paper §5, Table 4).
+
+Convention of Table 4: the phase of signal j relative to signal 1 is phi_j with
+x_j(t) = x_1(t + phi_j T), in cycles in [0, 1). Times of upward crossings of each signal's
+mid level are located with linear interpolation between samples; if signal 1 crosses at
+t_1, signal j crosses at t_1 - phi_j T.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+def upward_crossings(t, signal, level):
+    """Interpolated times where ``signal`` rises through ``level``."""
+    s = np.asarray(signal, dtype=float) - level
+    idx = np.nonzero((s[:-1] < 0.0) & (s[1:] >= 0.0))[0]
+    frac = s[idx] / (s[idx] - s[idx + 1])
+    return t[idx] + frac * (t[idx + 1] - t[idx])
+
+
+@dataclass
+class PhaseEstimate:
+    period: float          # model time (or seconds) per cycle of signal 1
+    phases: np.ndarray     # phi_j for every signal, cycles in [0, 1); phases[0] == 0
+    amplitudes: np.ndarray  # half the peak-to-peak swing of every signal
+    spread: np.ndarray     # circular spread of phi_j over the cycles used, cycles
+    cycles: int            # number of cycles of signal 1 used
+
+
+def circular_mean(phases):
+    """Mean of phases in cycles, in [0, 1)."""
+    ang = 2.0 * np.pi * np.asarray(phases)
+    return float(np.mod(np.angle(np.mean(np.exp(1j * ang))) / (2.0 * np.pi), 1.0))
+
+
+def estimate(t, signals, min_amplitude=1e-6):
+    """Period and phases of the rows of ``signals`` (shape (m, T)) sampled at times ``t``.
+
+    Returns ``None`` when signal 1 does not complete two cycles or some signal does not
+    oscillate (swing below ``min_amplitude``).
+    """
+    t = np.asarray(t, dtype=float)
+    signals = np.atleast_2d(np.asarray(signals, dtype=float))
+    hi, lo = signals.max(axis=1), signals.min(axis=1)
+    amplitudes = 0.5 * (hi - lo)
+    if not np.all(np.isfinite(amplitudes)) or np.any(amplitudes < min_amplitude):
+        return None
+    levels = 0.5 * (hi + lo)
+    ref = upward_crossings(t, signals[0], levels[0])
+    if ref.size < 3:
+        return None
+    period = float(np.median(np.diff(ref)))
+    phases = np.zeros(signals.shape[0])
+    spread = np.zeros(signals.shape[0])
+    for i in range(1, signals.shape[0]):
+        cr = upward_crossings(t, signals[i], levels[i])
+        if cr.size == 0:
+            return None
+        # for each crossing of signal 1, the latest crossing of signal i at or before it
+        pos = np.searchsorted(cr, ref, side='right') - 1
+        ok = pos >= 0
+        if not np.any(ok):
+            return None
+        lag = (ref[ok] - cr[pos[ok]]) / period
+        phases[i] = circular_mean(lag)
+        spread[i] = float(np.max(np.abs(np.mod(lag - phases[i] + 0.5, 1.0) - 0.5)))
+    return PhaseEstimate(period, phases, amplitudes, spread, int(ref.size - 1))

@@ -1,0 +1,84 @@
+"""Linear stability of the stand (paper §6.1, Table 6).
+
+At the stand every cell sits at the cell model's equilibrium z0. The linearisation of
+eq. (15) there commutes with Γ, so it splits into one block per complex irreducible V_jk
+(eq. 10, j = 0..2n-1, k = 0, 1). With A the cell Jacobian at z0 and a coupling term of
+offset m, side change ``cross`` and strengths S = diag(s_x, s_y), the block is
+
+    A + sum_terms S (zeta^(-j m) (-1)^(k cross) - 1),   zeta = exp(i pi / n).
+
+For eq. (15) (terms (1, same side, B = diag(α, β)) and (0, other side, C = diag(γ, δ))) this
+is A + B (zeta^(-j) - 1) + C ((-1)^k - 1): Table 6 for n = 2.
+
+The real representation U_jk (eq. 11) collects the blocks j and 2n-j for 0 < j < n. An
+eigenvalue of block j with positive imaginary part grows the '+' variant of eq. (12), one of
+block 2n-j the '-' variant.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .symmetry import Pattern
+
+
+def block(network, j, k):
+    """The complex ``dim x dim`` block of the linearisation at the stand on V_jk."""
+    z0 = network.cell.equilibrium()
+    a = network.cell.jacobian(z0[:, None])[:, :, 0].astype(complex)
+    zeta = np.exp(1j * np.pi / network.n_pairs)
+    out = a.copy()
+    for term in network.couplings:
+        factor = zeta ** (-j * term.offset) * ((-1) ** (k * int(term.cross))) - 1.0
+        out += np.diag(np.asarray(term.strength, dtype=float)) * factor
+    return out
+
+
+def block_eigenvalues(network):
+    """Eigenvalues of every block, keyed (j, k) with 0 <= j < 2n."""
+    return {(j, k): np.linalg.eigvals(block(network, j, k))
+            for j in range(2 * network.n_pairs) for k in (0, 1)}
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One real irreducible U_jk at the stand: its leading eigenvalue and what it grows."""
+
+    pattern: Pattern
+    eigenvalue: complex
+
+    @property
+    def growth_rate(self):
+        return float(self.eigenvalue.real)
+
+    @property
+    def angular_frequency(self):
+        return float(abs(self.eigenvalue.imag))
+
+    @property
+    def frequency(self):
+        """Cycles per model time unit."""
+        return self.angular_frequency / (2.0 * np.pi)
+
+
+def modes(network):
+    """Every U_jk (0 <= j <= n, k = 0, 1) with its leading eigenvalue, sorted by growth
+    rate, largest first. ``pattern.sign`` is the variant the leading eigenvalue grows."""
+    n = network.n_pairs
+    eig = block_eigenvalues(network)
+    out = []
+    for j in range(n + 1):
+        for k in (0, 1):
+            if 0 < j < n:
+                cands = [(lam, +1 if lam.imag >= 0 else -1) for lam in eig[(j, k)]]
+                cands += [(lam, -1 if lam.imag >= 0 else +1) for lam in eig[(2 * n - j, k)]]
+                lam, sign = max(cands, key=lambda c: (c[0].real, abs(c[0].imag)))
+            else:
+                lam, sign = max(eig[(j, k)], key=lambda v: (v.real, abs(v.imag))), 0
+            out.append(Mode(Pattern(n, j, k, sign), complex(lam)))
+    out.sort(key=lambda m: -m.growth_rate)
+    return out
+
+
+def leading_mode(network):
+    return modes(network)[0]

@@ -1,0 +1,28 @@
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = 'cpg_ros'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/config', glob('config/*.yaml')),
+    ],
+    package_data={package_name: []},
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='cpg_ros maintainers',
+    maintainer_email='cpg_ros@example.com',
+    description='Central pattern generator (Golubitsky et al. 1998) for legged robots',
+    license='Apache-2.0',
+    entry_points={
+        'console_scripts': [
+            'cpg = cpg_ros.cli:main',
+        ],
+    },
+)
