@@ -17,7 +17,7 @@ $(STAMP): requirements.txt setup.py setup.cfg package.xml
 	touch $(STAMP)
 
 lint: $(STAMP)
-	$(BIN)/flake8 cpg_ros test bench setup.py
+	$(BIN)/flake8 cpg_ros test setup.py $(wildcard bench)
 
 test: $(STAMP) lint
 	$(BIN)/python -m pytest -q test
