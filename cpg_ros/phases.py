@@ -3,7 +3,7 @@
 Convention of Table 4: the phase of signal j relative to signal 1 is phi_j with
 x_j(t) = x_1(t + phi_j T), in cycles in [0, 1). Times of upward crossings of each signal's
 mid level are located with linear interpolation between samples; if signal 1 crosses at
-t_1, signal j crosses at t_1 - phi_j T.
+t_1, signal j crosses at t_1 - phi_j T (its crossing nearest t_1 is used).
 """
 
 from dataclasses import dataclass
@@ -26,6 +26,22 @@ class PhaseEstimate:
     amplitudes: np.ndarray  # half the peak-to-peak swing of every signal
     spread: np.ndarray     # circular spread of phi_j over the cycles used, cycles
     cycles: int            # number of cycles of signal 1 used
+
+
+def lags(ref, crossings, period):
+    """Phase of a signal relative to the reference at each reference crossing ``ref``:
+    (t_ref - t_j) / period mod 1, with t_j the signal's crossing *nearest* to t_ref (so a
+    signal in phase is not measured against its previous, possibly transient, cycle).
+    NaN where the signal has no crossing."""
+    ref = np.asarray(ref, dtype=float)
+    out = np.full(ref.size, np.nan)
+    if crossings.size == 0:
+        return out
+    pos = np.clip(np.searchsorted(crossings, ref), 1, max(crossings.size - 1, 1))
+    before = crossings[pos - 1]
+    after = crossings[np.minimum(pos, crossings.size - 1)]
+    nearest = np.where(np.abs(after - ref) < np.abs(ref - before), after, before)
+    return np.mod((ref - nearest) / period, 1.0)
 
 
 def circular_mean(phases):
@@ -57,12 +73,7 @@ def estimate(t, signals, min_amplitude=1e-6):
         cr = upward_crossings(t, signals[i], levels[i])
         if cr.size == 0:
             return None
-        # for each crossing of signal 1, the latest crossing of signal i at or before it
-        pos = np.searchsorted(cr, ref, side='right') - 1
-        ok = pos >= 0
-        if not np.any(ok):
-            return None
-        lag = (ref[ok] - cr[pos[ok]]) / period
+        lag = lags(ref, cr, period)
         phases[i] = circular_mean(lag)
         spread[i] = float(np.max(np.abs(np.mod(lag - phases[i] + 0.5, 1.0) - 0.5)))
     return PhaseEstimate(period, phases, amplitudes, spread, int(ref.size - 1))

@@ -1,0 +1,363 @@
+"""The real-time pattern generator: the network integrated in strides, and gait switches.
+
+This is the node's engine, free of ROS. ``PatternGenerator.advance(dt)`` integrates the
+active gait's network (eq. 15) over ``dt`` seconds of the clock, where one period of the
+gait's limit cycle takes ``1 / stride_frequency`` seconds; ``output()`` gives each leg's
+normalised x and y (and their time derivatives, from the vector field) for the setpoints.
+
+Switching gaits. Carrying the state over to the new parameters often fails (each gait's
+symmetric state lies in an invariant subspace of the others' dynamics), and restarting near
+the stand is slow (the walk grows at 0.0034 per time unit). So a switch *steers*: for
+``transition_strides`` strides the new gait's network is integrated with an added input
+K (r(t) - z), where the reference r(t) moves every cell smoothly from its phase in the old
+pattern to its phase in the new one, and from the old waveform to the new one; then K is
+released over ``hold_strides`` strides, with the state on the new gait's limit cycle. The
+published values are always those of the integrated network.
+"""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+STAND = 'stand'
+
+
+def smoothstep(s):
+    s = min(max(s, 0.0), 1.0)
+    return s * s * (3.0 - 2.0 * s)
+
+
+@dataclass
+class Shape:
+    """What a steering reference is made of: cell 1's waveform over one cycle (samples, dim),
+    every cell's phase, the variable ranges and the period."""
+
+    waveform: np.ndarray
+    phases: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+    period: float
+
+
+def cycle_shape(cycle):
+    return Shape(cycle.waveform(), cycle.phases.copy(), cycle.lo.copy(), cycle.hi.copy(),
+                 cycle.period)
+
+
+def stand_shape(equilibrium, like):
+    """The stand as a shape: a constant waveform, keeping ``like``'s phases, ranges and
+    period (so that the clock and the normalisation carry on)."""
+    samples = like.waveform.shape[0]
+    wave = np.repeat(np.asarray(equilibrium, dtype=float)[None, :], samples, axis=0)
+    return Shape(wave, like.phases.copy(), like.lo.copy(), like.hi.copy(), like.period)
+
+
+def _sample(waveform, phases):
+    """waveform (samples, dim) at each of ``phases`` (cells,) -> (dim, cells)."""
+    samples = waveform.shape[0]
+    pos = np.mod(phases, 1.0) * samples
+    i0 = pos.astype(np.intp)
+    frac = pos - i0
+    i0 %= samples
+    i1 = (i0 + 1) % samples
+    return (waveform[i0] * (1.0 - frac)[:, None] + waveform[i1] * frac[:, None]).T
+
+
+class Transition:
+    """A steered switch from shape ``src`` to shape ``dst`` (see the module docstring)."""
+
+    def __init__(self, src, dst, theta, duration, hold, gain):
+        self.src, self.dst = src, dst
+        self.theta = theta                     # cell 1's reference phase, cycles
+        self.duration, self.hold = duration, hold
+        self.gain = gain
+        self.progress = 0.0                    # strides since the start
+        delta = np.mod(dst.phases - src.phases + 0.5, 1.0) - 0.5  # in [-0.5, 0.5)
+        self.delta = delta
+
+    @property
+    def length(self):
+        return self.duration + self.hold
+
+    @property
+    def done(self):
+        return self.progress >= self.length
+
+    def weight(self, progress=None):
+        p = self.progress if progress is None else progress
+        return smoothstep(p / self.duration)
+
+    def gain_at(self, progress):
+        if progress < 0.2 * self.duration:     # ramp in: the start may not sit on the ref
+            return self.gain * smoothstep(progress / (0.2 * self.duration))
+        if progress > self.duration:           # release over the hold
+            return self.gain * (1.0 - smoothstep((progress - self.duration) / self.hold))
+        return self.gain
+
+    def period(self, progress=None):
+        w = self.weight(progress)
+        return (1.0 - w) * self.src.period + w * self.dst.period
+
+    def ranges(self):
+        w = self.weight()
+        return (1.0 - w) * self.src.lo + w * self.dst.lo, (1.0 - w) * self.src.hi + w * (
+            self.dst.hi)
+
+    def reference(self, theta, progress):
+        """The steering target, (dim, cells), at reference phase ``theta``."""
+        w = self.weight(progress)
+        ph = theta + self.src.phases + w * self.delta
+        if w <= 0.0:
+            return _sample(self.src.waveform, ph)
+        if w >= 1.0:
+            return _sample(self.dst.waveform, ph)
+        return (1.0 - w) * _sample(self.src.waveform, ph) + w * _sample(self.dst.waveform, ph)
+
+    def snapshot(self):
+        """The shape the reference has now (to start another switch from mid-way)."""
+        w = self.weight()
+        wave = (1.0 - w) * self.src.waveform + w * self.dst.waveform
+        lo, hi = self.ranges()
+        return Shape(wave, np.mod(self.src.phases + w * self.delta, 1.0), lo, hi,
+                     self.period())
+
+
+class PatternGenerator:
+    """Integrates the network of the active gait in real time and steers gait switches.
+
+    ``gaits``: name -> ``Gait``; ``cycles``: name -> ``LimitCycle`` (gaits without one
+    cannot be selected). ``h_max``: largest integration step (model time units);
+    ``max_steps``: bound on the steps of one ``advance`` call.
+    """
+
+    def __init__(self, gaits, cycles, gait, stride_frequency=1.0, h_max=0.05,
+                 max_steps=400, transition_strides=1.0, hold_strides=0.25, gain=4.0,
+                 divergence_bound=1e3):
+        if not cycles:
+            raise ValueError('no gait with a limit cycle to run')
+        self.gaits, self.cycles = gaits, cycles
+        self.networks = {name: gaits[name].network() for name in cycles}
+        self.shapes = {name: cycle_shape(c) for name, c in cycles.items()}
+        self.h_max, self.max_steps = float(h_max), int(max_steps)
+        self.transition_strides, self.hold_strides = transition_strides, hold_strides
+        self.gain, self.divergence_bound = gain, divergence_bound
+        self.stride_frequency = float(stride_frequency)
+        first = next(iter(cycles))
+        self.network = self.networks[first]     # the network being integrated
+        self.equilibrium = self.network.cell.equilibrium()
+        self.cells, self.dim = self.network.cells, self.network.dim
+        self.legs = self.network.legs
+        self.shape = self.shapes[first]         # normalisation and period when steady
+        self.transition = None
+        self.gait = None
+        self.resets = 0
+        self.skipped_periods = 0
+        self.z = None
+        self.start(gait)
+
+    # -- gait selection --------------------------------------------------------------
+
+    def available(self):
+        return list(self.cycles) + [STAND]
+
+    def _check(self, name):
+        if name != STAND and name not in self.cycles:
+            known = ', '.join(self.available())
+            raise KeyError(f'unknown gait {name!r} (available: {known})')
+
+    def start(self, name, phase=0.0):
+        """Jump straight onto ``name``'s limit cycle (or the stand): for the first start."""
+        self._check(name)
+        self.transition = None
+        self.gait = name
+        if name == STAND:
+            self.z = self._stand_state()
+            self.theta = phase
+            return
+        self.network = self.networks[name]
+        self.shape = self.shapes[name]
+        self.z = self.cycles[name].state_at(phase).copy()
+        self.theta = phase
+
+    def switch(self, name):
+        """Start a steered switch to ``name``; returns False if it is already the target."""
+        self._check(name)
+        if name == self.gait:
+            return False
+        if self.transition is not None:
+            src = self.transition.snapshot()
+            theta = self.transition.theta
+        elif self.gait == STAND:
+            src = stand_shape(self.equilibrium, self.shape)
+            theta = self.theta
+        else:
+            src = self.shape
+            theta = self.cycles[self.gait].phase_of(self.z)
+        if name == STAND:
+            dst = stand_shape(self.equilibrium, src)
+        else:
+            dst = self.shapes[name]
+            self.network = self.networks[name]
+            if self.gait == STAND and self.transition is None:
+                src = Shape(src.waveform, dst.phases.copy(), src.lo, src.hi, src.period)
+        self.transition = Transition(src, dst, theta, self.transition_strides,
+                                     self.hold_strides, self.gain)
+        self.gait = name
+        return True
+
+    @property
+    def switching(self):
+        return self.transition is not None
+
+    # -- integration -----------------------------------------------------------------
+
+    def period(self):
+        """Model time units per stride now."""
+        if self.transition is not None:
+            return self.transition.period()
+        return self.shape.period
+
+    def model_rate(self):
+        """Model time units per second of the clock."""
+        return self.period() * self.stride_frequency
+
+    def _stand_state(self):
+        return np.repeat(self.equilibrium[:, None], self.cells, axis=1).reshape(-1)
+
+    def advance(self, dt):
+        """Integrate over ``dt`` seconds of the clock (bounded work, see ``max_steps``)."""
+        if not dt > 0.0:
+            return
+        strides = dt * self.stride_frequency
+        if self.transition is not None:
+            strides = self._advance_transition(strides)
+            if strides <= 0.0:
+                return
+        if self.gait == STAND:
+            self.theta += strides
+            self.z = self._stand_state()
+            return
+        tau = strides * self.shape.period
+        cap = self.max_steps * self.h_max
+        if tau > cap:  # a stall: on the limit cycle, whole periods change nothing
+            skip = math.ceil((tau - cap) / self.shape.period)
+            tau -= skip * self.shape.period
+            self.skipped_periods += skip
+        self.theta += tau / self.shape.period
+        with np.errstate(over='ignore', invalid='ignore'):
+            self._rk4(self.network.rhs, tau)
+        self._guard()
+
+    def _rk4(self, f, tau):
+        steps = max(1, math.ceil(tau / self.h_max - 1e-9))
+        h = tau / steps
+        z = self.z
+        for _ in range(steps):
+            k1 = f(z)
+            k2 = f(z + (0.5 * h) * k1)
+            k3 = f(z + (0.5 * h) * k2)
+            k4 = f(z + h * k3)
+            z = z + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
+        self.z = z
+
+    def _advance_transition(self, strides):
+        """Steer for up to ``strides`` strides; returns the strides left after the end."""
+        with np.errstate(over='ignore', invalid='ignore'):
+            return self._steer(strides)
+
+    def _steer(self, strides):
+        tr = self.transition
+        left = tr.length - tr.progress
+        use = min(strides, left)
+        if use * tr.period() > self.max_steps * self.h_max:
+            self._finish_transition()  # a stall longer than the switch: land directly
+            return strides - use
+        net = self.network if self.gait != STAND else None
+        steps = max(1, math.ceil(use * tr.period() / self.h_max - 1e-9))
+        ds = use / steps
+        z = self.z
+        for _ in range(steps):
+            p0 = tr.progress
+            h = ds * tr.period(p0)
+            th0 = tr.theta
+            p_mid, p1 = p0 + 0.5 * ds, p0 + ds
+
+            def f(zz, th, p):
+                u = zz.reshape(self.dim, self.cells)
+                steer = tr.gain_at(p) * (tr.reference(th, p) - u)
+                if net is None:
+                    return steer.reshape(-1)
+                return net.rhs(zz) + steer.reshape(-1)
+            k1 = f(z, th0, p0)
+            k2 = f(z + (0.5 * h) * k1, th0 + 0.5 * ds, p_mid)
+            k3 = f(z + (0.5 * h) * k2, th0 + 0.5 * ds, p_mid)
+            k4 = f(z + h * k3, th0 + ds, p1)
+            z = z + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
+            tr.progress, tr.theta = p1, th0 + ds
+        self.z = z
+        self.theta = tr.theta
+        self._guard()
+        if tr.done:
+            self._finish_transition(snap=False)
+        return strides - use
+
+    def _finish_transition(self, snap=True):
+        tr = self.transition
+        self.transition = None
+        if self.gait == STAND:
+            self.shape = tr.dst
+            self.z = self._stand_state()
+            return
+        self.shape = self.shapes[self.gait]
+        if snap:
+            self.z = self.cycles[self.gait].state_at(tr.theta + (tr.length - tr.progress))
+        self.theta = tr.theta
+
+    def _guard(self):
+        z = self.z
+        if not np.all(np.isfinite(z)) or np.max(np.abs(z)) > self.divergence_bound:
+            self.resets += 1
+            self.transition = None
+            self.gait = STAND
+            self.z = self._stand_state()
+            self.diverged = True
+
+    def take_divergence(self):
+        """True once after the state diverged and was reset to the stand."""
+        flag = getattr(self, 'diverged', False)
+        self.diverged = False
+        return flag
+
+    # -- output ----------------------------------------------------------------------
+
+    def derivative(self):
+        """dz/dt in units per second of the clock (vector field incl. any steering)."""
+        if self.gait == STAND and self.transition is None:
+            return np.zeros_like(self.z)
+        tr = self.transition
+        if tr is None:
+            dz = self.network.rhs(self.z)
+        else:
+            u = self.z.reshape(self.dim, self.cells)
+            dz = (tr.gain_at(tr.progress) * (tr.reference(tr.theta, tr.progress) - u)
+                  ).reshape(-1)
+            if self.gait != STAND:
+                dz = dz + self.network.rhs(self.z)
+        return dz * self.model_rate()
+
+    def ranges(self):
+        if self.transition is not None:
+            return self.transition.ranges()
+        return self.shape.lo, self.shape.hi
+
+    def output(self):
+        """Normalised signals of the leg cells: (value, rate), each (dim, legs); value in
+        [-1, 1] over the active gait's cycle, rate in 1/s."""
+        lo, hi = self.ranges()
+        mid = 0.5 * (hi + lo)[:, None]
+        half = np.maximum(0.5 * (hi - lo), 1e-12)[:, None]
+        legs = self.legs
+        u = self.z.reshape(self.dim, self.cells)[:, :legs]
+        du = self.derivative().reshape(self.dim, self.cells)[:, :legs]
+        return (u - mid) / half, du / half
