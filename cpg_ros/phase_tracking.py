@@ -179,6 +179,7 @@ class PhaseTracker:
         self._head = 0   # next write position
         self._count = 0
         self.period = None   # last period estimate, s
+        self.locked = False  # the last estimate succeeded (else the whole buffer is used)
         self.last_t = None
 
     def __len__(self):
@@ -186,8 +187,8 @@ class PhaseTracker:
 
     def horizon(self):
         """Seconds of history kept: the window plus one stride (all of the buffer while
-        no period is known)."""
-        if self.period is None:
+        the last estimate failed, so a wrong period cannot starve the next one)."""
+        if self.period is None or not self.locked:
             return np.inf
         return (self.window_strides + 1.0) * self.period
 
@@ -228,6 +229,7 @@ class PhaseTracker:
         t, x = self.data()
 
         def fail(reason, swings=zeros, leg_f=zeros):
+            self.locked = False
             return TrackEstimate(t=float(t[-1]) if t.size else 0.0, frequency=0.0,
                                  phases=zeros.copy(), leg_frequencies=leg_f, swings=swings,
                                  strides=0, spread=zeros.copy(), ok=False, reason=reason,
@@ -236,7 +238,7 @@ class PhaseTracker:
         if t.size < 4:
             return fail('waiting for samples')
         t_end = float(t[-1])
-        if self.period is not None:
+        if self.period is not None and self.locked:
             # the crossings and levels use the window only
             start = np.searchsorted(t, t_end - self.window_strides * self.period)
             tw, xw = t[start:], x[start:]
@@ -279,6 +281,7 @@ class PhaseTracker:
         if period is None or not period > 0:
             return fail('no regular rhythm', swings, leg_f)
         self.period = period
+        self.locked = True
         blocks = int(min(np.floor(self.window_strides + 1e-9),
                          np.floor((t_end - t[0]) / period + 1e-9)))
         if blocks < 1:

@@ -167,3 +167,15 @@ def test_flat_signal_has_no_estimate():
     assert not est.ok
     assert np.all(est.swings == 0)
     assert np.all(np.isfinite(est.phases))
+
+
+def test_recovers_from_a_wrong_period():
+    """A period estimate far too short (a glitch) must not starve later estimates: the
+    window would hold no crossing, so a failed estimate falls back to the whole buffer."""
+    rng = np.random.default_rng(9)
+    tr = PhaseTracker(4, 3.0)
+    tr.period, tr.locked = 0.02, True
+    _, ests = stream(tr, np.array([0, 0.5, 0.5, 0]), 1.0, rate=100.0, strides=4, rng=rng,
+                     check_every=25)
+    assert not ests[0][1].ok
+    assert ests[-1][1].ok and abs(ests[-1][1].frequency - 1.0) < 1e-3
