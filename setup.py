@@ -23,6 +23,7 @@ setup(
     entry_points={
         'console_scripts': [
             'cpg = cpg_ros.cli:main',
+            'cpg_node = cpg_ros.cpg_node:main',
             'cpg_monitor = cpg_ros.cpg_monitor:main',
         ],
     },

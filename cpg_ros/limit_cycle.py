@@ -8,6 +8,7 @@ of the gait's own mode (its leading eigenvector at the stand, §6.1), run until 
 returns to a Poincaré section agree.
 """
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -147,3 +148,10 @@ def _cell_phases(states, cells, dim):
 
 def pattern_error(cycle, pattern):
     return float(np.max(circular_distance(cycle.phases, pattern.phases)))
+
+
+@functools.lru_cache(maxsize=256)
+def for_gait(gait):
+    """``compute`` for a library ``Gait`` (hashable), cached: a node that is configured
+    again, or several nodes in one process, compute each cycle once."""
+    return compute(gait.network(), gait.pattern)
