@@ -163,10 +163,53 @@ def _setup_analyze(p):
     _add_common(p, gait=True)
 
 
+def _ros():
+    """The rclpy half of the command, imported only when a subcommand needs it."""
+    try:
+        from . import cli_ros
+    except ImportError as exc:
+        raise CliError(f'this subcommand needs rclpy (ROS 2 Jazzy): {exc}') from None
+    return cli_ros
+
+
+def cmd_set_gait(args):
+    ros = _ros()
+    try:
+        ok, _ = ros.set_gait(args.gait, node=args.node, timeout=args.timeout)
+    except ros.RosError as exc:
+        raise CliError(exc.args[0]) from None
+    return 0 if ok else 1
+
+
+def cmd_watch(args):
+    return _ros().watch(node=args.node, monitor=args.monitor, interval=args.interval,
+                        count=args.count)
+
+
+def _setup_set_gait(p):
+    p.add_argument('gait', help='gait name (the node offers one service per gait, and stand)')
+    p.add_argument('--node', default='/cpg_node', help='the node (default /cpg_node)')
+    p.add_argument('--timeout', type=_positive, default=5.0,
+                   help='seconds to wait for the service (default 5)')
+
+
+def _setup_watch(p):
+    p.add_argument('--node', default='/cpg_node', help='the node (default /cpg_node)')
+    p.add_argument('--monitor', default='/cpg_monitor',
+                   help='the monitor (default /cpg_monitor)')
+    p.add_argument('--interval', type=_positive, default=1.0,
+                   help='seconds between lines (default 1)')
+    p.add_argument('--count', type=int, default=0, help='lines to print (default: until ^C)')
+
+
 SUBCOMMANDS = {
     'gaits': (_setup_gaits, cmd_gaits, 'predicted patterns (Tables 1-2) and stored gaits'),
     'simulate': (_setup_simulate, cmd_simulate, 'simulate a gait from the paper\'s start'),
     'analyze': (_setup_analyze, cmd_analyze, 'growth rate and frequency of every mode'),
+    'set-gait': (_setup_set_gait, cmd_set_gait,
+                 'switch a running cpg_node to a gait (its ~/set_gait/<gait> service)'),
+    'watch': (_setup_watch, cmd_watch,
+              'a line a second: the gait cpg_node runs, the gait and phases cpg_monitor sees'),
 }
 
 

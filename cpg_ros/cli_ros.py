@@ -1,0 +1,169 @@
+"""The ``cpg`` subcommands that talk to running nodes over ROS 2: ``set-gait`` and ``watch``.
+
+Imported only when one of them runs, so the offline subcommands work without rclpy.
+"""
+
+import math
+import os
+import sys
+import time
+
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import Float64, Float64MultiArray, String
+from std_srvs.srv import Trigger
+
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+class RosError(Exception):
+    """Becomes a one-line error of the ``cpg`` command."""
+
+
+def _ns(name):
+    name = name.rstrip('/') or '/'
+    return name if name.startswith('/') else '/' + name
+
+
+class _Session:
+    def __init__(self, prefix):
+        self.own_context = not rclpy.ok()
+        if self.own_context:
+            rclpy.init(args=['--ros-args', '--disable-rosout-logs'])
+        self.node = rclpy.create_node(f'{prefix}_{os.getpid()}')
+        self.executor = SingleThreadedExecutor()
+        self.executor.add_node(self.node)
+
+    def spin_for(self, seconds):
+        end = time.monotonic() + seconds
+        while True:
+            left = end - time.monotonic()
+            if left <= 0:
+                return
+            self.executor.spin_once(timeout_sec=min(left, 0.05))
+
+    def close(self):
+        self.executor.shutdown()
+        self.node.destroy_node()
+        if self.own_context:
+            rclpy.try_shutdown()
+
+
+def set_gait(gait, node='/cpg_node', timeout=5.0, out=sys.stdout):
+    """Call ``<node>/set_gait/<gait>``; returns (success, message)."""
+    node = _ns(node)
+    srv = f'{node}/set_gait/{gait}'
+    s = _Session('cpg_set_gait')
+    try:
+        client = s.node.create_client(Trigger, srv)
+        deadline = time.monotonic() + timeout
+        while not client.service_is_ready() and time.monotonic() < deadline:
+            s.spin_for(0.05)
+        if not client.service_is_ready():
+            prefix = f'{node}/set_gait/'
+            have = sorted(n[len(prefix):] for n, _ in s.node.get_service_names_and_types()
+                          if n.startswith(prefix))
+            if gait in have:
+                raise RosError(f'{srv} exists but did not become ready within {timeout:g} s')
+            if have:
+                raise RosError(f'{node} has no gait {gait!r} (available: {", ".join(have)})')
+            raise RosError(f'no service {srv} within {timeout:g} s: is {node} running?')
+        fut = client.call_async(Trigger.Request())
+        while not fut.done() and time.monotonic() < deadline + timeout:
+            s.executor.spin_once(timeout_sec=0.05)
+        if not fut.done():
+            raise RosError(f'{srv} did not answer within {timeout:g} s')
+        res = fut.result()
+        print(res.message, file=out)
+        return bool(res.success), res.message
+    finally:
+        s.close()
+
+
+class Watch:
+    """Latest values of a node's and a monitor's topics, and a one-line summary."""
+
+    def __init__(self, session, node='/cpg_node', monitor='/cpg_monitor'):
+        self.node_gait = None
+        self.gait = None
+        self.phases = None
+        self.freq = None
+        self.legs = []
+        self.detail = ''
+        self.n_phases = 0
+        n = session.node
+        node, monitor = _ns(node), _ns(monitor)
+        self.monitor = monitor
+        n.create_subscription(String, f'{node}/gait', self._node_gait, LATCHED)
+        n.create_subscription(String, f'{monitor}/gait', self._gait, LATCHED)
+        n.create_subscription(Float64MultiArray, f'{monitor}/phases', self._phases, 10)
+        n.create_subscription(Float64, f'{monitor}/frequency', self._freq, 10)
+        n.create_subscription(DiagnosticArray, '/diagnostics', self._diag, 10)
+
+    def _node_gait(self, m):
+        self.node_gait = m.data
+
+    def _gait(self, m):
+        self.gait = m.data
+
+    def _phases(self, m):
+        self.phases = list(m.data)
+        self.n_phases += 1
+
+    def _freq(self, m):
+        self.freq = m.data
+
+    def _diag(self, m):
+        mon = self.monitor.rsplit('/', 1)[-1]
+        for st in m.status:
+            vals = {kv.key: kv.value for kv in st.values}
+            if st.name == f'{mon}: input' and vals.get('legs'):
+                self.legs = vals['legs'].split(', ')
+            elif st.name == f'{mon}: gait':
+                self.detail = st.message
+
+    def line(self, fresh=True):
+        parts = [f'node: {self.node_gait or "-"}', f'monitor: {self.gait or "-"}']
+        if self.freq is not None and math.isfinite(self.freq) and fresh:
+            parts.append(f'{self.freq:.3f} Hz')
+        if self.phases and fresh:
+            names = self.legs if len(self.legs) == len(self.phases) else [
+                str(i + 1) for i in range(len(self.phases))]
+            parts.append('phases ' + ' '.join(f'{_short(nm)} {p:.3f}'
+                                              for nm, p in zip(names, self.phases)))
+        if self.gait == 'unknown' and self.detail:
+            parts.append(f'({self.detail})')
+        return '  '.join(parts)
+
+
+def _short(name):
+    """left_hind -> LH, right_middle -> RM, left_3 -> L3; anything else as it is."""
+    bits = name.split('_')
+    if len(bits) == 2 and bits[0] in ('left', 'right'):
+        return bits[0][0].upper() + (bits[1][0].upper() if not bits[1].isdigit() else bits[1])
+    return name
+
+
+def watch(node='/cpg_node', monitor='/cpg_monitor', interval=1.0, count=0, out=sys.stdout):
+    """Print a line every ``interval`` s: the node's gait, the monitor's gait, frequency
+    and phases. ``count`` lines (0 = until interrupted)."""
+    s = _Session('cpg_watch')
+    try:
+        w = Watch(s, node, monitor)
+        start = time.monotonic()
+        printed = 0
+        last_n = 0
+        while count <= 0 or printed < count:
+            s.spin_for(interval)
+            fresh = w.n_phases != last_n
+            last_n = w.n_phases
+            print(f'{time.monotonic() - start:6.1f} s  {w.line(fresh)}', file=out, flush=True)
+            printed += 1
+        return 0
+    except (KeyboardInterrupt, ExternalShutdownException):
+        return 0
+    finally:
+        s.close()
