@@ -1,0 +1,88 @@
+"""In-process ROS test harness: a probe node spun together with the node under test."""
+
+import time
+
+import numpy as np
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+from std_msgs.msg import String
+
+from cpg_ros.phases import lags, upward_crossings
+
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+class Harness:
+    def __init__(self, *nodes):
+        self.executor = SingleThreadedExecutor()
+        self.probe = rclpy.create_node(f'probe_{id(self)}')
+        self.executor.add_node(self.probe)
+        for n in nodes:
+            self.executor.add_node(n)
+        self.nodes = list(nodes)
+
+    def add(self, node):
+        self.executor.add_node(node)
+        self.nodes.append(node)
+
+    def spin_for(self, seconds):
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.executor.spin_once(timeout_sec=0.01)
+
+    def spin_until(self, cond, timeout=10.0):
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if cond():
+                return True
+            self.executor.spin_once(timeout_sec=0.01)
+        return cond()
+
+    def collect(self, msg_type, topic, qos=10):
+        box = []
+        self.probe.create_subscription(msg_type, topic, box.append, qos)
+        return box
+
+    def call(self, srv_type, name, request=None, timeout=10.0):
+        client = self.probe.create_client(srv_type, name)
+        assert self.spin_until(client.service_is_ready, timeout), f'no service {name}'
+        future = client.call_async(request or srv_type.Request())
+        assert self.spin_until(future.done, timeout), f'no answer from {name}'
+        self.probe.destroy_client(client)
+        return future.result()
+
+    def close(self):
+        for n in self.nodes:
+            self.executor.remove_node(n)
+            n.destroy_node()
+        self.executor.remove_node(self.probe)
+        self.probe.destroy_node()
+        self.executor.shutdown()
+
+
+def joint_series(msgs, suffix='_hip'):
+    """Stamps (s) and, per joint ending in ``suffix``, positions: (t, (legs, samples))."""
+    names = list(msgs[0].name)
+    idx = [i for i, n in enumerate(names) if n.endswith(suffix)]
+    t = np.array([m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec for m in msgs])
+    pos = np.array([[m.position[i] for i in idx] for m in msgs]).T
+    return t, pos
+
+
+def measured_leg_phases(t, pos, offset=0.0):
+    """Phases of every leg relative to leg 1 (Table 4 convention) and the stride period."""
+    cross = [upward_crossings(t, row, offset) for row in pos]
+    period = float(np.median(np.diff(cross[0])))
+    out = [0.0]
+    for j in range(1, len(cross)):
+        lag = lags(cross[0], cross[j], period)
+        ang = np.exp(2j * np.pi * lag[np.isfinite(lag)])
+        out.append(float(np.mod(np.angle(ang.mean()) / (2 * np.pi), 1.0)))
+    return np.array(out), period
+
+
+__all__ = ['Harness', 'JointState', 'String', 'LATCHED', 'joint_series',
+           'measured_leg_phases']

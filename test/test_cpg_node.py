@@ -1,0 +1,286 @@
+"""cpg_node in-process: setpoints, gait phases (Table 1), services, parameters, lifecycle,
+safety."""
+
+import math
+import time
+
+import numpy as np
+import pytest
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from rcl_interfaces.srv import GetParameters, SetParameters
+from rclpy.lifecycle import TransitionCallbackReturn
+from rclpy.parameter import Parameter
+from std_srvs.srv import Trigger
+
+from cpg_ros.cpg_node import CpgNode, StartupError
+from cpg_ros.gaits import load_library
+from cpg_ros.symmetry import circular_distance
+from rosharness import LATCHED, Harness, JointState, String, joint_series, \
+    measured_leg_phases
+
+LIB = load_library()
+QUAD = ['pronk', 'pace', 'bound', 'trot', 'jump', 'walk']
+
+
+@pytest.fixture(scope='module', autouse=True)
+def ros():
+    rclpy.init()
+    yield
+    rclpy.try_shutdown()
+
+
+_count = [0]
+
+
+def make_node(**params):
+    _count[0] += 1
+    overrides = [Parameter(k, value=v) for k, v in params.items()]
+    return CpgNode(node_name=f'cpg_node_{_count[0]}', parameter_overrides=overrides)
+
+
+@pytest.fixture
+def rig(request):
+    params = getattr(request, 'param', {})
+    node = make_node(**params)
+    h = Harness(node)
+    h.node = node
+    h.ns = '/' + node.get_name()
+    yield h
+    h.close()
+
+
+def test_defaults_publish_all_legs_at_once(rig):
+    msgs = rig.collect(JointState, rig.ns + '/joint_setpoints')
+    legs = {leg: rig.collect(JointState, f'{rig.ns}/legs/{leg}')
+            for leg in ('left_hind', 'right_hind', 'left_fore', 'right_fore')}
+    gait = rig.collect(String, rig.ns + '/gait', LATCHED)
+    assert rig.spin_until(lambda: len(msgs) > 200 and all(len(v) > 5 for v in legs.values()))
+    m = msgs[-1]
+    assert list(m.name) == ['left_hind_hip', 'left_hind_knee', 'right_hind_hip',
+                            'right_hind_knee', 'left_fore_hip', 'left_fore_knee',
+                            'right_fore_hip', 'right_fore_knee']
+    assert len(m.position) == len(m.velocity) == 8
+    assert all(math.isfinite(v) for v in list(m.position) + list(m.velocity))
+    assert max(abs(v) for v in m.position) <= 0.3 + 1e-6  # amplitude 0.3, offset 0
+    stamps = [x.header.stamp.sec + 1e-9 * x.header.stamp.nanosec for x in msgs]
+    assert np.all(np.diff(stamps) > 0)
+    lh = legs['left_hind'][-1]
+    assert list(lh.name) == ['left_hind_hip', 'left_hind_knee']
+    assert gait and gait[-1].data == 'walk'
+    # the first stride already has the walk's pattern at full amplitude
+    t, pos = joint_series(msgs)
+    assert np.ptp(pos[0, -190:]) > 0.55  # swing close to 2 x 0.3 within one stride
+    ph, period = measured_leg_phases(t, pos)
+    assert period == pytest.approx(1.0, rel=0.02)
+    assert np.max(circular_distance(ph, LIB.get(4, 'walk').pattern.leg_phases)) < 0.02
+
+
+def test_parameters_declared_with_descriptors(rig):
+    node = rig.node
+    for name in ('legs', 'gait', 'gaits_file', 'rate_hz', 'stride_frequency_hz',
+                 'leg_names', 'hip_amplitude', 'hip_offset', 'knee_amplitude',
+                 'knee_offset', 'autostart'):
+        d = node.describe_parameter(name)
+        assert d.description, name
+    assert node.describe_parameter('legs').read_only
+    assert node.describe_parameter('legs').integer_range[0].to_value == 200
+    rng = node.describe_parameter('rate_hz').floating_point_range[0]
+    assert (rng.from_value, rng.to_value) == (1.0, 2000.0)
+    assert node.get_parameter('gait').value == 'walk'
+    assert node.get_parameter('rate_hz').value == 200.0
+
+
+@pytest.mark.parametrize('rig', [{'stride_frequency_hz': 4.0, 'rate_hz': 400.0}],
+                         indirect=True)
+def test_every_table_5_gait_shows_its_table_1_phases(rig):
+    """The phases of ~/joint_setpoints for each Table 5 gait match Table 1 (leg order
+    left hind, right hind, left fore, right fore = cells 1, 2, 3, 4)."""
+    msgs = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    assert rig.spin_until(lambda: len(msgs) > 10)
+    for name in QUAD:
+        res = rig.call(Trigger, f'{rig.ns}/set_gait/{name}')
+        assert res.success, res.message
+        rig.spin_for(2.0 / 4.0 + 0.1)   # the switch: within 2 strides
+        del msgs[:]
+        rig.spin_for(4.0 / 4.0)        # 4 strides
+        t, pos = joint_series(msgs)
+        ph, period = measured_leg_phases(t, pos)
+        expected = LIB.get(4, name).pattern.leg_phases
+        assert np.max(circular_distance(ph, expected)) < 0.02, (name, ph)
+        assert period == pytest.approx(0.25, rel=0.03)
+
+
+def test_services_for_every_gait_and_stand(rig):
+    names = [n for n, _ in rig.probe.get_service_names_and_types()
+             if n.startswith(rig.ns + '/set_gait/')]
+    assert rig.spin_until(lambda: len([n for n, _ in rig.probe.get_service_names_and_types()
+                                       if n.startswith(rig.ns + '/set_gait/')]) == 7)
+    names = sorted(n.rsplit('/', 1)[1] for n, _ in rig.probe.get_service_names_and_types()
+                   if n.startswith(rig.ns + '/set_gait/'))
+    assert names == sorted(QUAD + ['stand'])
+    gait = rig.collect(String, rig.ns + '/gait', LATCHED)
+    res = rig.call(Trigger, f'{rig.ns}/set_gait/trot')
+    assert res.success and res.message == 'walk -> trot'
+    assert rig.spin_until(lambda: gait and gait[-1].data == 'trot')
+    assert rig.node.get_parameter('gait').value == 'trot'
+    again = rig.call(Trigger, f'{rig.ns}/set_gait/trot')
+    assert again.success and 'already trot' in again.message
+    res = rig.call(Trigger, f'{rig.ns}/set_gait/stand')
+    assert res.success and res.message == 'trot -> stand'
+
+
+def set_remote(rig, **values):
+    req = SetParameters.Request(parameters=[Parameter(k, value=v).to_parameter_msg()
+                                            for k, v in values.items()])
+    return rig.call(SetParameters, rig.ns + '/set_parameters', req).results
+
+
+def test_parameter_rules(rig):
+    bad = set_remote(rig, gait='gallop')[0]
+    assert not bad.successful and 'gallop' in bad.reason and 'trot' in bad.reason
+    for name, value in (('rate_hz', 0.5), ('rate_hz', 5000.0), ('stride_frequency_hz', 20.0),
+                        ('hip_amplitude', -1.0)):
+        res = set_remote(rig, **{name: value})[0]
+        assert not res.successful and str(value) in res.reason, (name, res.reason)
+    for name, value in (('legs', 6), ('leg_names', ['a', 'b', 'c', 'd']),
+                        ('gaits_file', '/x.yaml')):
+        res = set_remote(rig, **{name: value})[0]
+        assert not res.successful, name
+    ok = set_remote(rig, gait='pace')[0]
+    assert ok.successful and rig.node.generator.gait == 'pace'
+    req = GetParameters.Request(names=['gait'])
+    assert rig.call(GetParameters, rig.ns + '/get_parameters', req).values[0].string_value \
+        == 'pace'
+
+
+def test_rate_and_stride_frequency_at_run_time(rig):
+    msgs = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    assert set_remote(rig, rate_hz=100.0, stride_frequency_hz=2.0)[0].successful
+    rig.spin_for(0.5)
+    del msgs[:]
+    rig.spin_for(2.0)
+    t, pos = joint_series(msgs)
+    rate = (len(t) - 1) / (t[-1] - t[0])
+    assert 80.0 < rate < 110.0
+    _, period = measured_leg_phases(t, pos)
+    assert period == pytest.approx(0.5, rel=0.03)
+
+
+def test_amplitude_and_offset_change_without_a_jump(rig):
+    msgs = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    rig.spin_for(1.2)
+    steady = np.max(np.abs(np.diff(joint_series(msgs)[1], axis=1)))
+    del msgs[:]
+    assert set_remote(rig, hip_amplitude=0.6, hip_offset=0.2)[0].successful
+    rig.spin_for(2.5)
+    t, pos = joint_series(msgs)
+    assert np.max(np.abs(np.diff(pos, axis=1))) <= 2.0 * 2.0 * steady  # at twice the swing
+    late = pos[:, t > t[-1] - 1.0]
+    assert np.max(late) == pytest.approx(0.8, abs=0.03)
+    assert np.min(late) == pytest.approx(-0.4, abs=0.03)
+
+
+@pytest.mark.parametrize('rig', [{'autostart': False}], indirect=True)
+def test_lifecycle(rig):
+    msgs = rig.collect(JointState, rig.ns + '/joint_setpoints')
+    rig.spin_for(0.5)
+    assert msgs == []
+    assert rig.node.trigger_configure() == TransitionCallbackReturn.SUCCESS
+    rig.spin_for(0.3)
+    assert msgs == []
+    rig.node.trigger_activate()
+    assert rig.spin_until(lambda: len(msgs) > 20)
+    rig.node.trigger_deactivate()
+    rig.spin_for(0.2)
+    n = len(msgs)
+    rig.spin_for(0.5)
+    assert len(msgs) == n
+    rig.node.trigger_activate()
+    assert rig.spin_until(lambda: len(msgs) > n + 20)
+
+
+def test_divergence_resets_to_stand_with_error(rig):
+    msgs = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    diags = rig.collect(DiagnosticArray, '/diagnostics')
+    gait = rig.collect(String, rig.ns + '/gait', LATCHED)
+    assert rig.spin_until(lambda: len(msgs) > 5)
+    rig.node.generator.z[:] = np.inf
+    assert rig.spin_until(lambda: gait and gait[-1].data == 'stand')
+    del msgs[:]
+    rig.spin_for(0.3)
+    assert msgs and all(math.isfinite(v) for m in msgs for v in list(m.position) + list(
+        m.velocity))
+    mine = rig.node.get_name()
+
+    def error_seen():
+        return any(s.level == DiagnosticStatus.ERROR and 'diverged' in s.message and mine in s.name
+                   for d in diags for s in d.status)
+    assert rig.spin_until(error_seen, 3.0)
+    assert rig.node.get_parameter('gait').value == 'stand'
+
+
+def test_diagnostics_report_rate_and_gait(rig):
+    diags = rig.collect(DiagnosticArray, '/diagnostics')
+    mine = rig.node.get_name()
+
+    def values():
+        for d in reversed(diags):
+            for s in d.status:
+                if mine in s.name:
+                    kv = {v.key: v.value for v in s.values}
+                    if kv.get('achieved_rate_hz', '0.0') != '0.0':
+                        return kv
+        return None
+    assert rig.spin_until(lambda: values() is not None, 4.0)
+    kv = values()
+    assert kv['gait'] == 'walk' and kv['transition_in_progress'] == 'false'
+    assert 150.0 < float(kv['achieved_rate_hz']) < 220.0
+    assert {'late_ticks', 'divergence_resets', 'clock_resets'} <= set(kv)
+
+
+def test_stall_lands_where_the_clock_says(rig):
+    gen = rig.node.generator
+    assert rig.spin_until(lambda: gen.theta > 0.2)
+    t0, th0 = time.monotonic(), gen.theta
+    time.sleep(0.5)                 # the executor stalls
+    rig.spin_for(0.05)
+    elapsed = time.monotonic() - t0
+    assert gen.theta - th0 == pytest.approx(elapsed, abs=0.03)  # 1 stride per second
+
+
+@pytest.mark.parametrize('params,words', [
+    ({'legs': 5}, 'legs'),
+    ({'leg_names': ['a', 'b']}, 'leg_names'),
+    ({'gait': 'gallop'}, 'gallop'),
+    ({'legs': 14}, 'no gaits for 14 legs'),
+])
+def test_bad_start_values_name_the_value(params, words):
+    with pytest.raises((StartupError, rclpy.exceptions.InvalidParameterValueException),
+                       match=words):
+        make_node(**params)
+
+
+def test_bad_gaits_file_names_file_and_field(tmp_path):
+    p = tmp_path / 'bad.yaml'
+    p.write_text('legs: {4: {trot: {pattern: trot, c: 0.44, alpha: x, beta: 0, gamma: 0, '
+                 'delta: 0}}}\n')
+    with pytest.raises(StartupError, match="bad.yaml.*'alpha'"):
+        make_node(gaits_file=str(p))
+
+
+def test_gait_without_oscillation_cannot_be_selected(tmp_path):
+    p = tmp_path / 'g.yaml'
+    p.write_text('legs:\n  4:\n'
+                 '    trot: {pattern: trot, c: 0.44, alpha: -0.02, beta: -0.002, '
+                 'gamma: -0.025, delta: 0.015}\n'
+                 '    dead: {pattern: walk+, c: 0.40, alpha: -0.01, beta: 0.0102, '
+                 'gamma: -0.025, delta: 0.02}\n')
+    node = make_node(gaits_file=str(p), gait='trot')
+    h = Harness(node)
+    try:
+        assert node.generator.gait == 'trot'
+        res = h.call(Trigger, f'/{node.get_name()}/set_gait/dead')
+        assert not res.success and 'cannot run' in res.message
+    finally:
+        h.close()

@@ -1,0 +1,170 @@
+"""cpg_node as a process: the console script, signals, bad files, and a real colcon build
+found through the ament index the way `ros2 run cpg_ros cpg_node` finds it."""
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import rclpy
+
+from rosharness import Harness, JointState
+
+REPO = Path(__file__).resolve().parent.parent
+BIN = Path(sys.executable).parent
+
+
+@pytest.fixture(scope='module', autouse=True)
+def ros():
+    rclpy.init()
+    yield
+    rclpy.try_shutdown()
+
+
+def start(cmd, env=None, **kw):
+    return subprocess.Popen([str(c) for c in cmd], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=env or os.environ.copy(),
+                            **kw)
+
+
+def receive(topic, seconds=20.0, count=50):
+    h = Harness()
+    try:
+        msgs = h.collect(JointState, topic)
+        h.spin_until(lambda: len(msgs) >= count, seconds)
+        return msgs
+    finally:
+        h.close()
+
+
+def stop(proc, sig=signal.SIGINT, timeout=10.0):
+    proc.send_signal(sig)
+    try:
+        out, err = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        out, err = proc.communicate()
+        pytest.fail(f'no exit {timeout} s after {sig!r}: {err[-2000:]}')
+    return proc.returncode, out, err
+
+
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
+def test_console_script_publishes_and_stops_on_signal(sig):
+    name = f'cpg_proc_{sig}'
+    proc = start([BIN / 'cpg_node', '--ros-args', '-r', f'__node:={name}'])
+    try:
+        msgs = receive(f'/{name}/joint_setpoints')
+        assert len(msgs) >= 50, proc.stderr.read() if proc.poll() is not None else ''
+        assert list(msgs[0].name)[0] == 'left_hind_hip'
+    finally:
+        code, _, err = stop(proc, sig)
+    assert code == 0 or code == -sig or code == 128 + sig, err
+    assert 'Traceback' not in err
+
+
+def test_remapping_and_namespace():
+    proc = start([BIN / 'cpg_node', '--ros-args', '-r', '__ns:=/robot', '-r',
+                  '__node:=cpg_ns', '-r', '~/joint_setpoints:=/robot/setpoints'])
+    try:
+        msgs = receive('/robot/setpoints')
+        assert len(msgs) >= 50
+    finally:
+        stop(proc)
+
+
+@pytest.mark.parametrize('args,words', [
+    (['-p', 'gaits_file:={bad}'], "bad.yaml: legs 4: gait 'trot': field 'alpha'"),
+    (['-p', 'legs:=7'], 'legs'),
+    (['-p', 'gait:=gallop'], 'gallop'),
+    (['-p', 'leg_names:=[a,b]'], 'leg_names'),
+])
+def test_bad_configuration_stops_with_one_line(tmp_path, args, words):
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text('legs: {4: {trot: {pattern: trot, c: 0.44, alpha: fast, beta: 0, '
+                   'gamma: 0, delta: 0}}}\n')
+    args = [a.replace('{bad}', str(bad)) for a in args]
+    proc = subprocess.run([str(BIN / 'cpg_node'), '--ros-args'] + args, capture_output=True,
+                          text=True, timeout=60)
+    assert proc.returncode != 0
+    lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
+    assert 'Traceback' not in proc.stderr
+    assert any(words in ln for ln in lines), proc.stderr
+    assert len([ln for ln in lines if 'error' in ln.lower()]) == 1, proc.stderr
+
+
+@pytest.mark.skipif(shutil.which('colcon', path=str(BIN)) is None, reason='no colcon')
+def test_colcon_build_and_run_through_the_ament_index(tmp_path, monkeypatch):
+    src = tmp_path / 'src' / 'cpg_ros'
+    files = subprocess.run(['git', 'ls-files', '-co', '--exclude-standard'], cwd=REPO,
+                           capture_output=True, text=True, check=True).stdout.split()
+    for f in files:
+        if (REPO / f).is_file():
+            (src / f).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(REPO / f, src / f)
+    build = subprocess.run([str(BIN / 'colcon'), 'build', '--base-paths', 'src'],
+                           cwd=tmp_path, capture_output=True, text=True, timeout=300)
+    assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
+    prefix = tmp_path / 'install' / 'cpg_ros'
+    monkeypatch.setenv('AMENT_PREFIX_PATH', str(prefix))
+    from ament_index_python.packages import get_package_prefix, get_package_share_directory
+    # what `ros2 run cpg_ros cpg_node` does: <package prefix>/lib/<package>/<executable>
+    exe = Path(get_package_prefix('cpg_ros')) / 'lib' / 'cpg_ros' / 'cpg_node'
+    assert exe.is_file() and os.access(exe, os.X_OK)
+    share = Path(get_package_share_directory('cpg_ros'))
+    assert (share / 'config' / 'gaits.yaml').is_file() and (share / 'package.xml').is_file()
+    site = next(prefix.glob('lib/python3*/site-packages'))
+    env = os.environ.copy()
+    env['AMENT_PREFIX_PATH'] = str(prefix)
+    env['PYTHONPATH'] = str(site) + os.pathsep + env.get('PYTHONPATH', '')
+    # run from outside the source tree so that the installed package is the one imported
+    proc = start([exe, '--ros-args', '-r', '__node:=cpg_colcon'], env=env, cwd=tmp_path)
+    try:
+        msgs = receive('/cpg_colcon/joint_setpoints')
+        assert len(msgs) >= 50
+    finally:
+        stop(proc)
+    probe = subprocess.run(
+        [sys.executable, '-c', 'import cpg_ros.gaits as g; print(g.__file__); '
+         'print(g.default_path())'], env=env, cwd=tmp_path, capture_output=True, text=True)
+    out = probe.stdout.split()
+    assert out[0].startswith(str(prefix)) and out[1].startswith(str(prefix)), probe.stdout
+
+
+def test_sim_time_follows_clock_and_survives_a_jump_back():
+    from rosgraph_msgs.msg import Clock
+    from builtin_interfaces.msg import Time
+    proc = start([BIN / 'cpg_node', '--ros-args', '-r', '__node:=cpg_sim', '-p',
+                  'use_sim_time:=true'])
+    h = Harness()
+    try:
+        pub = h.probe.create_publisher(Clock, '/clock', 10)
+        msgs = h.collect(JointState, '/cpg_sim/joint_setpoints', 100)
+        t = [100.0]
+
+        def tick_clock(step):
+            t[0] += step
+            pub.publish(Clock(clock=Time(sec=int(t[0]), nanosec=int((t[0] % 1) * 1e9))))
+
+        end = time.monotonic() + 30
+        while len(msgs) < 50 and time.monotonic() < end:
+            tick_clock(0.005)
+            h.spin_for(0.005)
+        assert len(msgs) >= 50
+        stamp = msgs[-1].header.stamp
+        assert abs(stamp.sec + stamp.nanosec * 1e-9 - t[0]) < 0.5  # stamped in sim time
+        t[0] = 10.0                     # the clock jumps back
+        n = len(msgs)
+        end = time.monotonic() + 10
+        while len(msgs) < n + 50 and time.monotonic() < end:
+            tick_clock(0.005)
+            h.spin_for(0.005)
+        assert len(msgs) >= n + 50     # no stall after the jump
+        late = msgs[-1].header.stamp
+        assert late.sec < 20
+    finally:
+        h.close()
+        stop(proc)
