@@ -52,7 +52,7 @@ class _Session:
             rclpy.try_shutdown()
 
 
-def set_gait(gait, node='/cpg_node', timeout=5.0, out=sys.stdout):
+def set_gait(gait, node='/cpg_node', timeout=5.0, out=None):
     """Call ``<node>/set_gait/<gait>``; returns (success, message)."""
     node = _ns(node)
     srv = f'{node}/set_gait/{gait}'
@@ -63,24 +63,33 @@ def set_gait(gait, node='/cpg_node', timeout=5.0, out=sys.stdout):
         while not client.service_is_ready() and time.monotonic() < deadline:
             s.spin_for(0.05)
         if not client.service_is_ready():
-            prefix = f'{node}/set_gait/'
-            have = sorted(n[len(prefix):] for n, _ in s.node.get_service_names_and_types()
-                          if n.startswith(prefix))
-            if gait in have:
-                raise RosError(f'{srv} exists but did not become ready within {timeout:g} s')
-            if have:
-                raise RosError(f'{node} has no gait {gait!r} (available: {", ".join(have)})')
-            raise RosError(f'no service {srv} within {timeout:g} s: is {node} running?')
+            raise RosError(_why_not_ready(s.node, node, gait, srv, timeout))
         fut = client.call_async(Trigger.Request())
         while not fut.done() and time.monotonic() < deadline + timeout:
             s.executor.spin_once(timeout_sec=0.05)
         if not fut.done():
             raise RosError(f'{srv} did not answer within {timeout:g} s')
         res = fut.result()
-        print(res.message, file=out)
+        print(res.message, file=out or sys.stdout)
         return bool(res.success), res.message
     finally:
         s.close()
+
+
+def _why_not_ready(me, node, gait, srv, timeout):
+    """A one-line reason: no such node, no such gait (with the list), or not ready."""
+    ns, _, name = node.rpartition('/')
+    ns = ns or '/'
+    if (name, ns) not in set(me.get_node_names_and_namespaces()):
+        return f'no service {srv} within {timeout:g} s: is {node} running?'
+    prefix = f'{node}/set_gait/'
+    have = sorted(n[len(prefix):] for n, _ in me.get_service_names_and_types_by_node(name, ns)
+                  if n.startswith(prefix))
+    if gait in have:
+        return f'{srv} exists but did not answer within {timeout:g} s'
+    if have:
+        return f'{node} has no gait {gait!r} (available: {", ".join(have)})'
+    return f'{node} offers no {prefix}<gait> services'
 
 
 class Watch:
@@ -147,7 +156,7 @@ def _short(name):
     return name
 
 
-def watch(node='/cpg_node', monitor='/cpg_monitor', interval=1.0, count=0, out=sys.stdout):
+def watch(node='/cpg_node', monitor='/cpg_monitor', interval=1.0, count=0, out=None):
     """Print a line every ``interval`` s: the node's gait, the monitor's gait, frequency
     and phases. ``count`` lines (0 = until interrupted)."""
     s = _Session('cpg_watch')
@@ -160,7 +169,8 @@ def watch(node='/cpg_node', monitor='/cpg_monitor', interval=1.0, count=0, out=s
             s.spin_for(interval)
             fresh = w.n_phases != last_n
             last_n = w.n_phases
-            print(f'{time.monotonic() - start:6.1f} s  {w.line(fresh)}', file=out, flush=True)
+            print(f'{time.monotonic() - start:6.1f} s  {w.line(fresh)}', file=out or sys.stdout,
+                  flush=True)
             printed += 1
         return 0
     except (KeyboardInterrupt, ExternalShutdownException):

@@ -1,0 +1,87 @@
+"""`cpg set-gait` and `cpg watch` against cpg_node and cpg_monitor running in-process."""
+
+import io
+import subprocess
+import sys
+import threading
+import time
+
+import pytest
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.parameter import Parameter
+
+from cpg_ros import cli, cli_ros
+
+cpg_node = pytest.importorskip('cpg_ros.cpg_node', reason='cpg_node not in the tree yet')
+
+
+def test_offline_cli_does_not_import_rclpy():
+    code = ('import sys, cpg_ros.cli as c; rc = c.main(["gaits"]); '
+            'assert "rclpy" not in sys.modules, "rclpy imported"; sys.exit(rc)')
+    res = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
+                         timeout=120)
+    assert res.returncode == 0, res.stderr
+
+
+@pytest.fixture(scope='module')
+def running():
+    """cpg_node (5 strides/s) and cpg_monitor spun in a background thread."""
+    rclpy.init()
+    from cpg_ros.cpg_monitor import CpgMonitor
+    node = cpg_node.CpgNode(parameter_overrides=[Parameter('stride_frequency_hz', value=5.0)])
+    mon = CpgMonitor()
+    ex = SingleThreadedExecutor()
+    ex.add_node(node)
+    ex.add_node(mon)
+    stop = threading.Event()
+
+    def spin():
+        while not stop.is_set():
+            ex.spin_once(timeout_sec=0.01)
+
+    th = threading.Thread(target=spin, daemon=True)
+    th.start()
+    try:
+        yield node, mon
+    finally:
+        stop.set()
+        th.join(5)
+        ex.shutdown()
+        node.destroy_node()
+        mon.destroy_node()
+        rclpy.try_shutdown()
+
+
+def test_watch_then_set_gait(running, capsys):
+    node, mon = running
+    out = io.StringIO()
+    assert cli_ros.watch(interval=0.6, count=4, out=out) == 0
+    lines = out.getvalue().splitlines()
+    assert len(lines) == 4
+    last = lines[-1]
+    # the node's library gait, the monitor's Table 1 pattern and its phases (walk+)
+    assert 'node: walk' in last and 'monitor: walk+' in last, lines
+    assert 'phases LH 0.000 RH 0.500 LF 0.250 RF 0.750' in last, lines
+    assert '5.000 Hz' in last
+
+    assert cli.main(['set-gait', 'trot']) == 0
+    assert capsys.readouterr().out.strip() == 'walk -> trot'
+    deadline = time.monotonic() + 10
+    while mon.gait != 'trot' and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert mon.gait == 'trot'
+
+    assert cli.main(['set-gait', 'gallop', '--timeout', '2']) == 2
+    err = capsys.readouterr().err
+    assert err.startswith('cpg: error: /cpg_node has no gait') and 'trot' in err
+    assert err.count('\n') == 1
+
+
+def test_set_gait_without_a_node_is_one_line():
+    res = subprocess.run([sys.executable, '-m', 'cpg_ros.cli', 'set-gait', 'trot', '--node',
+                          '/nobody', '--timeout', '0.5'], capture_output=True, text=True,
+                         timeout=120)
+    assert res.returncode == 2
+    assert res.stderr.strip() == ('cpg: error: no service /nobody/set_gait/trot within '
+                                  '0.5 s: is /nobody running?')
