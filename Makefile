@@ -22,8 +22,15 @@ lint: $(STAMP)
 test: $(STAMP) lint
 	$(BIN)/python -m pytest -q test
 
+# cpg_node (defaults: quadruped walk) and cpg_monitor together; `cpg watch` prints a line a
+# second: the node's gait and rate, the monitor's gait, frequency and phases. Ctrl-C stops
+# all three; RUN_LINES=N stops after N lines.
+RUN_LINES ?= 0
 run: $(STAMP)
-	$(BIN)/cpg simulate --gait walk
+	@trap 'kill $$node $$mon 2>/dev/null; wait' EXIT INT TERM; \
+	$(BIN)/cpg_node & node=$$!; \
+	$(BIN)/cpg_monitor & mon=$$!; \
+	$(BIN)/cpg watch --count $(RUN_LINES)
 
 clean:
 	rm -rf $(VENV) build install log *.egg-info

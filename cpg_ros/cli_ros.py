@@ -102,10 +102,12 @@ class Watch:
         self.freq = None
         self.legs = []
         self.detail = ''
+        self.node_rate = None
         self.n_phases = 0
         n = session.node
         node, monitor = _ns(node), _ns(monitor)
         self.monitor = monitor
+        self.node = node
         n.create_subscription(String, f'{node}/gait', self._node_gait, LATCHED)
         n.create_subscription(String, f'{monitor}/gait', self._gait, LATCHED)
         n.create_subscription(Float64MultiArray, f'{monitor}/phases', self._phases, 10)
@@ -127,15 +129,21 @@ class Watch:
 
     def _diag(self, m):
         mon = self.monitor.rsplit('/', 1)[-1]
+        node = self.node.rsplit('/', 1)[-1]
         for st in m.status:
             vals = {kv.key: kv.value for kv in st.values}
-            if st.name == f'{mon}: input' and vals.get('legs'):
+            if st.name.startswith(f'{node}: ') and 'achieved_rate_hz' in vals:
+                self.node_rate = vals['achieved_rate_hz']
+            elif st.name == f'{mon}: input' and vals.get('legs'):
                 self.legs = vals['legs'].split(', ')
             elif st.name == f'{mon}: gait':
                 self.detail = st.message
 
     def line(self, fresh=True):
-        parts = [f'node: {self.node_gait or "-"}', f'monitor: {self.gait or "-"}']
+        node = self.node_gait or '-'
+        if self.node_rate is not None:
+            node += f' at {self.node_rate} Hz'
+        parts = [f'node: {node}', f'monitor: {self.gait or "-"}']
         if self.freq is not None and math.isfinite(self.freq) and fresh:
             parts.append(f'{self.freq:.3f} Hz')
         if self.phases and fresh:
