@@ -78,18 +78,17 @@ def set_gait(gait, node='/cpg_node', timeout=5.0, out=None):
 
 def _why_not_ready(me, node, gait, srv, timeout):
     """A one-line reason: no such node, no such gait (with the list), or not ready."""
-    ns, _, name = node.rpartition('/')
-    ns = ns or '/'
-    if (name, ns) not in set(me.get_node_names_and_namespaces()):
-        return f'no service {srv} within {timeout:g} s: is {node} running?'
     prefix = f'{node}/set_gait/'
-    have = sorted(n[len(prefix):] for n, _ in me.get_service_names_and_types_by_node(name, ns)
-                  if n.startswith(prefix))
+    have = sorted(n[len(prefix):] for n, _ in me.get_service_names_and_types()
+                  if n.startswith(prefix) and me.count_services(n) > 0)
     if gait in have:
         return f'{srv} exists but did not answer within {timeout:g} s'
     if have:
         return f'{node} has no gait {gait!r} (available: {", ".join(have)})'
-    return f'{node} offers no {prefix}<gait> services'
+    ns, _, name = node.rpartition('/')
+    if (name, ns or '/') in set(me.get_node_names_and_namespaces()):
+        return f'{node} offers no {prefix}<gait> services'
+    return f'no service {srv} within {timeout:g} s: is {node} running?'
 
 
 class Watch:

@@ -30,7 +30,7 @@ from .phase_tracking import PhaseTracker
 
 NODE_NAME = 'cpg_monitor'
 # reasons a message is skipped (or, for the last three, handled), as counted in diagnostics
-REASONS = ('length_mismatch', 'non_finite', 'missing_joints', 'duplicate_names',
+REASONS = ('length_mismatch', 'non_finite', 'unusable', 'missing_joints', 'duplicate_names',
            'layout_changed', 'time_backwards', 'duplicate_stamp', 'reordered', 'burst',
            'time_reset')
 HANDLED = ('reordered', 'burst', 'time_reset')
@@ -116,6 +116,7 @@ class CpgMonitor(Node):
         self.add_post_set_parameters_callback(self._after_set)
 
         self.counts = Counter()
+        self._warned = {}
         self._last_diag_counts = Counter()
         self.received = 0
         self.accepted = 0
@@ -221,10 +222,20 @@ class CpgMonitor(Node):
         self._fresh = True        # no estimate since the start or the last reset
         self.resets = getattr(self, 'resets', 0)
 
+    def _warn(self, key, text):
+        """Log a warning at most every 5 s per ``key``; ``text`` is a string or a function
+        making it (formatted only when logged: a flood of bad input stays cheap)."""
+        now = time.monotonic()
+        if now - self._warned.get(key, -math.inf) < 5.0:
+            return
+        self._warned[key] = now
+        self.get_logger().warning(text() if callable(text) else text)
+
     def _skip(self, reason, detail):
         self.counts[reason] += 1
-        self.get_logger().warning(f'skipped a message on {self.input_topic}: {detail}',
-                                  throttle_duration_sec=5.0)
+        self._warn(reason, lambda: f'skipped a message on {self.input_topic}: '
+                   f'{detail() if callable(detail) else detail} (more are counted in '
+                   '/diagnostics)')
 
     def _setup_layout(self, rhythm, names):
         self.joint_names = [names[i] for i in rhythm]
@@ -242,13 +253,13 @@ class CpgMonitor(Node):
         try:
             self._ingest(msg)
         except Exception as exc:  # noqa: BLE001 - a malformed message must never kill us
-            self._skip('non_finite', f'unusable message ({type(exc).__name__}: {exc})')
+            self._skip('unusable', f'unusable message ({type(exc).__name__}: {exc})')
 
     def _ingest(self, msg):
         names, pos = msg.name, msg.position
         n = len(names)
         if len(pos) != n or len(msg.velocity) not in (0, n) or len(msg.effort) not in (0, n):
-            self._skip('length_mismatch', f'{n} names, {len(pos)} positions, '
+            self._skip('length_mismatch', lambda: f'{n} names, {len(pos)} positions, '
                        f'{len(msg.velocity)} velocities, {len(msg.effort)} efforts')
             return
         if n and not np.all(np.isfinite(np.asarray(pos, dtype=float))):
@@ -263,13 +274,14 @@ class CpgMonitor(Node):
                 return
         values = np.fromiter((pos[i] for i in idx), dtype=float, count=len(idx))
         if not np.all(np.isfinite(values)) or np.any(np.abs(values) > MAX_ABS):
-            self._skip('non_finite', f'non-finite or absurd rhythm joint value in {values}')
+            self._skip('non_finite', lambda: f'rhythm joint value beyond {MAX_ABS:g} in '
+                       f'{values}')
             return
         t = stamp_seconds(msg.header.stamp)
         last = self.tracker.last_t
         if last is not None and t <= last:
             if t == last:
-                self._skip('duplicate_stamp', f'stamp {t:.9f} repeats the previous one')
+                self._skip('duplicate_stamp', lambda: f'stamp {t:.9f} repeats the previous one')
                 return
             # older than the newest sample: skip, unless a run of them says the clock reset
             if self._back_last is not None and t > self._back_last:
@@ -278,13 +290,12 @@ class CpgMonitor(Node):
                 self._back_n = 1
             self._back_last = t
             if self._back_n < BACKWARDS_RESET:
-                self._skip('time_backwards', f'stamp {t:.9f} is {last - t:.6f} s before the '
-                           'newest sample')
+                self._skip('time_backwards', lambda: f'stamp {t:.9f} is {last - t:.6f} s '
+                           'before the newest sample')
                 return
             self.counts['time_reset'] += 1
-            self.get_logger().warning(f'stamps on {self.input_topic} went back {last - t:.3f}'
-                                      ' s and stayed: starting the estimate afresh',
-                                      throttle_duration_sec=5.0)
+            self._warn('time_reset', f'stamps on {self.input_topic} went back '
+                       f'{last - t:.3f} s and stayed: starting the estimate afresh')
             self.tracker.reset()
             self._fresh = True
             self._first_sample_wall = time.monotonic()
@@ -299,9 +310,8 @@ class CpgMonitor(Node):
                 self._burst_run += 1
                 if self._burst_run == BURST_RUN:
                     self.counts['burst'] += 1
-                    self.get_logger().warning(
-                        f'messages on {self.input_topic} arrive in bursts (handled: samples '
-                        'are timed by their stamps)', throttle_duration_sec=5.0)
+                    self._warn('burst', f'messages on {self.input_topic} arrive in bursts '
+                               '(handled: samples are timed by their stamps)')
             else:
                 self._burst_run = 0
         self._last_arrival = now
@@ -333,9 +343,8 @@ class CpgMonitor(Node):
             idx = [where[nm] for nm in self.joint_names]
             if idx != rhythm:
                 self.counts['reordered'] += 1
-                self.get_logger().warning(
-                    f'joints on {self.input_topic} came in another order (handled: matched '
-                    'by name)', throttle_duration_sec=5.0)
+                self._warn('reordered', f'joints on {self.input_topic} came in another '
+                           'order (handled: matched by name)')
             self._candidate, self._candidate_n = None, 0
             return idx
         missing = [nm for nm in self.joint_names if nm not in where]
@@ -352,9 +361,9 @@ class CpgMonitor(Node):
             self._setup_layout(rhythm, key)
             return rhythm
         if missing:
-            self._skip('missing_joints', f'missing rhythm joints {", ".join(missing)}')
+            self._skip('missing_joints', lambda: f'missing rhythm joints {", ".join(missing)}')
         else:
-            self._skip('layout_changed', f'unexpected rhythm joints {", ".join(new)}')
+            self._skip('layout_changed', lambda: f'unexpected rhythm joints {", ".join(new)}')
         return None
 
     # ---------------------------------------------------------------- estimate

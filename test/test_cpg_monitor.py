@@ -272,6 +272,10 @@ def _fuzz_message(rng, t, legs, kind, freq=1.0, ph=(0, 0.5, 0.25, 0.75)):
         sec = math.floor(back)
         msg.header.stamp.sec = int(sec)
         msg.header.stamp.nanosec = min(int((back - sec) * 1e9), 999999999)
+    elif kind == 'future':  # a stamp far ahead: later good ones look old until a reset
+        ahead = t + rng.uniform(10.0, 1e6)
+        msg.header.stamp.sec = int(ahead)
+        msg.header.stamp.nanosec = 0
     elif kind == 'duplicate':
         msg.name = names + [names[0]]
         msg.position = pos + [0.0]
@@ -285,10 +289,12 @@ def _fuzz_message(rng, t, legs, kind, freq=1.0, ph=(0, 0.5, 0.25, 0.75)):
 
 def test_fuzz_ten_thousand_malformed_messages(node):
     """12,000 malformed messages (seeded) mixed into a walk: no exception, nothing
-    non-finite published, every kind counted, the walk still named."""
+    non-finite published, every kind counted, the walk still named (also after stamps far
+    in the future, which leave the good ones looking old until the estimate restarts)."""
     cap = Capture(node)
     rng = np.random.default_rng(2024)
     kinds = ['length', 'nan', 'missing', 'reorder', 'backwards', 'duplicate', 'garbage']
+    kinds_rare = ['future']
     t, dt, bad = 2000.0, 0.01, 0
     # a clean stride first so the layout is the real one
     for _ in range(100):
@@ -297,6 +303,8 @@ def test_fuzz_ten_thousand_malformed_messages(node):
     while bad < 12000:
         if rng.random() < 0.5:
             kind = kinds[int(rng.integers(0, len(kinds)))]
+            if rng.random() < 0.001:
+                kind = kinds_rare[0]
             bad += 1
         else:
             kind = 'good'
@@ -317,6 +325,7 @@ def test_fuzz_ten_thousand_malformed_messages(node):
     for reason in ('length_mismatch', 'non_finite', 'missing_joints', 'duplicate_names',
                    'time_backwards', 'reordered'):
         assert c[reason] > 100, (reason, c)
+    assert c['time_reset'] >= 1
     st, vals = diag_values(node)
     assert int(float(vals['input']['messages received'])) == node.received
     assert st['input'].level == DiagnosticStatus.WARN

@@ -6,7 +6,7 @@ import pytest
 from cpg_ros.gait_recognition import (SECONDARY_QUADRUPED, GaitRecognizer,
                                       waveform_difference)
 from cpg_ros.gaits import load_library
-from cpg_ros.symmetry import primary_patterns
+from cpg_ros.symmetry import circular_distance, primary_patterns
 
 h, q, tq = 0.5, 0.25, 0.75
 # Table 1, legs LH, RH, LF, RF (cells 1-4; bottom two rows of the table), '+' variants
@@ -127,3 +127,10 @@ def test_waveform_difference():
     assert d < 1e-3 and ratio == pytest.approx(1.0, abs=1e-3)
     d, ratio = waveform_difference(t, x, 1.0, 3.0, 0, 2, 0.3)
     assert d > 0.4 and ratio == pytest.approx(np.hypot(0.5, 0.3), rel=0.02)
+
+
+@pytest.mark.parametrize('n_pairs', [1, 2, 3, 7, 50])
+def test_float_table_matches_eq_12(n_pairs):
+    rec = GaitRecognizer(2 * n_pairs)
+    for row, pat in zip(rec._table, rec.patterns):
+        assert np.max(circular_distance(row, pat.leg_phases)) < 1e-12
