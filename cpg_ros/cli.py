@@ -141,6 +141,49 @@ def cmd_analyze(args):
     return 0
 
 
+def _design_command(args):
+    """The command line that reproduces a design (the ``source`` of a written entry)."""
+    cmd = f'cpg design --legs {args.legs} --gait {args.gait} --seed {args.seed}'
+    for flag, value, default in (('--extra', args.extra, None),
+                                 ('--threshold', args.threshold, 'auto'),
+                                 ('--samples', args.samples, 20000),
+                                 ('--candidates', args.candidates, 6),
+                                 ('--bound', args.bound, 0.03)):
+        if value != default:
+            cmd += f' {flag} {value}'
+    return cmd
+
+
+def cmd_design(args):
+    from . import design as design_mod   # scipy.optimize only when designing
+    n = args.legs // 2
+    try:
+        pattern = design_mod.resolve_target(n, args.gait)
+    except KeyError as exc:
+        raise CliError(exc.args[0]) from None
+    extra = design_mod.parse_extra(args.extra, pattern) if args.extra else ()
+    threshold = None if args.threshold == 'auto' else float(args.threshold)
+    if args.write:
+        name = args.name or design_mod.gait_name(pattern)
+        path = args.gaits_file or gait_mod.default_path()
+        design_mod.check_writable(path, args.legs, name)
+    try:
+        res = design_mod.design(n, pattern, seed=args.seed, extra_terms=extra,
+                                samples=args.samples, candidates=args.candidates,
+                                bound=args.bound, threshold=threshold, n_random=args.random,
+                                log=lambda msg: print(msg, flush=True))
+    except design_mod.DesignError as exc:
+        print(f'cpg design: {exc}')
+        return 1
+    print('\n'.join(design_mod.report(res)))
+    if args.write:
+        fields = res.params.gait_fields(pattern)
+        fields.update(source=_design_command(args), note=design_mod.note(res))
+        how = design_mod.write_gait(path, args.legs, name, fields)
+        print(f'{how} gait {name!r} for {args.legs} legs in {path}')
+    return 0
+
+
 def _add_common(p, gait=False):
     p.add_argument('--legs', type=_legs, default=4, help='number of legs (even, default 4)')
     p.add_argument('--gaits-file', default=None, help='gait library (default: the package\'s)')
@@ -161,6 +204,52 @@ def _setup_simulate(p):
 
 def _setup_analyze(p):
     _add_common(p, gait=True)
+
+
+def _threshold(value):
+    if value == 'auto':
+        return value
+    try:
+        v = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'expected auto or a number, got {value!r}') from None
+    if not np.isfinite(v) or v < 0:
+        raise argparse.ArgumentTypeError(f'expected auto or a number >= 0, got {value!r}')
+    return value
+
+
+def _count(value):
+    try:
+        v = int(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'expected a whole number, got {value!r}') from None
+    if v < 0:
+        raise argparse.ArgumentTypeError(f'expected a whole number >= 0, got {value!r}')
+    return v
+
+
+def _setup_design(p):
+    _add_common(p)
+    p.add_argument('--gait', required=True,
+                   help='target pattern, as `cpg gaits` names it (tripod, metachronal+, '
+                   'u3_1-) or as a gait name (metachronal, wave_3, wave_3_minus)')
+    p.add_argument('--seed', type=int, default=0, help='random seed (default 0)')
+    p.add_argument('--write', action='store_true',
+                   help='add the verified set to the gaits file under --legs')
+    p.add_argument('--name', default=None, help='gait name to write (default from the pattern)')
+    p.add_argument('--extra', default=None,
+                   help='extra coupling orbits, comma-separated: M (one way i -> i+2M), '
+                   'Mx (across, offset M), resonant (orbits the target does not feel)')
+    p.add_argument('--threshold', type=_threshold, default='auto',
+                   help='growth rate the target must exceed and the others stay below '
+                   '(default auto: 0, or 0.004 if the target would grow slower than 0.002)')
+    p.add_argument('--samples', type=_count, default=20000, help='random sets (default 20000)')
+    p.add_argument('--candidates', type=_count, default=6,
+                   help='candidates to simulate at most (default 6)')
+    p.add_argument('--bound', type=_positive, default=0.03,
+                   help='largest |coupling strength| searched (default 0.03)')
+    p.add_argument('--random', type=_count, default=5,
+                   help='random small starts simulated (default 5)')
 
 
 def _ros():
@@ -206,6 +295,8 @@ SUBCOMMANDS = {
     'gaits': (_setup_gaits, cmd_gaits, 'predicted patterns (Tables 1-2) and stored gaits'),
     'simulate': (_setup_simulate, cmd_simulate, 'simulate a gait from the paper\'s start'),
     'analyze': (_setup_analyze, cmd_analyze, 'growth rate and frequency of every mode'),
+    'design': (_setup_design, cmd_design,
+               'search and verify a parameter set for a pattern, any leg count'),
     'set-gait': (_setup_set_gait, cmd_set_gait,
                  'switch a running cpg_node to a gait (its ~/set_gait/<gait> service)'),
     'watch': (_setup_watch, cmd_watch,

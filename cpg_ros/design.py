@@ -9,10 +9,14 @@ desired may be added", each with all its Γ-images), so that at the stand
 * every other eigenvalue of the linearisation is as damped as possible.
 
 The linearisation splits into one 2 x 2 block per V_jk (``cpg_ros.stability``); the search
-works on those blocks only. The score of a set is ``min(g_target, -g_other)``: the target's
-growth rate and the damping of the fastest other eigenvalue, both wanted positive. The
-(0, 0) block is A alone (Table 6: pronk), so c must rise above the single cell's Hopf point
-(about sqrt(b) = 0.447 for b = 0.2) for pronk-like targets and stay below it otherwise.
+works on those blocks only. The score of a set is ``min(g_target - θ, θ - g_other)``: g the
+growth rates (real parts) of the target's eigenvalue and of the fastest other eigenvalue,
+θ a threshold. θ = 0 asks for the target to be the only unstable mode, the others as damped
+as possible. For many legs neighbouring j differ little (the blocks vary smoothly with
+ζ^j), so that margin is small and the target grows slowly; then (``threshold=None``, auto)
+θ = 0.004 lets other modes grow too, slower than the target by the margin. The (0, 0) block
+is A alone (Table 6: pronk), so c must rise above the single cell's Hopf point (``hopf_c``,
+0.447 for a = 0.02, b = 0.2) for U00; other targets search c in 0.40..0.50.
 
 A linear prediction is not a stable gait, so every candidate is then simulated
 (``verify``): from the stand plus a small perturbation along the target's eigenvector (the
@@ -40,8 +44,7 @@ from .symmetry import PATTERN_NAMES, Pattern, circular_distance, primary_pattern
 
 PAPER_TERMS = ((1, False), (0, True))   # eq. (15): (α, β) one-way i -> i+2; (γ, δ) 2i-1 <-> 2i
 DEFAULT_CELL = (0.02, 0.2)              # a, b of §6
-C_RANGE = (0.40, 0.50)                  # below the cell's Hopf point: the stand's U00 damped
-PRONK_C_RANGE = (0.45, 0.55)            # above it: U00 (block A alone) grows
+C_RANGE = (0.40, 0.50)                  # around the cell's Hopf point c = 0.447
 COUPLING_BOUND = 0.03                   # the scale of Table 5's strengths
 TOL = 0.01                              # cycles, issue 5: "every leg within 0.01 cycle"
 SEED_AMPLITUDE = 0.02                   # largest |x|, |y| offset of the seeded start
@@ -54,6 +57,18 @@ AUTO_THRESHOLD = 0.004                  # the threshold used then
 
 class DesignError(RuntimeError):
     """The search found no verified set within its budget."""
+
+
+def hopf_c(a=DEFAULT_CELL[0], b=DEFAULT_CELL[1]):
+    """The c at which a single cell's stand loses stability: trace A = c (1 - x0^2) - b / c
+    = 0 (0.4474 for a = 0.02, b = 0.2). U00's block is A alone, so pronk needs c above it."""
+    x0 = FitzHughNagumo(a, b, 0.44).equilibrium()[0]
+    return float(np.sqrt(b / (1.0 - x0 * x0)))
+
+
+def pronk_c_range(a=DEFAULT_CELL[0], b=DEFAULT_CELL[1]):
+    c0 = hopf_c(a, b)
+    return (round(c0 + 0.0005, 4), round(c0 + 0.1, 4))
 
 
 # --- names -----------------------------------------------------------------------------
@@ -288,6 +303,7 @@ class StartResult:
     period: float = float('nan')
     amplitude: float = float('nan')    # x amplitude, smallest over the cells
     pattern: str = ''                  # the nearest primary pattern's name
+    phases: np.ndarray = None          # every cell relative to cell 1, last window (cycles)
 
 
 def nearest_pattern(n_pairs, phases):
@@ -314,7 +330,8 @@ def run_start(network, z0, pattern, label, duration, window=70.0, tol=TOL):
     legs = network.legs
     reached = bool(np.max(dist) < tol and drift < tol)
     return StartResult(label, True, reached, float(np.max(dist[:legs])), float(np.max(dist)),
-                       drift, last.period, float(np.min(last.amplitudes)), near.name)
+                       drift, last.period, float(np.min(last.amplitudes)), near.name,
+                       last.phases)
 
 
 @dataclass
@@ -385,20 +402,21 @@ def design(n_pairs, target, seed=0, extra_terms=(), samples=20000, refine=6, can
 
     ``threshold`` None (auto): 0 (the target the only unstable mode) unless the best such set
     grows slower than ``MIN_GROWTH``, then ``AUTO_THRESHOLD`` (other modes may grow, slower
-    than the target). ``c_range`` None: ``C_RANGE``, or ``PRONK_C_RANGE`` for U00, whose
-    block is A alone."""
+    than the target); also when no set at threshold 0 scores above 0. ``c_range`` None:
+    ``C_RANGE``, or ``pronk_c_range()`` for U00, whose block is A alone."""
     start = time.monotonic()
     pattern = target if isinstance(target, Pattern) else resolve_target(n_pairs, target)
     if c_range is None:
-        c_range = PRONK_C_RANGE if (pattern.j, pattern.k) == (0, 0) else C_RANGE
+        c_range = pronk_c_range() if (pattern.j, pattern.k) == (0, 0) else C_RANGE
     extra_terms = tuple(extra_terms)
     rng = np.random.default_rng(seed)
     th = 0.0 if threshold is None else float(threshold)
     cands = search(pattern, rng, extra_terms, samples, refine, c_range, bound, th)
-    if threshold is None and (not cands or cands[0][2] < MIN_GROWTH):
+    if threshold is None and (not cands or cands[0][2] < MIN_GROWTH or cands[0][1] <= 0):
         if log and cands:
-            log(f'threshold 0: best target growth {cands[0][2]:+.5f} < {MIN_GROWTH}; '
-                f'searching again with threshold {AUTO_THRESHOLD}')
+            log(f'threshold 0: best score {cands[0][1]:+.5f}, target growth '
+                f'{cands[0][2]:+.5f} (wanted > 0 and >= {MIN_GROWTH}); searching again with '
+                f'threshold {AUTO_THRESHOLD}')
         th = AUTO_THRESHOLD
         cands = search(pattern, np.random.default_rng(seed), extra_terms, samples, refine,
                        c_range, bound, th)
@@ -477,6 +495,41 @@ def note(result):
             f'; simulated {ver.duration:.0f} time units: seeded start reached it (error '
             f'{s.cell_error:.4f} cycle on all cells), {ver.random_reached}/{len(ver.random)} '
             f'random starts; period {s.period:.3f}, x amplitude {s.amplitude:.3f}')
+
+
+def report(result):
+    """Lines printed by ``cpg design``: the set, the mode table and the verification."""
+    pat, ps, st = result.pattern, result.params, result.settings
+    ver = result.verification
+    lo, hi = st['c_range']
+    out = [f'{gait_name(pat)}: pattern {pat.name} (U{pat.j},{pat.k}, waves along cells '
+           f'1..{2 * pat.n_pairs}: {pat.waves}) for {2 * pat.n_pairs} legs, '
+           f'{4 * pat.n_pairs} cells',
+           f'search: {st["samples"]} random sets (seed {st["seed"]}), c in [{lo}, {hi}], '
+           f'strengths in [-{st["bound"]}, {st["bound"]}], Nelder-Mead from the '
+           f'{st["refine"]} best, threshold {st["threshold"]}; {result.tried} candidate(s) '
+           f'simulated, {result.elapsed:.1f} s',
+           f'set: c {ps.c}, alpha {ps.alpha}, beta {ps.beta}, gamma {ps.gamma}, '
+           f'delta {ps.delta} (a {ps.a}, b {ps.b})']
+    for t in ps.extra:
+        out.append(f'  extra coupling: offset {t.offset}, {"across" if t.cross else "same side"}'
+                   f', x {t.strength[0]}, y {t.strength[1]}')
+    out.append(f'score {result.score:+.5f}: target grows at {result.target_growth:+.5f}, '
+               f'every other eigenvalue at most {result.other_growth:+.5f}')
+    out.append('modes at the stand (leading eigenvalue of each U_jk, by growth rate):')
+    out.append('  mode     pattern           growth rate  frequency  period')
+    for m in result.modes:
+        per = f'{1.0 / m.frequency:.3f}' if m.frequency > 0 else '-'
+        mark = '  <- target' if m.pattern == pat else ''
+        out.append(f'  U{m.pattern.j},{m.pattern.k:<5} {m.pattern.name:<16} '
+                   f'{m.growth_rate:+.6f}    {m.frequency:.6f}   {per}{mark}')
+    out.append(f'verification: {ver.duration:.0f} time units from each start, phases over the '
+               f'last two windows of 70, target within {TOL} cycle on every cell')
+    for r in [ver.seeded] + ver.random:
+        out.append('  ' + describe_start(r))
+    out.append(f'seeded start reached {pat.name}; {ver.random_reached}/{len(ver.random)} random '
+               f'starts (stand + uniform(-{RANDOM_AMPLITUDE}, {RANDOM_AMPLITUDE})) reached it')
+    return out
 
 
 def _scalar(value):
@@ -590,6 +643,24 @@ HEADER = ('# cpg_ros gait library (rewritten by `cpg design --write`, which coul
           'file\'s layout).\n# Fields: see config/gaits.yaml of the package.\n')
 
 
+def check_writable(path, legs, name):
+    """``ValueError`` unless ``write_gait`` may add ``name`` under ``legs`` in ``path``;
+    returns the file's text and data."""
+    from .gaits import NAME_RE, STAND, load_library
+    if not NAME_RE.match(name) or name == STAND:
+        raise ValueError(f'gait name {name!r} must match [a-z][a-z0-9_]* and not be {STAND}')
+    load_library(path)   # a valid library, or GaitFileError
+    with open(path, encoding='utf-8') as fh:
+        text = fh.read()
+    data = yaml.safe_load(text)
+    old = data['legs'].get(legs, {}) or {}
+    if name in old and not str(old[name].get('source', '')).startswith('cpg design'):
+        raise ValueError(f'{path}: legs {legs} already has {name!r} from '
+                         f'{old[name].get("source") or "somewhere else"}; it is kept '
+                         '(choose another name with --name)')
+    return text, data
+
+
 def write_gait(path, legs, name, fields):
     """Add gait ``name`` with ``fields`` under ``legs`` in the gaits file at ``path``.
 
@@ -598,19 +669,9 @@ def write_gait(path, legs, name, fields):
     parse to the old data plus this entry, and to validate as a library; otherwise the file
     is rewritten from the data with a header saying so. Returns 'inserted', 'replaced' or
     'rewritten'. Entries not written by ``cpg design`` (Table 5) are never replaced."""
-    from .gaits import NAME_RE, parse_library
-    if not NAME_RE.match(name):
-        raise ValueError(f'gait name {name!r} must match [a-z][a-z0-9_]*')
-    with open(path, encoding='utf-8') as fh:
-        text = fh.read()
-    data = yaml.safe_load(text)
-    parse_library(data, path)
-    old = data['legs'].get(legs, {}) or {}
-    if name in old and not str(old[name].get('source', '')).startswith('cpg design'):
-        raise ValueError(f'{path}: legs {legs} already has {name!r} from '
-                         f'{old[name].get("source") or "somewhere else"}; it is kept '
-                         '(choose another name with --name)')
-    how = 'replaced' if name in old else 'inserted'
+    from .gaits import parse_library
+    text, data = check_writable(path, legs, name)
+    how = 'replaced' if name in data['legs'].get(legs, {}) else 'inserted'
     expected = copy.deepcopy(data)
     expected['legs'].setdefault(legs, {})[name] = fields
     new = _edit_text(text, legs, name, fields)
