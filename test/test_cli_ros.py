@@ -56,9 +56,9 @@ def running():
 def test_watch_then_set_gait(running, capsys):
     node, mon = running
     out = io.StringIO()
-    assert cli_ros.watch(interval=0.6, count=4, out=out) == 0
+    assert cli_ros.watch(interval=0.5, count=6, out=out) == 0
     lines = out.getvalue().splitlines()
-    assert len(lines) == 4
+    assert len(lines) == 6
     last = lines[-1]
     # the node's library gait, the monitor's Table 1 pattern and its phases (walk+)
     assert 'node: walk' in last and 'monitor: walk+' in last, lines
