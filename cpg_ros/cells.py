@@ -8,6 +8,13 @@ A cell model is any object with
   for cell i),
 * ``equilibrium()``: a state of one cell, shape ``(dim,)``, with ``rhs = 0`` (the stand).
 
+Optionally, for speed (``Network.rhs`` then does one matrix product per call), a cell model
+whose field is linear plus a nonlinear part offers
+
+* ``split_key()``: a cheap hashable of its parameters (the split is rebuilt when it changes),
+* ``linear_split()``: ``(A, k, nonlinear)`` with ``rhs(u) = A @ u + k[:, None] +
+  nonlinear(u)``, where ``nonlinear(u, out)`` adds its part to ``out`` in place.
+
 The network (``cpg_ros.network``) only uses this interface, so another cell type can be
 added here without touching it.
 """
@@ -46,6 +53,22 @@ class FitzHughNagumo:
         out[0] = c * (x + y - x * x * x / 3.0)
         out[1] = -(x - self.a + self.b * y) / c
         return out
+
+    def split_key(self):
+        return (self.a, self.b, self.c)
+
+    def linear_split(self):
+        """Eq. (14) as A u + k + nonlinear(u): the cubic term -c x^3 / 3 is the only
+        nonlinear part."""
+        c, a, b = self.c, self.a, self.b
+        A = np.array([[c, c], [-1.0 / c, -b / c]])
+        k = np.array([0.0, a / c])
+        c3 = c / 3.0
+
+        def nonlinear(u, out):
+            x = u[0]
+            out[0] -= c3 * (x * x * x)
+        return A, k, nonlinear
 
     def jacobian(self, u):
         x = u[0]

@@ -126,6 +126,10 @@ class CpgNode(LifecycleNode):
                 field, default, _descriptor(f'{field.replace("_", " ")} of the setpoints, '
                                             'rad', P.PARAMETER_DOUBLE, False,
                                             *RANGES[field]))
+        self.per_leg_topics = self.declare_parameter(
+            'per_leg_topics', True, _descriptor('also publish ~/legs/<leg> (one message per '
+                                                'leg per tick)', P.PARAMETER_BOOL,
+                                                True)).value
         autostart = self.declare_parameter(
             'autostart', True, _descriptor('configure and activate at start',
                                            P.PARAMETER_BOOL, True)).value
@@ -186,7 +190,7 @@ class CpgNode(LifecycleNode):
 
     def _on_set_parameters(self, params):
         for p in params:
-            if p.name in ('legs', 'gaits_file', 'leg_names', 'autostart'):
+            if p.name in ('legs', 'gaits_file', 'leg_names', 'autostart', 'per_leg_topics'):
                 return SetParametersResult(successful=False,
                                            reason=f'{p.name} is read-only')
             reason = self._check(p.name, p.value)
@@ -204,6 +208,8 @@ class CpgNode(LifecycleNode):
                 self.generator.stride_frequency = float(p.value)
             elif p.name in FIELDS and self.setpoints is not None:
                 self.setpoints.set(p.name, p.value, self._stride_frequency())
+            elif p.name == 'use_sim_time':
+                self._clk = self._tick_clock()
 
     def _stride_frequency(self):
         return float(self.get_parameter('stride_frequency_hz').value)
@@ -258,7 +264,7 @@ class CpgNode(LifecycleNode):
         self.setpoint_pub = self.create_lifecycle_publisher(JointState, '~/joint_setpoints',
                                                             10)
         self.leg_pubs = [self.create_lifecycle_publisher(JointState, f'~/legs/{leg}', 10)
-                         for leg in self.leg_names]
+                         for leg in self.leg_names] if self.per_leg_topics else []
         self._msg = JointState()
         self._msg.name = list(self.joint_names)
         self._leg_msgs = []
@@ -311,12 +317,13 @@ class CpgNode(LifecycleNode):
             self.destroy_timer(self.timer)
         self._period = 1.0 / float(self.get_parameter('rate_hz').value)
         self._last_ns = None
-        self.timer = self.create_timer(self._period, self._tick, clock=self._tick_clock())
+        self._clk = self._tick_clock()
+        self.timer = self.create_timer(self._period, self._tick, clock=self._clk)
 
     # -- the hot path ----------------------------------------------------------------
 
     def _tick(self):
-        now = self._tick_clock().now().nanoseconds
+        now = self._clk.now().nanoseconds  # _tick_clock(), kept by _make_timer
         stamp = self.get_clock().now().to_msg()
         gen = self.generator
         last = self._last_ns
@@ -341,14 +348,17 @@ class CpgNode(LifecycleNode):
         pos, vel = self.setpoints.apply(value, rate)
         msg = self._msg
         msg.header.stamp = stamp
-        msg.position = array.array('d', pos.tobytes())
-        msg.velocity = array.array('d', vel.tobytes())
+        pb, vb = pos.tobytes(), vel.tobytes()
+        msg.position = array.array('d', pb)
+        msg.velocity = array.array('d', vb)
         self.setpoint_pub.publish(msg)
-        for i, (pub, leg_msg) in enumerate(zip(self.leg_pubs, self._leg_msgs)):
+        i = 0
+        for pub, leg_msg in zip(self.leg_pubs, self._leg_msgs):  # 16 bytes = hip, knee
             leg_msg.header.stamp = stamp
-            leg_msg.position = array.array('d', pos[2 * i:2 * i + 2].tobytes())
-            leg_msg.velocity = array.array('d', vel[2 * i:2 * i + 2].tobytes())
+            leg_msg.position = array.array('d', pb[i:i + 16])
+            leg_msg.velocity = array.array('d', vb[i:i + 16])
             pub.publish(leg_msg)
+            i += 16
         self._ticks += 1
 
     # -- status ----------------------------------------------------------------------

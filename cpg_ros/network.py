@@ -19,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+DENSE_MAX = 192  # state size up to which the linear part is a dense matrix (else sparse)
+
 
 @dataclass(frozen=True)
 class Coupling:
@@ -70,9 +72,51 @@ class Network:
         self._sources = [t.source_indices(n_pairs) for t in self.couplings]
         self._strengths = [np.asarray(t.strength, dtype=float)[:, None] for t in self.couplings]
         self._shape = (self.dim, self.cells)
+        self._split_key = None
+        self._linear = None  # (matrix, constant, nonlinear) when the cell offers a split
+
+    def _build_linear(self, key):
+        """The linear part of eq. (15) (cell model's linear part and every coupling term)
+        as one matrix over the flat state: dense for small networks, CSR for large ones."""
+        A, k, nonlinear = self.cell.linear_split()
+        n, dim = self.cells, self.dim
+        idx = np.arange(n)
+        rows, cols, vals = [], [], []
+        for p in range(dim):
+            for q in range(dim):
+                if A[p, q] != 0.0:
+                    rows.append(p * n + idx)
+                    cols.append(q * n + idx)
+                    vals.append(np.full(n, float(A[p, q])))
+            for src, strength in zip(self._sources, self._strengths):
+                s = float(strength[p, 0])
+                if s != 0.0:
+                    rows += [p * n + idx, p * n + idx]
+                    cols += [p * n + src, p * n + idx]
+                    vals += [np.full(n, s), np.full(n, -s)]
+        rows, cols, vals = (np.concatenate(v) for v in (rows, cols, vals))
+        if self.size <= DENSE_MAX:
+            m = np.zeros((self.size, self.size))
+            np.add.at(m, (rows, cols), vals)
+        else:
+            from scipy.sparse import csr_matrix
+            m = csr_matrix((vals, (rows, cols)), shape=(self.size, self.size))
+        const = np.repeat(np.asarray(k, dtype=float), n)
+        self._linear = (m, const, nonlinear)
+        self._split_key = key
 
     def rhs(self, z):
         """Eq. (15): the network vector field at the flat state ``z``."""
+        split = getattr(self.cell, 'split_key', None)
+        if split is not None:
+            key = split()
+            if key != self._split_key:
+                self._build_linear(key)
+            m, const, nonlinear = self._linear
+            out = m @ z
+            out += const
+            nonlinear(z.reshape(self._shape), out.reshape(self._shape))
+            return out
         u = z.reshape(self._shape)
         du = self.cell.rhs(u)
         for src, strength in zip(self._sources, self._strengths):

@@ -154,6 +154,8 @@ class PatternGenerator:
         self.resets = 0
         self.skipped_periods = 0
         self.z = None
+        self._fz = None     # (network, state bytes, rhs): the last vector field evaluated
+        self._norm = None   # (shape, mid, half): the steady normalisation of output()
         self.start(gait)
 
     # -- gait selection --------------------------------------------------------------
@@ -249,16 +251,42 @@ class PatternGenerator:
             self._rk4(self.network.rhs, tau)
         self._guard()
 
+    def _field(self, z):
+        """``network.rhs(z)``, remembered for the last state: the velocities of
+        ``output()`` and the next step's k1 are the same evaluation. Keyed by the state's
+        bytes, so a state changed in place is evaluated afresh."""
+        key = z.tobytes()
+        c = self._fz
+        if c is not None and c[0] is self.network and c[1] == key:
+            return c[2]
+        fz = self.network.rhs(z)
+        self._fz = (self.network, key, fz)
+        return fz
+
     def _rk4(self, f, tau):
         steps = max(1, math.ceil(tau / self.h_max - 1e-9))
         h = tau / steps
+        hh, h6 = 0.5 * h, h / 6.0
         z = self.z
-        for _ in range(steps):
-            k1 = f(z)
-            k2 = f(z + (0.5 * h) * k1)
-            k3 = f(z + (0.5 * h) * k2)
-            k4 = f(z + h * k3)
-            z = z + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
+        for i in range(steps):
+            k1 = self._field(z) if i == 0 else f(z)
+            t = hh * k1
+            t += z
+            k2 = f(t)
+            t = hh * k2
+            t += z
+            k3 = f(t)
+            t = h * k3
+            t += z
+            k4 = f(t)
+            # z + (h / 6) * (k1 + 2 (k2 + k3) + k4), in that order, without temporaries
+            acc = k2 + k3
+            acc *= 2.0
+            acc += k1
+            acc += k4
+            acc *= h6
+            acc += z
+            z = acc
         self.z = z
 
     def _advance_transition(self, strides):
@@ -316,7 +344,7 @@ class PatternGenerator:
 
     def _guard(self):
         z = self.z
-        if not np.all(np.isfinite(z)) or np.max(np.abs(z)) > self.divergence_bound:
+        if not np.abs(z).max() <= self.divergence_bound:  # NaN and inf fail too
             self.resets += 1
             self.transition = None
             self.gait = STAND
@@ -337,7 +365,7 @@ class PatternGenerator:
             return np.zeros_like(self.z)
         tr = self.transition
         if tr is None:
-            dz = self.network.rhs(self.z)
+            dz = self._field(self.z)
         else:
             u = self.z.reshape(self.dim, self.cells)
             dz = (tr.gain_at(tr.progress) * (tr.reference(tr.theta, tr.progress) - u)
@@ -354,9 +382,15 @@ class PatternGenerator:
     def output(self):
         """Normalised signals of the leg cells: (value, rate), each (dim, legs); value in
         [-1, 1] over the active gait's cycle, rate in 1/s."""
-        lo, hi = self.ranges()
-        mid = 0.5 * (hi + lo)[:, None]
-        half = np.maximum(0.5 * (hi - lo), 1e-12)[:, None]
+        norm = self._norm
+        if self.transition is None and norm is not None and norm[0] is self.shape:
+            mid, half = norm[1], norm[2]
+        else:
+            lo, hi = self.ranges()
+            mid = 0.5 * (hi + lo)[:, None]
+            half = np.maximum(0.5 * (hi - lo), 1e-12)[:, None]
+            if self.transition is None:
+                self._norm = (self.shape, mid, half)
         legs = self.legs
         u = self.z.reshape(self.dim, self.cells)[:, :legs]
         du = self.derivative().reshape(self.dim, self.cells)[:, :legs]

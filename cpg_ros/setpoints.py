@@ -33,7 +33,7 @@ class SetpointMap:
         return bool(np.any(self.slope))
 
     def advance(self, dt):
-        if not self.ramping:
+        if not self.slope.any():  # not ramping
             return
         step = self.slope * dt
         left = self.target - self.value
@@ -44,11 +44,14 @@ class SetpointMap:
     def apply(self, signal, rate):
         """``signal``, ``rate``: (2, legs) normalised x/y and their time derivatives.
         Fills ``position`` and ``velocity``, interleaved hip, knee per leg."""
-        amp_h, off_h, amp_k, off_k = self.value
-        s_h, o_h, s_k, o_k = self.slope
         pos, vel = self.position, self.velocity
-        pos[0::2] = off_h + amp_h * signal[0]
-        pos[1::2] = off_k + amp_k * signal[1]
-        vel[0::2] = amp_h * rate[0] + s_h * signal[0] + o_h
-        vel[1::2] = amp_k * rate[1] + s_k * signal[1] + o_k
+        amp, off = self.value[0::2, None], self.value[1::2, None]  # (hip, knee) columns
+        p = pos.reshape(self.legs, 2).T   # views: p[0] = pos[0::2] (hips), p[1] = knees
+        v = vel.reshape(self.legs, 2).T
+        np.multiply(signal, amp, out=p)
+        p += off
+        np.multiply(rate, amp, out=v)
+        if self.slope.any():  # ramping: d/dt (offset + amplitude * signal)
+            v += self.slope[0::2, None] * signal
+            v += self.slope[1::2, None]
         return pos, vel

@@ -1,0 +1,84 @@
+"""The floor: a bare rclpy publisher of the JointState cpg_node publishes, nothing else.
+
+``bare_publisher.py [--rate HZ] [--legs N] [--per-leg] [--executor events|single]``
+
+Node ``bare`` publishes ``/bare/joint_setpoints`` (2 x legs joints named like cpg_node's,
+position and velocity filled from an array each tick, header stamp = node clock) on a
+steady-clock timer; ``--per-leg`` also publishes ``/bare/legs/<leg>`` like cpg_node.
+``events`` spins ``rclpy.experimental.EventsExecutor`` in ``spin_once`` steps exactly as
+``cpg_node`` does; ``single`` spins the SingleThreadedExecutor with ``spin()``.
+"""
+
+import argparse
+import array
+
+import numpy as np
+import rclpy
+from rclpy.clock import Clock, ClockType
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from sensor_msgs.msg import JointState
+
+
+def leg_names(legs):
+    if legs == 4:
+        return ['left_hind', 'right_hind', 'left_fore', 'right_fore']
+    return [f'{side}_{k}' for k in range(1, legs // 2 + 1) for side in ('left', 'right')]
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument('--rate', type=float, default=1000.0)
+    p.add_argument('--legs', type=int, default=4)
+    p.add_argument('--per-leg', action='store_true')
+    p.add_argument('--executor', choices=('events', 'single'), default='events')
+    args = p.parse_args(argv)
+    rclpy.init()
+    node = rclpy.create_node('bare')
+    legs = leg_names(args.legs)
+    pub = node.create_publisher(JointState, '~/joint_setpoints', 10)
+    msg = JointState()
+    msg.name = [f'{leg}_{j}' for leg in legs for j in ('hip', 'knee')]
+    leg_pubs, leg_msgs = [], []
+    if args.per_leg:
+        for leg in legs:
+            leg_pubs.append(node.create_publisher(JointState, f'~/legs/{leg}', 10))
+            m = JointState()
+            m.name = [f'{leg}_hip', f'{leg}_knee']
+            leg_msgs.append(m)
+    pos = np.linspace(-0.3, 0.3, 2 * len(legs))
+    vel = np.linspace(0.1, 0.2, 2 * len(legs))
+    clock = node.get_clock()
+
+    def tick():
+        stamp = clock.now().to_msg()
+        msg.header.stamp = stamp
+        msg.position = array.array('d', pos.tobytes())
+        msg.velocity = array.array('d', vel.tobytes())
+        pub.publish(msg)
+        for i, (lp, lm) in enumerate(zip(leg_pubs, leg_msgs)):
+            lm.header.stamp = stamp
+            lm.position = array.array('d', pos[2 * i:2 * i + 2].tobytes())
+            lm.velocity = array.array('d', vel[2 * i:2 * i + 2].tobytes())
+            lp.publish(lm)
+
+    node.create_timer(1.0 / args.rate, tick, clock=Clock(clock_type=ClockType.STEADY_TIME))
+    try:
+        if args.executor == 'events':
+            from rclpy.experimental import EventsExecutor
+            ex = EventsExecutor()
+            ex.add_node(node)
+            while rclpy.ok():
+                ex.spin_once(timeout_sec=0.1)
+        else:
+            ex = SingleThreadedExecutor()
+            ex.add_node(node)
+            ex.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()
