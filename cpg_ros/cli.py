@@ -291,6 +291,55 @@ def _setup_watch(p):
     p.add_argument('--count', type=int, default=0, help='lines to print (default: until ^C)')
 
 
+def cmd_plot(args):
+    from . import plot as plot_mod   # matplotlib only when plotting
+    lib = _library(args)
+    names = lib.names(args.legs)
+    wanted = [args.gait] if args.gait else list(args.switch)
+    for name in wanted:
+        if name not in names:
+            raise CliError(f'no gait {name!r} for {args.legs} legs in {lib.path} '
+                           f'(available: {", ".join(names)})')
+    if args.gait:
+        if args.gait == gait_mod.STAND:
+            raise CliError('stand has no oscillation to draw a gait diagram of')
+        phases = plot_mod.gait_figure(lib.get(args.legs, args.gait), args.out,
+                                      strides=args.strides or 2.0)
+        print(f'wrote {args.out}: {args.gait}, {args.legs} legs, measured phases '
+              + ' '.join(f'{v:.3f}' for v in phases))
+        return 0
+    src, dst = args.switch
+    if src == dst:
+        raise CliError(f'--switch needs two different gaits, got {src} twice')
+    tr = plot_mod.switch_figure(lib, args.legs, src, dst, args.out,
+                                after=args.strides or 6.0)
+    print(f'wrote {args.out}: {src} -> {dst}, {args.legs} legs, lands in '
+          f'{tr.strides_to_land:g} strides')
+    return 0
+
+
+def _out_png(value):
+    import os
+    folder = os.path.dirname(os.path.abspath(value))
+    if not os.path.isdir(folder):
+        raise argparse.ArgumentTypeError(f'no directory {folder} for {value!r}')
+    if not value.lower().endswith(('.png', '.pdf', '.svg')):
+        raise argparse.ArgumentTypeError(f'{value!r}: the file name must end in .png, .pdf '
+                                         'or .svg')
+    return value
+
+
+def _setup_plot(p):
+    _add_common(p)
+    what = p.add_mutually_exclusive_group(required=True)
+    what.add_argument('--gait', help='gait diagram and signals of this gait')
+    what.add_argument('--switch', nargs=2, metavar=('A', 'B'),
+                      help='signals and leg phases around a switch from A to B')
+    p.add_argument('--out', required=True, type=_out_png, help='picture file (.png, .pdf, .svg)')
+    p.add_argument('--strides', type=_positive, default=None,
+                   help='strides drawn (default 2 for --gait; 6 after the switch)')
+
+
 SUBCOMMANDS = {
     'gaits': (_setup_gaits, cmd_gaits, 'predicted patterns (Tables 1-2) and stored gaits'),
     'simulate': (_setup_simulate, cmd_simulate, 'simulate a gait from the paper\'s start'),
@@ -301,6 +350,8 @@ SUBCOMMANDS = {
                  'switch a running cpg_node to a gait (its ~/set_gait/<gait> service)'),
     'watch': (_setup_watch, cmd_watch,
               'a line a second: the gait cpg_node runs, the gait and phases cpg_monitor sees'),
+    'plot': (_setup_plot, cmd_plot,
+             'gait diagram (--gait G) or a switch (--switch A B) as a picture (--out)'),
 }
 
 
