@@ -154,8 +154,25 @@ def _design_command(args):
     return cmd
 
 
+def _design_check(args, design_mod):
+    """``--check``: the verification of a stored gait, without searching."""
+    gait = _gait(args)
+    net = gait.network()
+    ver = design_mod.verify(net, gait.pattern, n_random=args.random, seed=args.seed)
+    print(f'{gait.name} ({args.legs} legs, pattern {gait.pattern.name}) from {_library(args).path}'
+          f'; source: {gait.source}')
+    print(f'verification: {ver.duration:.0f} time units from each start (seed {args.seed})')
+    for r in [ver.seeded] + ver.random:
+        print('  ' + design_mod.describe_start(r))
+    print(f'seeded start {"reached" if ver.seeded.reached else "missed"} {gait.pattern.name}; '
+          f'{ver.random_reached}/{len(ver.random)} random starts reached it')
+    return 0 if ver.seeded.reached else 1
+
+
 def cmd_design(args):
     from . import design as design_mod   # scipy.optimize only when designing
+    if args.check:
+        return _design_check(args, design_mod)
     n = args.legs // 2
     try:
         pattern = design_mod.resolve_target(n, args.gait)
@@ -236,6 +253,8 @@ def _setup_design(p):
     p.add_argument('--seed', type=int, default=0, help='random seed (default 0)')
     p.add_argument('--write', action='store_true',
                    help='add the verified set to the gaits file under --legs')
+    p.add_argument('--check', action='store_true',
+                   help='no search: verify the stored gait --gait (period, amplitude, starts)')
     p.add_argument('--name', default=None, help='gait name to write (default from the pattern)')
     p.add_argument('--extra', default=None,
                    help='extra coupling orbits, comma-separated: M (one way i -> i+2M), '

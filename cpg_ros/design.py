@@ -318,8 +318,10 @@ def run_start(network, z0, pattern, label, duration, window=70.0, tol=TOL):
     t, z = integrate(network, z0, duration, keep_from=max(0.0, duration - 2 * window))
     x = network.cell_signal(z)
     mid = t[0] + window
-    first = phase_mod.estimate(t[t <= mid], x[:, t <= mid], min_amplitude=0.1)
-    last = phase_mod.estimate(t[t >= mid], x[:, t >= mid], min_amplitude=0.1)
+    first = last = None
+    if duration >= 2 * window:
+        first = phase_mod.estimate(t[t <= mid], x[:, t <= mid], min_amplitude=0.1)
+        last = phase_mod.estimate(t[t >= mid], x[:, t >= mid], min_amplitude=0.1)
     if first is None or last is None:
         amp = float(np.min(0.5 * (x.max(axis=1) - x.min(axis=1))))
         return StartResult(label, False, False, amplitude=amp)
