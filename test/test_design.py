@@ -148,6 +148,21 @@ def test_stored_set_leads_with_its_pattern_and_names_its_command(legs, name):
     assert ms[0].growth_rate >= design.MIN_GROWTH   # grows within ~2000 time units
 
 
+@pytest.mark.parametrize('legs,name', [(2, 'walk'), (40, 'wave_3')])
+def test_stored_source_command_reproduces_the_set(legs, name):
+    """The `source` of a stored set is the command that finds exactly those numbers."""
+    gait = LIB.get(legs, name)
+    argv = gait.source.split()
+    opts = dict(zip(argv[2::2], argv[3::2]))
+    pat = design.resolve_target(legs // 2, opts['--gait'])
+    extra = design.parse_extra(opts.get('--extra', ''), pat)
+    res = design.design(int(opts['--legs']) // 2, pat, seed=int(opts['--seed']),
+                        extra_terms=extra, bound=float(opts.get('--bound', 0.03)), n_random=0)
+    stored = design.ParameterSet(gait.c, gait.alpha, gait.beta, gait.gamma, gait.delta,
+                                 tuple(gait.extra_couplings))
+    assert res.params == stored
+
+
 @pytest.mark.parametrize('legs,name', DESIGNED)
 def test_stored_set_reaches_its_pattern_from_the_seeded_start(legs, name):
     """Every designed set, from the stand plus its pattern's eigenvector (and 0.001 noise):
