@@ -9,11 +9,12 @@ A cell model is any object with
 * ``equilibrium()``: a state of one cell, shape ``(dim,)``, with ``rhs = 0`` (the stand).
 
 Optionally, for speed (``Network.rhs`` then does one matrix product per call), a cell model
-whose field is linear plus a nonlinear part offers
+whose field is linear in its state and a few nonlinear features offers
 
 * ``split_key()``: a cheap hashable of its parameters (the split is rebuilt when it changes),
-* ``linear_split()``: ``(A, k, nonlinear)`` with ``rhs(u) = A @ u + k[:, None] +
-  nonlinear(u)``, where ``nonlinear(u, out)`` adds its part to ``out`` in place.
+* ``linear_split()``: ``(A, k, B, features)`` with ``rhs(u) = A @ u + k[:, None] +
+  B @ phi(u)``, A (dim, dim), k (dim,), B (dim, m), where ``features(u, out)`` writes the m
+  features phi(u) of cells ``u`` (dim, N) into ``out`` (m, N).
 
 The network (``cpg_ros.network``) only uses this interface, so another cell type can be
 added here without touching it.
@@ -58,17 +59,17 @@ class FitzHughNagumo:
         return (self.a, self.b, self.c)
 
     def linear_split(self):
-        """Eq. (14) as A u + k + nonlinear(u): the cubic term -c x^3 / 3 is the only
-        nonlinear part."""
+        """Eq. (14) as A u + k + B phi(u) with the one feature phi = x^3, B = (-c/3, 0)."""
         c, a, b = self.c, self.a, self.b
         A = np.array([[c, c], [-1.0 / c, -b / c]])
         k = np.array([0.0, a / c])
-        c3 = c / 3.0
+        B = np.array([[-c / 3.0], [0.0]])
 
-        def nonlinear(u, out):
+        def features(u, out):
             x = u[0]
-            out[0] -= c3 * (x * x * x)
-        return A, k, nonlinear
+            np.multiply(x, x, out=out[0])
+            out[0] *= x
+        return A, k, B, features
 
     def jacobian(self, u):
         x = u[0]

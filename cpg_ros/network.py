@@ -76,47 +76,106 @@ class Network:
         self._linear = None  # (matrix, constant, nonlinear) when the cell offers a split
 
     def _build_linear(self, key):
-        """The linear part of eq. (15) (cell model's linear part and every coupling term)
-        as one matrix over the flat state: dense for small networks, CSR for large ones."""
-        A, k, nonlinear = self.cell.linear_split()
-        n, dim = self.cells, self.dim
+        """Eq. (15) as one matrix over v = (z, phi, 1): the cell model's linear part and
+        every coupling term act on the flat state z, the cell's nonlinear features phi
+        (``linear_split``) enter linearly, the constant through the last column. Dense for
+        small networks, CSR for large ones. ``self._v`` is the work vector."""
+        A, k, B, features = self.cell.linear_split()
+        n, dim, size = self.cells, self.dim, self.size
+        feats = B.shape[1]
         idx = np.arange(n)
         rows, cols, vals = [], [], []
+
+        def add(r, c, value):
+            rows.append(r)
+            cols.append(c)
+            vals.append(np.full(n, float(value)))
         for p in range(dim):
             for q in range(dim):
                 if A[p, q] != 0.0:
-                    rows.append(p * n + idx)
-                    cols.append(q * n + idx)
-                    vals.append(np.full(n, float(A[p, q])))
+                    add(p * n + idx, q * n + idx, A[p, q])
             for src, strength in zip(self._sources, self._strengths):
                 s = float(strength[p, 0])
                 if s != 0.0:
-                    rows += [p * n + idx, p * n + idx]
-                    cols += [p * n + src, p * n + idx]
-                    vals += [np.full(n, s), np.full(n, -s)]
+                    add(p * n + idx, p * n + src, s)
+                    add(p * n + idx, p * n + idx, -s)
+            for f in range(feats):
+                if B[p, f] != 0.0:
+                    add(p * n + idx, size + f * n + idx, B[p, f])
+            if k[p] != 0.0:
+                add(p * n + idx, np.full(n, size + feats * n), k[p])
         rows, cols, vals = (np.concatenate(v) for v in (rows, cols, vals))
-        if self.size <= DENSE_MAX:
-            m = np.zeros((self.size, self.size))
+        width = size + feats * n + 1
+        if size <= DENSE_MAX:
+            m = np.zeros((size, width))
             np.add.at(m, (rows, cols), vals)
         else:
             from scipy.sparse import csr_matrix
-            m = csr_matrix((vals, (rows, cols)), shape=(self.size, self.size))
-        const = np.repeat(np.asarray(k, dtype=float), n)
-        self._linear = (m, const, nonlinear)
+            m = csr_matrix((vals, (rows, cols)), shape=(size, width))
+        v = np.zeros(width)
+        v[-1] = 1.0
+        self._v = v
+        self._k = np.empty((4, size))   # the RK4 stages
+        self._vz = v[:size]
+        self._linear = (m, size <= DENSE_MAX, v[:size].reshape(self._shape),
+                        v[size:size + feats * n].reshape(feats, n), features)
         self._split_key = key
+
+    def _split(self):
+        """The matrix form of ``_build_linear`` (rebuilt if the cell's parameters changed),
+        or None if the cell model offers no split."""
+        split = getattr(self.cell, 'split_key', None)
+        if split is None:
+            return None
+        key = split()
+        if key != self._split_key:
+            self._build_linear(key)
+        return self._linear
+
+    def _eval(self, out=None):
+        """The field at the state held in ``self._vz``."""
+        m, dense, u, phi, features = self._linear
+        features(u, phi)
+        if dense:
+            return np.matmul(m, self._v, out=out)
+        if out is None:
+            return m @ self._v
+        out[:] = m @ self._v
+        return out
+
+    def rk4(self, z, h, steps, k1=None):
+        """``steps`` classical Runge-Kutta steps of size ``h`` from ``z`` (``k1``: the field
+        at ``z`` if known), in work buffers; None if the cell model offers no split."""
+        if self._split() is None:
+            return None
+        k, vz, ev = self._k, self._vz, self._eval
+        hh = 0.5 * h
+        w = np.array([h / 6.0, h / 3.0, h / 3.0, h / 6.0])
+        for i in range(steps):
+            if i == 0 and k1 is not None:
+                k[0] = k1
+            else:
+                np.copyto(vz, z)
+                ev(k[0])
+            np.multiply(k[0], hh, out=vz)
+            vz += z
+            ev(k[1])
+            np.multiply(k[1], hh, out=vz)
+            vz += z
+            ev(k[2])
+            np.multiply(k[2], h, out=vz)
+            vz += z
+            ev(k[3])
+            step = w @ k           # h/6 (k1 + 2 k2 + 2 k3 + k4)
+            step += z
+            z = step
+        return z
 
     def rhs(self, z):
         """Eq. (15): the network vector field at the flat state ``z``."""
-        split = getattr(self.cell, 'split_key', None)
-        if split is not None:
-            key = split()
-            if key != self._split_key:
-                self._build_linear(key)
-            m, const, nonlinear = self._linear
-            out = m @ z
-            out += const
-            nonlinear(z.reshape(self._shape), out.reshape(self._shape))
-            return out
+        if self._split() is not None:
+            np.copyto(self._vz, z)
+            return self._eval()
         u = z.reshape(self._shape)
         du = self.cell.rhs(u)
         for src, strength in zip(self._sources, self._strengths):

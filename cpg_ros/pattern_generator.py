@@ -268,6 +268,11 @@ class PatternGenerator:
         h = tau / steps
         hh, h6 = 0.5 * h, h / 6.0
         z = self.z
+        if f == self.network.rhs:  # the network's own stepper, in work buffers
+            z1 = self.network.rk4(z, h, steps, self._field(z))
+            if z1 is not None:
+                self.z = z1
+                return
         for i in range(steps):
             k1 = self._field(z) if i == 0 else f(z)
             t = hh * k1
@@ -344,7 +349,7 @@ class PatternGenerator:
 
     def _guard(self):
         z = self.z
-        if not np.abs(z).max() <= self.divergence_bound:  # NaN and inf fail too
+        if not np.maximum.reduce(np.abs(z)) <= self.divergence_bound:  # NaN, inf fail too
             self.resets += 1
             self.transition = None
             self.gait = STAND

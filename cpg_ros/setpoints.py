@@ -33,7 +33,7 @@ class SetpointMap:
         return bool(np.any(self.slope))
 
     def advance(self, dt):
-        if not self.slope.any():  # not ramping
+        if not np.count_nonzero(self.slope):  # not ramping
             return
         step = self.slope * dt
         left = self.target - self.value
@@ -51,7 +51,7 @@ class SetpointMap:
         np.multiply(signal, amp, out=p)
         p += off
         np.multiply(rate, amp, out=v)
-        if self.slope.any():  # ramping: d/dt (offset + amplitude * signal)
+        if np.count_nonzero(self.slope):  # ramping: d/dt (offset + amplitude * signal)
             v += self.slope[0::2, None] * signal
             v += self.slope[1::2, None]
         return pos, vel
