@@ -284,3 +284,34 @@ def test_gait_without_oscillation_cannot_be_selected(tmp_path):
         assert not res.success and 'cannot run' in res.message
     finally:
         h.close()
+
+
+@pytest.mark.parametrize('rig', [{'legs': 6, 'stride_frequency_hz': 4.0, 'rate_hz': 400.0}],
+                         indirect=True)
+def test_hexapod_defaults_to_tripod_with_table_2_phases(rig):
+    msgs = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    assert rig.node.get_parameter('gait').value == 'tripod'
+    assert rig.spin_until(lambda: len(msgs) > 600)
+    assert [n for n in msgs[-1].name if n.endswith('_hip')] == [
+        'left_hind_hip', 'right_hind_hip', 'left_middle_hip', 'right_middle_hip',
+        'left_fore_hip', 'right_fore_hip']
+    for name in ('tripod', 'metachronal'):
+        assert rig.call(Trigger, f'{rig.ns}/set_gait/{name}').success
+        rig.spin_for(0.6)
+        del msgs[:]
+        rig.spin_for(1.0)
+        ph, _ = measured_leg_phases(*joint_series(msgs))
+        expected = LIB.get(6, name).pattern.leg_phases  # Table 2, cells 1..6
+        assert np.max(circular_distance(ph, expected)) < 0.02, (name, ph)
+    services = [n for n, _ in rig.probe.get_service_names_and_types()
+                if n.startswith(rig.ns + '/set_gait/')]
+    assert len(services) == 9  # the eight Table 2 gaits and stand
+
+
+@pytest.mark.parametrize('rig', [{'legs': 40}], indirect=True)
+def test_centipede_runs_its_waves(rig):
+    msgs = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    assert rig.node.get_parameter('gait').value == LIB.names(40)[0]
+    assert rig.spin_until(lambda: len(msgs) > 20)
+    assert len(msgs[-1].position) == 80
+    assert rig.call(Trigger, f'{rig.ns}/set_gait/wave_3').success

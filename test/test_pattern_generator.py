@@ -180,3 +180,18 @@ def test_divergence_resets_to_the_stand():
     pg.gait = 'walk'
     pg.advance(0.005)
     assert pg.gait == STAND and pg.resets == 2
+
+
+def test_hexapod_switches_meet_the_same_requirements():
+    """Among the eight 6-leg gaits (Table 2 patterns) too: every ordered switch lands within
+    2 strides in the median and 4 at worst, with no step above 2x the steady one."""
+    gaits = LIB.gaits(6)
+    assert len(gaits) == 8
+    cycles = {name: compute(g.network(), g.pattern) for name, g in gaits.items()}
+    lands = []
+    for a, b in itertools.permutations(gaits, 2):
+        pg = PatternGenerator(gaits, cycles, a)
+        trial = run_switch(pg, b, gaits[b].pattern.leg_phases, before=2.37, after=5.0)
+        lands.append(trial.strides_to_land)
+        assert trial.max_step <= 2.0 * trial.steady_step, (a, b)
+    assert np.median(lands) <= 2.0 and max(lands) <= 4.0
