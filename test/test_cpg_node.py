@@ -55,7 +55,7 @@ def test_defaults_publish_all_legs_at_once(rig):
     legs = {leg: rig.collect(JointState, f'{rig.ns}/legs/{leg}')
             for leg in ('left_hind', 'right_hind', 'left_fore', 'right_fore')}
     gait = rig.collect(String, rig.ns + '/gait', LATCHED)
-    assert rig.spin_until(lambda: len(msgs) > 200 and all(len(v) > 5 for v in legs.values()))
+    assert rig.spin_until(lambda: len(msgs) > 460 and all(len(v) > 5 for v in legs.values()))
     m = msgs[-1]
     assert list(m.name) == ['left_hind_hip', 'left_hind_knee', 'right_hind_hip',
                             'right_hind_knee', 'left_fore_hip', 'left_fore_knee',
@@ -70,7 +70,7 @@ def test_defaults_publish_all_legs_at_once(rig):
     assert gait and gait[-1].data == 'walk'
     # the first stride already has the walk's pattern at full amplitude
     t, pos = joint_series(msgs)
-    assert np.ptp(pos[0, -190:]) > 0.55  # swing close to 2 x 0.3 within one stride
+    assert np.ptp(pos[0, :200]) > 0.59  # swing 2 x 0.3 within the first stride (200 ticks)
     ph, period = measured_leg_phases(t, pos)
     assert period == pytest.approx(1.0, rel=0.02)
     assert np.max(circular_distance(ph, LIB.get(4, 'walk').pattern.leg_phases)) < 0.02
@@ -297,7 +297,7 @@ def test_hexapod_defaults_to_tripod_with_table_2_phases(rig):
         'left_fore_hip', 'right_fore_hip']
     for name in ('tripod', 'metachronal'):
         assert rig.call(Trigger, f'{rig.ns}/set_gait/{name}').success
-        rig.spin_for(0.6)
+        rig.spin_for(1.0)  # 4 strides
         del msgs[:]
         rig.spin_for(1.0)
         ph, _ = measured_leg_phases(*joint_series(msgs))
