@@ -1,12 +1,17 @@
 """The floor: a bare rclpy publisher of the JointState cpg_node publishes, nothing else.
 
-``bare_publisher.py [--rate HZ] [--legs N] [--per-leg] [--executor events|single]``
+``bare_publisher.py [--rate HZ] [--legs N] [--per-leg] [--executor events|single]
+[--compute] [--ops K]``
 
 Node ``bare`` publishes ``/bare/joint_setpoints`` (2 x legs joints named like cpg_node's,
 position and velocity filled from an array each tick, header stamp = node clock) on a
 steady-clock timer; ``--per-leg`` also publishes ``/bare/legs/<leg>`` like cpg_node.
 ``events`` spins ``rclpy.experimental.EventsExecutor`` in ``spin_once`` steps exactly as
 ``cpg_node`` does; ``single`` spins the SingleThreadedExecutor with ``spin()``.
+``--compute`` adds the node's computation (PatternGenerator and SetpointMap of the
+library's walk for ``legs``) to each tick and publishes its values: to attribute the
+node's cost. ``--ops K`` adds K trivial numpy operations on a 16-element array (the
+quadruped's state) to each tick: the price of one numpy call in a 1 kHz process.
 """
 
 import argparse
@@ -31,6 +36,8 @@ def main(argv=None):
     p.add_argument('--legs', type=int, default=4)
     p.add_argument('--per-leg', action='store_true')
     p.add_argument('--executor', choices=('events', 'single'), default='events')
+    p.add_argument('--compute', action='store_true')
+    p.add_argument('--ops', type=int, default=0)
     args = p.parse_args(argv)
     rclpy.init()
     node = rclpy.create_node('bare')
@@ -48,8 +55,31 @@ def main(argv=None):
     pos = np.linspace(-0.3, 0.3, 2 * len(legs))
     vel = np.linspace(0.1, 0.2, 2 * len(legs))
     clock = node.get_clock()
+    if args.compute:
+        from cpg_ros.gaits import load_library
+        from cpg_ros.limit_cycle import for_gait
+        from cpg_ros.pattern_generator import PatternGenerator
+        from cpg_ros.setpoints import SetpointMap
+        gaits = load_library().gaits(args.legs)
+        gen = PatternGenerator(gaits, {'walk': for_gait(gaits['walk'])}, 'walk')
+        sp = SetpointMap(args.legs)
+        pos, vel = sp.position, sp.velocity
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        last = [steady.now().nanoseconds]
+
+    work = np.zeros(16)
+    ops = range(args.ops)
 
     def tick():
+        for _ in ops:
+            np.multiply(work, 1.0, out=work)
+        if args.compute:
+            now = steady.now().nanoseconds
+            dt = (now - last[0]) * 1e-9
+            last[0] = now
+            gen.advance(dt)
+            sp.advance(dt)
+            sp.apply(*gen.output())
         stamp = clock.now().to_msg()
         msg.header.stamp = stamp
         msg.position = array.array('d', pos.tobytes())

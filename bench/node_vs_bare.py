@@ -35,6 +35,16 @@ VARIANTS = {
                                 str(a.rate), '--legs', str(a.legs), '--per-leg'],
                      '/bare/joint_setpoints', 'bare publisher, EventsExecutor, 1 + legs '
                      'messages'),
+    'bare_compute': (lambda a: [sys.executable,
+                                os.path.join(benchlib.HERE, 'bare_publisher.py'), '--rate',
+                                str(a.rate), '--legs', str(a.legs), '--compute'],
+                     '/bare/joint_setpoints', 'bare publisher + the node\'s computation '
+                     '(PatternGenerator, SetpointMap) in its tick'),
+    'bare_40_ops': (lambda a: [sys.executable,
+                               os.path.join(benchlib.HERE, 'bare_publisher.py'), '--rate',
+                               str(a.rate), '--legs', str(a.legs), '--ops', '40'],
+                    '/bare/joint_setpoints', 'bare publisher + 40 numpy calls on 16 doubles '
+                    'a tick (about what the computation makes)'),
     'bare_single': (lambda a: [sys.executable, os.path.join(benchlib.HERE,
                                                             'bare_publisher.py'),
                                '--rate', str(a.rate), '--legs', str(a.legs), '--executor',
