@@ -25,6 +25,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray, MultiArrayDimension, String
 
 from . import gaits as gait_mod
+from .executor import spin
 from .gait_recognition import (STAND, UNKNOWN, GaitRecognizer, waveform_difference)
 from .phase_tracking import PhaseTracker
 
@@ -527,7 +528,7 @@ def main(args=None):
     node = None
     try:
         node = CpgMonitor()
-        rclpy.spin(node)
+        spin(node)
     except ConfigError as exc:
         print(f'cpg_monitor: error: {exc}', file=sys.stderr)
         return 2

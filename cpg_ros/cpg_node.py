@@ -21,6 +21,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
+from .executor import spin
 from .gaits import STAND, GaitFileError, load_library
 from .limit_cycle import NoLimitCycle, for_gait
 from .pattern_generator import PatternGenerator
@@ -410,20 +411,6 @@ class CpgNode(LifecycleNode):
         arr = DiagnosticArray(status=[status])
         arr.header.stamp = self.get_clock().now().to_msg()
         self.diag_pub.publish(arr)
-
-
-def spin(node):
-    """Spin with the EventsExecutor (much cheaper per tick than the SingleThreadedExecutor
-    with the Jazzy wheels), in spin_once steps: its spin() fires no timer there."""
-    from rclpy.experimental import EventsExecutor
-    executor = EventsExecutor()
-    executor.add_node(node)
-    try:
-        while rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
-    finally:
-        executor.remove_node(node)
-        executor.shutdown()
 
 
 def main(args=None):

@@ -30,11 +30,7 @@ LEGS4 = ['left_hind', 'right_hind', 'left_fore', 'right_fore']
 LEGS6 = ['left_hind', 'right_hind', 'left_middle', 'right_middle', 'left_fore', 'right_fore']
 
 
-@pytest.fixture(scope='module', autouse=True)
-def ros():
-    rclpy.init()
-    yield
-    rclpy.try_shutdown()
+pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module
 
 
 class Capture:

@@ -23,11 +23,7 @@ LIB = load_library()
 QUAD = ['pronk', 'pace', 'bound', 'trot', 'jump', 'walk']
 
 
-@pytest.fixture(scope='module', autouse=True)
-def ros():
-    rclpy.init()
-    yield
-    rclpy.try_shutdown()
+pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module
 
 
 _count = [0]

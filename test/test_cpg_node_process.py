@@ -10,7 +10,6 @@ import time
 from pathlib import Path
 
 import pytest
-import rclpy
 
 from rosharness import Harness, JointState
 
@@ -18,11 +17,7 @@ REPO = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
 
 
-@pytest.fixture(scope='module', autouse=True)
-def ros():
-    rclpy.init()
-    yield
-    rclpy.try_shutdown()
+pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module
 
 
 def start(cmd, env=None, **kw):
