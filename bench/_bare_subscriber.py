@@ -1,6 +1,6 @@
 """The floor for a subscriber: ``_bare_subscriber.py TOPIC``, a JointState subscription
-whose callback stores the stamp, spun by ``rclpy.spin`` (SingleThreadedExecutor), as
-``cpg_monitor`` is spun."""
+whose callback stores the stamp, spun as ``cpg_monitor`` is (``cpg_ros.executor.spin``:
+the EventsExecutor in ``spin_once`` steps), with the monitor's QoS."""
 
 import sys
 
@@ -8,6 +8,8 @@ import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
+
+from cpg_ros.executor import spin
 
 
 def main():
@@ -23,7 +25,7 @@ def main():
             del stamps[:]
     node.create_subscription(JointState, sys.argv[1], on_msg, qos)
     try:
-        rclpy.spin(node)
+        spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:

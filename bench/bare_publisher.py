@@ -1,7 +1,7 @@
 """The floor: a bare rclpy publisher of the JointState cpg_node publishes, nothing else.
 
 ``bare_publisher.py [--rate HZ] [--legs N] [--per-leg] [--executor events|single]
-[--compute] [--ops K]``
+[--compute] [--multirate] [--ops K]``
 
 Node ``bare`` publishes ``/bare/joint_setpoints`` (2 x legs joints named like cpg_node's,
 position and velocity filled from an array each tick, header stamp = node clock) on a
@@ -10,8 +10,9 @@ steady-clock timer; ``--per-leg`` also publishes ``/bare/legs/<leg>`` like cpg_n
 ``cpg_node`` does; ``single`` spins the SingleThreadedExecutor with ``spin()``.
 ``--compute`` adds the node's computation (PatternGenerator and SetpointMap of the
 library's walk for ``legs``) to each tick and publishes its values: to attribute the
-node's cost. ``--ops K`` adds K trivial numpy operations on a 16-element array (the
-quadruped's state) to each tick: the price of one numpy call in a 1 kHz process.
+node's cost; ``--multirate`` uses ``multirate.MultiRateGenerator`` instead. ``--ops K``
+adds K trivial numpy operations on a 16-element array (the quadruped's state) to each
+tick: the price of one numpy call in a 1 kHz process.
 """
 
 import argparse
@@ -37,6 +38,7 @@ def main(argv=None):
     p.add_argument('--per-leg', action='store_true')
     p.add_argument('--executor', choices=('events', 'single'), default='events')
     p.add_argument('--compute', action='store_true')
+    p.add_argument('--multirate', action='store_true')
     p.add_argument('--ops', type=int, default=0)
     args = p.parse_args(argv)
     rclpy.init()
@@ -61,6 +63,8 @@ def main(argv=None):
         from cpg_ros.pattern_generator import PatternGenerator
         from cpg_ros.setpoints import SetpointMap
         gaits = load_library().gaits(args.legs)
+        if args.multirate:
+            from multirate import MultiRateGenerator as PatternGenerator  # noqa: F811
         gen = PatternGenerator(gaits, {'walk': for_gait(gaits['walk'])}, 'walk')
         sp = SetpointMap(args.legs)
         pos, vel = sp.position, sp.velocity

@@ -4,7 +4,7 @@
 
 Processes: cpg_node (4 legs, ``rate_hz`` 1000, one stride per second), cpg_monitor on its
 ``~/joint_setpoints`` (defaults), and ``_bare_subscriber.py`` on the same topic (a
-subscription doing nothing, spun like the monitor, by ``rclpy.spin``): side by side, CPU %
+subscription doing nothing, spun like the monitor, same QoS): side by side, CPU %
 of a core from /proc/<pid>/stat over the same window. This process watches
 ``/cpg_monitor/gait`` and ``/cpg_monitor/phases`` and calls ``/cpg_node/set_gait/<gait>``
 through trot, pace, bound, pronk, jump, walk. Per switch: strides from the call until the
@@ -105,7 +105,7 @@ def main(argv=None):
             if not w.spin_until(lambda: w.gait() == 'walk+', 90.0):
                 raise RuntimeError(f'the monitor did not name the walk (last: {w.gait()})')
             w.spin_for(2.0)
-            procs = {'cpg_monitor': mon, 'bare subscriber (rclpy.spin)': bare,
+            procs = {'cpg_monitor': mon, 'bare subscriber': bare,
                      'cpg_node': node}
             c0 = {k: v.cpu() for k, v in procs.items()}
             t0 = time.monotonic()
@@ -114,7 +114,7 @@ def main(argv=None):
             cpu = {k: 100.0 * (v.cpu() - c0[k]) / span for k, v in procs.items()}
             for k, v in cpu.items():
                 print(f'CPU {k}: {v:.1f} % of a core', flush=True)
-            ratio = cpu['cpg_monitor'] / max(cpu['bare subscriber (rclpy.spin)'], 1e-9)
+            ratio = cpu['cpg_monitor'] / max(cpu['bare subscriber'], 1e-9)
             for gait in SEQUENCE:
                 g = lib.get(4, gait)
                 want = g.pattern.name

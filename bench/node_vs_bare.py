@@ -40,6 +40,11 @@ VARIANTS = {
                                 str(a.rate), '--legs', str(a.legs), '--compute'],
                      '/bare/joint_setpoints', 'bare publisher + the node\'s computation '
                      '(PatternGenerator, SetpointMap) in its tick'),
+    'bare_compute_multirate': (
+        lambda a: [sys.executable, os.path.join(benchlib.HERE, 'bare_publisher.py'), '--rate',
+                   str(a.rate), '--legs', str(a.legs), '--compute', '--multirate'],
+        '/bare/joint_setpoints', 'as bare_compute, with the multi-rate prototype '
+        '(bench/multirate.py)'),
     'bare_40_ops': (lambda a: [sys.executable,
                                os.path.join(benchlib.HERE, 'bare_publisher.py'), '--rate',
                                str(a.rate), '--legs', str(a.legs), '--ops', '40'],
