@@ -1,0 +1,30 @@
+"""cpg_node's ``per_leg_topics`` parameter: false publishes only ``~/joint_setpoints``."""
+
+import pytest
+from rclpy.parameter import Parameter
+
+from cpg_ros.cpg_node import CpgNode
+from rosharness import Harness, JointState
+
+pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module
+
+
+@pytest.mark.parametrize('per_leg', [True, False])
+def test_per_leg_topics(per_leg):
+    node = CpgNode(node_name=f'cpg_node_legs_{int(per_leg)}', parameter_overrides=[
+        Parameter('per_leg_topics', value=per_leg)])
+    h = Harness(node)
+    try:
+        ns = '/' + node.get_name()
+        msgs = h.collect(JointState, ns + '/joint_setpoints')
+        assert h.spin_until(lambda: len(msgs) > 20)
+        topics = {name for name, _ in node.get_topic_names_and_types()
+                  if name.startswith(ns + '/legs/')}
+        assert len(node.leg_pubs) == (4 if per_leg else 0)
+        assert (len(topics) == 4) == per_leg
+        assert len(msgs[-1].position) == 8
+        assert node.get_parameter('per_leg_topics').value is per_leg
+        result = node.set_parameters([Parameter('per_leg_topics', value=not per_leg)])[0]
+        assert not result.successful and 'read-only' in result.reason
+    finally:
+        h.close()
