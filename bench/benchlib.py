@@ -55,11 +55,12 @@ def bin_path(name):
 class Child:
     """A child process in its own session; ``stop()`` ends it (and only it)."""
 
-    def __init__(self, argv, env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL):
+    def __init__(self, argv, env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                 cwd=None):
         self.argv = argv
         self.proc = subprocess.Popen(argv, env=env, stdout=stdout, stderr=stderr,
                                      stdin=subprocess.DEVNULL, start_new_session=True,
-                                     text=True)
+                                     text=True, cwd=cwd)
         self.pid = self.proc.pid
 
     def cpu(self):

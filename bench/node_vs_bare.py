@@ -1,6 +1,7 @@
 """cpg_node against the middleware floor, side by side in one run.
 
-``python bench/node_vs_bare.py [--rounds R] [--seconds S] [--rate HZ] [--quick]``
+``python bench/node_vs_bare.py [--rounds R] [--seconds S] [--rate HZ] [--variants V,..]
+[--baseline DIR] [--quick]``
 
 Each round runs every variant once, in turn (alternating, so that the machine's load hits
 them alike): the publisher as its own process, and ``_listener.py`` as another process
@@ -8,7 +9,9 @@ subscribed to its ``joint_setpoints``. CPU = utime + stime of the publisher proc
 /proc/<pid>/stat over the listener's measuring window, in % of one core. Rate and period
 jitter (|interval - median interval|) come from the header stamps the listener receives
 (``recv`` = from its receive times). Figures are medians over the rounds; the ratio is the
-median of the per-round ratios to ``bare``.
+median of the per-round ratios to ``bare``. ``--baseline DIR`` adds ``node_baseline``:
+cpg_node from another source tree (e.g. ``git archive <commit> | tar -x -C DIR``), run as
+``python -m cpg_ros.cpg_node`` with ``PYTHONPATH=DIR``, for before/after figures.
 """
 
 import argparse
@@ -19,6 +22,9 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import benchlib  # noqa: E402
 
 VARIANTS = {
+    'node_baseline': (lambda a: [sys.executable, '-m', 'cpg_ros.cpg_node', '--ros-args', '-p',
+                                 f'rate_hz:={a.rate}', '-p', f'legs:={a.legs}'],
+                      '/cpg_node/joint_setpoints', 'cpg_node from --baseline DIR, defaults'),
     # name: (argv builder, topic, what)
     'node': (lambda a: [benchlib.bin_path('cpg_node'), '--ros-args', '-p',
                         f'rate_hz:={a.rate}', '-p', f'legs:={a.legs}'],
@@ -61,8 +67,11 @@ VARIANTS = {
 def run_one(name, args):
     build, topic, _ = VARIANTS[name]
     env = benchlib.ros_env()
+    cwd = None
+    if name == 'node_baseline':  # python -m puts the working directory first on sys.path
+        cwd = env['PYTHONPATH'] = os.path.abspath(args.baseline)
     with benchlib.Children() as ch:
-        pub = ch.start(build(args), env)
+        pub = ch.start(build(args), env, cwd=cwd)
         res, cpu, span = benchlib.listen(ch, env, topic, args.seconds, warmup=args.warmup,
                                          watch=[pub])
         if not pub.alive():
@@ -79,11 +88,16 @@ def main(argv=None):
     p.add_argument('--legs', type=int, default=4)
     p.add_argument('--variants', default='node,node_no_leg_topics,bare,bare_per_leg,'
                    'bare_single', help='comma-separated, of: ' + ', '.join(VARIANTS))
+    p.add_argument('--baseline', default=None, help='source tree for node_baseline')
     p.add_argument('--quick', action='store_true', help='2 rounds of 4 s')
     args = p.parse_args(argv)
     if args.quick:
         args.rounds, args.seconds, args.warmup = 2, 4.0, 1.0
     names = [v for v in args.variants.split(',') if v]
+    if args.baseline:
+        names = ['node_baseline'] + [v for v in names if v != 'node_baseline']
+    elif 'node_baseline' in names:
+        p.error('node_baseline needs --baseline DIR')
     for v in names:
         if v not in VARIANTS:
             p.error(f'unknown variant {v!r}')

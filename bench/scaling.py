@@ -10,7 +10,8 @@
 2. As a process: ``cpg_node`` (``_synthetic_node.py``) at each rate and leg count, with
    ``per_leg_topics`` true (default) and false, a listener subscribed to
    ``~/joint_setpoints``; CPU % of a core from /proc/<pid>/stat and the achieved rate.
-   "Sustained" = achieved rate >= 98 % of nominal and CPU <= 50 % of a core.
+   "Sustained" = median achieved rate >= 98 % of nominal and median CPU <= 50 % of a
+   core over the rounds (configurations alternate within each round).
 
 Leg counts without gaits in config/gaits.yaml use the synthetic walk of ``synthetic.py``.
 """
@@ -126,19 +127,24 @@ def node_run(legs, rate, per_leg, seconds, warmup):
     return 100.0 * cpu[node.pid], res['stamp']['rate_hz'], res['stamp']['p99_us']
 
 
-def as_process(legs_list, rates, seconds, warmup):
+def as_process(legs_list, rates, seconds, warmup, rounds):
+    configs = [(rate, per_leg, n) for rate in rates for per_leg in (True, False)
+               for n in legs_list]
+    runs = {c: [] for c in configs}
+    for r in range(rounds):          # every configuration once per round, in turn
+        for c in configs:
+            runs[c].append(node_run(c[2], c[0], c[1], seconds, warmup))
+            print(f'round {r + 1}: {c[0]:g} Hz, per-leg {c[1]}, {c[2]} legs: CPU '
+                  f'{runs[c][-1][0]:.1f} %, {runs[c][-1][1]:.1f} Hz', flush=True)
     rows = []
     best = {}
-    for rate in rates:
-        for per_leg in (True, False):
-            for n in legs_list:
-                cpu, achieved, p99 = node_run(n, rate, per_leg, seconds, warmup)
-                ok = achieved >= 0.98 * rate and cpu <= 50.0
-                if ok:
-                    best[(rate, per_leg)] = max(best.get((rate, per_leg), 0), n)
-                rows.append([f'{rate:g}', 'yes' if per_leg else 'no', n, f'{cpu:.1f}',
-                             f'{achieved:.1f}', f'{p99:.0f}', 'yes' if ok else 'no'])
-                print(' | '.join(str(c) for c in rows[-1]), flush=True)
+    for (rate, per_leg, n), rs in runs.items():
+        cpu, achieved, p99 = (benchlib.median([x[i] for x in rs]) for i in range(3))
+        ok = achieved >= 0.98 * rate and cpu <= 50.0
+        if ok:
+            best[(rate, per_leg)] = max(best.get((rate, per_leg), 0), n)
+        rows.append([f'{rate:g}', 'yes' if per_leg else 'no', n, f'{cpu:.1f}',
+                     f'{achieved:.1f}', f'{p99:.0f}', 'yes' if ok else 'no'])
     out = benchlib.table(rows, ['rate Hz', 'per-leg topics', 'legs', 'CPU % core',
                                 'achieved Hz', 'stamp jitter p99 us', 'sustained'])
     lines = [out, '']
@@ -152,7 +158,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument('--legs', default='4,8,20,40,100,200')
     p.add_argument('--rates', default='1000,200')
-    p.add_argument('--rounds', type=int, default=3)
+    p.add_argument('--rounds', type=int, default=3, help='rounds of both parts')
     p.add_argument('--ticks', type=int, default=4000, help='ticks timed per run (4 legs)')
     p.add_argument('--seconds', type=float, default=6.0, help='node measuring window')
     p.add_argument('--skip-node', action='store_true', help='only the in-process part')
@@ -167,7 +173,8 @@ def main(argv=None):
     print(in_process(legs_list, args.rounds, args.ticks), flush=True)
     if not args.skip_node:
         print()
-        print(as_process(legs_list, rates, args.seconds, 1.0 if args.quick else 2.0))
+        print(as_process(legs_list, rates, args.seconds, 1.0 if args.quick else 2.0,
+                         args.rounds))
     return 0
 
 

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 DENSE_MAX = 192  # state size up to which the linear part is a dense matrix (else sparse)
+PYTHON_MAX = 48  # state size up to which RK4 runs as generated straight-line Python
 
 
 @dataclass(frozen=True)
@@ -120,6 +121,9 @@ class Network:
         self._linear = (m, size <= DENSE_MAX, v[:size].reshape(self._shape),
                         v[size:size + feats * n].reshape(feats, n), features)
         self._split_key = key
+        code = getattr(self.cell, 'feature_code', None)
+        self._stepper = (_python_stepper(m, size, n, code())
+                         if code is not None and size <= PYTHON_MAX else None)
 
     def _split(self):
         """The matrix form of ``_build_linear`` (rebuilt if the cell's parameters changed),
@@ -143,11 +147,17 @@ class Network:
         out[:] = m @ self._v
         return out
 
-    def rk4(self, z, h, steps, k1=None):
+    def rk4(self, z, h, steps, k1=None, field=False):
         """``steps`` classical Runge-Kutta steps of size ``h`` from ``z`` (``k1``: the field
-        at ``z`` if known), in work buffers; None if the cell model offers no split."""
+        at ``z`` if known); None if the cell model offers no split. With ``field``, returns
+        (new state, the field there). Small networks (``PYTHON_MAX``) run a generated
+        straight-line Python function (``_python_stepper``), others numpy in work buffers."""
         if self._split() is None:
             return None
+        if self._stepper is not None:
+            zl, fl = self._stepper(z.tolist(), float(h), steps,  # float: no numpy scalars
+                                   None if k1 is None else k1.tolist())
+            return (np.array(zl), np.array(fl)) if field else np.array(zl)
         k, vz, ev = self._k, self._vz, self._eval
         hh = 0.5 * h
         w = np.array([h / 6.0, h / 3.0, h / 3.0, h / 6.0])
@@ -169,7 +179,7 @@ class Network:
             step = w @ k           # h/6 (k1 + 2 k2 + 2 k3 + k4)
             step += z
             z = step
-        return z
+        return (z, self.rhs(z)) if field else z
 
     def rhs(self, z):
         """Eq. (15): the network vector field at the flat state ``z``."""
@@ -216,3 +226,53 @@ class Network:
         """One variable (0 = x) of every cell, from a flat state or a (size, T) trajectory."""
         n = self.cells
         return z[variable * n:(variable + 1) * n]
+
+
+def _python_stepper(m, size, cells, feature_code):
+    """Generate ``step(z, h, steps, k1) -> (z, field at z)`` for ``rk4``: classical RK4 on
+    lists of floats, every row of the matrix form (``m`` over (z, phi, 1), dense) written out
+    as one expression with its coefficients as literals, the features from the cell's
+    ``feature_code``. Rows are summed in column order; results agree with numpy's to
+    rounding."""
+    m = np.asarray(m)
+    width = m.shape[1]
+    dim = size // cells
+
+    def row(i, s, q):
+        terms = []
+        for j in np.flatnonzero(m[i]):
+            c = repr(float(m[i, j]))
+            if j < size:
+                terms.append(f'{c} * {s}{j}')
+            elif j < width - 1:
+                terms.append(f'{c} * {q}{j - size}')
+            else:
+                terms.append(c)
+        return ' + '.join(terms) or '0.0'
+
+    def field(s, out):
+        lines = []
+        for f, code in enumerate(feature_code):
+            for c in range(cells):
+                names = [f'{s}{p * cells + c}' for p in range(dim)]
+                lines.append(f'q{f * cells + c} = ' + code.format(*names))
+        lines += [f'{out}{i} = ' + row(i, s, 'q') for i in range(size)]
+        return lines
+
+    zs = ', '.join(f'z{i}' for i in range(size))
+    body = [f'{zs}, = z', 'hh = 0.5 * h', 'h6 = h / 6.0', 'if k1 is None:']
+    body += ['    ' + x for x in field('z', 'a')]
+    body += ['else:', '    ' + ', '.join(f'a{i}' for i in range(size)) + ', = k1',
+             'for _ in range(steps):']
+    loop = []
+    for src, fac, dst in (('a', 'hh', 'b'), ('b', 'hh', 'c'), ('c', 'h', 'd')):
+        loop += [f's{i} = z{i} + {fac} * {src}{i}' for i in range(size)]
+        loop += field('s', dst)
+    loop += [f'z{i} = z{i} + h6 * (a{i} + 2.0 * (b{i} + c{i}) + d{i})' for i in range(size)]
+    loop += field('z', 'a')
+    body += ['    ' + x for x in loop]
+    body.append(f'return [{zs}], [' + ', '.join(f'a{i}' for i in range(size)) + ']')
+    src = 'def step(z, h, steps, k1):\n' + '\n'.join('    ' + x for x in body) + '\n'
+    namespace = {}
+    exec(compile(src, f'<eq. 15 stepper, {size} states>', 'exec'), namespace)
+    return namespace['step']

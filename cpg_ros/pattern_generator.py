@@ -268,10 +268,11 @@ class PatternGenerator:
         h = tau / steps
         hh, h6 = 0.5 * h, h / 6.0
         z = self.z
-        if f == self.network.rhs:  # the network's own stepper, in work buffers
-            z1 = self.network.rk4(z, h, steps, self._field(z))
-            if z1 is not None:
-                self.z = z1
+        if f == self.network.rhs:  # the network's own stepper (it also gives the field)
+            out = self.network.rk4(z, h, steps, self._field(z), field=True)
+            if out is not None:
+                self.z, fz = out
+                self._fz = (self.network, self.z.tobytes(), fz)
                 return
         for i in range(steps):
             k1 = self._field(z) if i == 0 else f(z)
