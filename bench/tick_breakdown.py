@@ -1,0 +1,127 @@
+"""Where a tick of the running node goes: thread CPU per tick of each part of ``_tick``.
+
+``python bench/tick_breakdown.py [--rounds R] [--seconds S] [--baseline DIR]
+[--per-leg-topics false] [--quick]``
+
+Runs cpg_node (4 legs, 1000 Hz) as a process with a listener on ``~/joint_setpoints``, its
+``_tick`` and the calls inside it (``PatternGenerator.advance`` and ``output``,
+``SetpointMap.apply``, the publishes) wrapped to add up ``time.thread_time()``; at exit the
+child writes microseconds per tick. ``--baseline DIR`` alternates with cpg_node from another
+source tree (``git archive <commit> | tar -x -C DIR``). The wrappers cost a little
+themselves (two clock reads per wrapped call); "rest" is the tick minus the parts (clock
+reads, stamp, message filling).
+"""
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import benchlib  # noqa: E402
+
+CHILD = r'''
+import atexit, json, os, sys, time
+import cpg_ros.cpg_node as m
+acc = {}
+def wrap(obj, name, key):
+    f = getattr(obj, name)
+    def w(*a, **k):
+        c = time.thread_time()
+        r = f(*a, **k)
+        d = acc.setdefault(key, [0.0, 0]); d[0] += time.thread_time() - c; d[1] += 1
+        return r
+    setattr(obj, name, w)
+conf = m.CpgNode.on_configure
+def on_configure(self, state):
+    r = conf(self, state)
+    wrap(self.generator, 'advance', 'advance')
+    wrap(self.generator, 'output', 'output')
+    wrap(self.setpoints, 'apply', 'apply')
+    wrap(self.setpoint_pub, 'publish', 'publish all-legs')
+    for p in getattr(self, 'leg_pubs', []):
+        wrap(p, 'publish', 'publish per-leg')
+    return r
+m.CpgNode.on_configure = on_configure
+tick = m.CpgNode._tick
+def timed(self):
+    c = time.thread_time()
+    tick(self)
+    d = acc.setdefault('tick', [0.0, 0]); d[0] += time.thread_time() - c; d[1] += 1
+m.CpgNode._tick = timed
+def report():
+    n = max(acc.get('tick', [0, 1])[1], 1)
+    with open(os.environ['CPG_TICK_OUT'], 'w') as fh:
+        json.dump({k: v[0] / n * 1e6 for k, v in acc.items()}, fh)
+atexit.register(report)
+sys.argv = ['cpg_node'] + sys.argv[1:]
+sys.exit(m.main())
+'''
+
+PARTS = ('advance', 'output', 'apply', 'publish all-legs', 'publish per-leg')
+
+
+def run(child, args, baseline):
+    env = benchlib.ros_env()
+    fd, out = tempfile.mkstemp(prefix='cpg_tick_', suffix='.json')
+    os.close(fd)
+    env['CPG_TICK_OUT'] = out
+    cwd = None
+    if baseline:
+        cwd = env['PYTHONPATH'] = os.path.abspath(baseline)
+    try:
+        with benchlib.Children() as ch:
+            node = ch.start([sys.executable, child, '--ros-args', '-p', 'rate_hz:=1000.0', '-p',
+                             f'per_leg_topics:={args.per_leg_topics}'] if not baseline else
+                            [sys.executable, child, '--ros-args', '-p', 'rate_hz:=1000.0'],
+                            env, cwd=cwd)
+            _, cpu, _ = benchlib.listen(ch, env, '/cpg_node/joint_setpoints', args.seconds,
+                                        warmup=1.0, watch=[node])
+        with open(out) as fh:
+            parts = json.load(fh)
+    finally:
+        os.unlink(out)
+    parts['process CPU %'] = 100.0 * cpu[node.pid]
+    return parts
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument('--rounds', type=int, default=3)
+    p.add_argument('--seconds', type=float, default=6.0)
+    p.add_argument('--baseline', default=None)
+    p.add_argument('--per-leg-topics', default='true', choices=('true', 'false'))
+    p.add_argument('--quick', action='store_true')
+    args = p.parse_args(argv)
+    if args.quick:
+        args.rounds, args.seconds = 1, 3.0
+    print(f'# tick_breakdown: cpg_node 4 legs at 1000 Hz; {benchlib.machine()}', flush=True)
+    fd, child = tempfile.mkstemp(prefix='cpg_tick_child_', suffix='.py')
+    with os.fdopen(fd, 'w') as fh:
+        fh.write(CHILD)
+    names = ['current'] + (['baseline'] if args.baseline else [])
+    res = {n: [] for n in names}
+    try:
+        for r in range(args.rounds):
+            for n in names:
+                res[n].append(run(child, args, args.baseline if n == 'baseline' else None))
+                line = ', '.join(f'{k} {v:.0f}' for k, v in res[n][-1].items())
+                print(f'round {r + 1} {n}: {line}', flush=True)
+    finally:
+        os.unlink(child)
+    rows = []
+    for n in names:
+        med = {k: benchlib.median([x.get(k, 0.0) for x in res[n]])
+               for k in ('tick', 'process CPU %') + PARTS}
+        rest = med['tick'] - sum(med[k] for k in PARTS)
+        rows.append([n] + [f'{med[k]:.0f}' for k in PARTS]
+                    + [f'{rest:.0f}', f'{med["tick"]:.0f}', f'{med["process CPU %"]:.1f}'])
+    print()
+    print(benchlib.table(rows, ['code'] + [f'{k} us' for k in PARTS]
+                         + ['rest us', 'tick us', 'process CPU %']))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
