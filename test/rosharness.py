@@ -9,7 +9,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
-from cpg_ros.phases import lags, upward_crossings
+from cpg_ros.phases import upward_crossings
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -73,15 +73,20 @@ def joint_series(msgs, suffix='_hip'):
 
 
 def measured_leg_phases(t, pos, offset=0.0):
-    """Phases of every leg relative to leg 1 (Table 4 convention) and the stride period."""
-    cross = [upward_crossings(t, row, offset) for row in pos]
-    period = float(np.median(np.diff(cross[0])))
-    out = [0.0]
-    for j in range(1, len(cross)):
-        lag = lags(cross[0], cross[j], period)
-        ang = np.exp(2j * np.pi * lag[np.isfinite(lag)])
-        out.append(float(np.mod(np.angle(ang.mean()) / (2 * np.pi), 1.0)))
-    return np.array(out), period
+    """Phases of every leg relative to leg 1 (Table 4 convention) and the stride period.
+
+    The period is the median interval between leg 1's upward crossings; each leg's phase is
+    that of its first harmonic, fitted by least squares over the whole strides between leg
+    1's first and last crossing, so that late or bunched ticks (irregular sample times) do
+    not bias it. All legs share one waveform, so harmonic phases differ by the gait's."""
+    cross = upward_crossings(t, pos[0], offset)
+    period = float(np.median(np.diff(cross)))
+    keep = (t >= cross[0]) & (t <= cross[-1])
+    w = 2.0 * np.pi * t[keep] / period
+    basis = np.column_stack([np.ones(w.size), np.cos(w), np.sin(w)])
+    coef, *_ = np.linalg.lstsq(basis, pos[:, keep].T, rcond=None)
+    theta = np.arctan2(coef[2], coef[1])  # x ~ a + r cos(w t - theta)
+    return np.mod((theta[0] - theta) / (2.0 * np.pi), 1.0), period
 
 
 __all__ = ['Harness', 'JointState', 'String', 'LATCHED', 'joint_series',

@@ -164,14 +164,20 @@ def test_rate_and_stride_frequency_at_run_time(rig):
 
 
 def test_amplitude_and_offset_change_without_a_jump(rig):
+    """No jump: the setpoints' largest rate of change (per sample, over the samples' stamp
+    interval, so that a late tick under load does not count as a jump) while amplitude and
+    offset ramp stays within 2x the steady one at the new settings (twice the swing)."""
     msgs = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+
+    def max_rate(t, pos):
+        return np.max(np.abs(np.diff(pos, axis=1)) / np.diff(t))
     rig.spin_for(1.2)
-    steady = np.max(np.abs(np.diff(joint_series(msgs)[1], axis=1)))
+    steady = max_rate(*joint_series(msgs))
     del msgs[:]
     assert set_remote(rig, hip_amplitude=0.6, hip_offset=0.2)[0].successful
     rig.spin_for(2.5)
     t, pos = joint_series(msgs)
-    assert np.max(np.abs(np.diff(pos, axis=1))) <= 2.0 * 2.0 * steady  # at twice the swing
+    assert max_rate(t, pos) <= 2.0 * 2.0 * steady
     late = pos[:, t > t[-1] - 1.0]
     assert np.max(late) == pytest.approx(0.8, abs=0.03)
     assert np.min(late) == pytest.approx(-0.4, abs=0.03)
