@@ -113,3 +113,33 @@ def test_bad_networks_are_rejected():
         make(2, extra=[Coupling(1, False, (0.1,))])
     with pytest.raises(ValueError, match='divides'):
         FitzHughNagumo(c=0.0)
+
+
+def _plain_rk4(net, z, h, steps):
+    u = net.cell
+    shape = (net.dim, net.cells)
+
+    def f(v):  # eq. (15) from the cell model and the coupling terms, no matrix form
+        du = u.rhs(v.reshape(shape))
+        for term in net.couplings:
+            src = term.source_indices(net.n_pairs)
+            w = v.reshape(shape)
+            du += np.asarray(term.strength)[:, None] * (w[:, src] - w)
+        return du.reshape(-1)
+    for _ in range(steps):
+        k1 = f(z)
+        k2 = f(z + 0.5 * h * k1)
+        k3 = f(z + 0.5 * h * k2)
+        k4 = f(z + h * k3)
+        z = z + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return z
+
+
+@pytest.mark.parametrize('n', [2, 3, 20, 60])  # generated Python, numpy dense, CSR paths
+def test_fast_rk4_paths_match_a_plain_rk4(n):
+    rng = np.random.default_rng(n)
+    net = make(n, *rng.uniform(-0.05, 0.05, 4), extra=[Coupling(1, True, (0.02, -0.01))])
+    z = rng.normal(scale=0.5, size=net.size)
+    ours = net.rk4(z, 0.05, 7)
+    assert ours is not None
+    assert np.allclose(ours, _plain_rk4(net, z, 0.05, 7), rtol=1e-12, atol=1e-12)
