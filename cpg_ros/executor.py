@@ -16,6 +16,11 @@ def spin(node, timeout_sec=0.1):
     try:
         while rclpy.ok():
             executor.spin_once(timeout_sec=timeout_sec)
+    except Exception:  # noqa: BLE001
+        if rclpy.ok():
+            raise
+        # shutting down (SIGINT, SIGTERM): a callback that was running may fail to publish
+        # on the context the signal handler just shut down; that is the normal way out
     finally:
         executor.remove_node(node)
         executor.shutdown()
