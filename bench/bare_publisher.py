@@ -1,16 +1,17 @@
 """The floor: a bare rclpy publisher of the JointState cpg_node publishes, nothing else.
 
 ``bare_publisher.py [--rate HZ] [--legs N] [--per-leg] [--executor events|single]
-[--compute] [--multirate] [--ops K]``
+[--compute] [--per-tick] [--ops K]``
 
 Node ``bare`` publishes ``/bare/joint_setpoints`` (2 x legs joints named like cpg_node's,
 position and velocity filled from an array each tick, header stamp = node clock) on a
 steady-clock timer; ``--per-leg`` also publishes ``/bare/legs/<leg>`` like cpg_node.
 ``events`` spins ``rclpy.experimental.EventsExecutor`` in ``spin_once`` steps exactly as
 ``cpg_node`` does; ``single`` spins the SingleThreadedExecutor with ``spin()``.
-``--compute`` adds the node's computation (PatternGenerator and SetpointMap of the
-library's walk for ``legs``) to each tick and publishes its values: to attribute the
-node's cost; ``--multirate`` uses ``multirate.MultiRateGenerator`` instead. ``--ops K``
+``--compute`` adds the node's computation (``Lookahead`` over PatternGenerator and
+SetpointMap of the library's walk for ``legs``, as cpg_node runs it) to each tick and
+publishes its values: to attribute the node's cost; with ``--per-tick``, the computation
+before the lookahead instead (one ``advance`` and ``output`` per tick). ``--ops K``
 adds K trivial numpy operations on a 16-element array (the quadruped's state) to each
 tick: the price of one numpy call in a 1 kHz process.
 """
@@ -38,7 +39,7 @@ def main(argv=None):
     p.add_argument('--per-leg', action='store_true')
     p.add_argument('--executor', choices=('events', 'single'), default='events')
     p.add_argument('--compute', action='store_true')
-    p.add_argument('--multirate', action='store_true')
+    p.add_argument('--per-tick', action='store_true')
     p.add_argument('--ops', type=int, default=0)
     args = p.parse_args(argv)
     rclpy.init()
@@ -63,13 +64,13 @@ def main(argv=None):
         from cpg_ros.pattern_generator import PatternGenerator
         from cpg_ros.setpoints import SetpointMap
         gaits = load_library().gaits(args.legs)
-        if args.multirate:
-            from multirate import MultiRateGenerator as PatternGenerator  # noqa: F811
+        from cpg_ros.lookahead import Lookahead
         gen = PatternGenerator(gaits, {'walk': for_gait(gaits['walk'])}, 'walk')
         sp = SetpointMap(args.legs)
         pos, vel = sp.position, sp.velocity
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         last = [steady.now().nanoseconds]
+        ahead = None if args.per_tick else Lookahead(gen, sp, round(1e9 / args.rate))
 
     work = np.zeros(16)
     ops = range(args.ops)
@@ -77,6 +78,14 @@ def main(argv=None):
     def tick():
         for _ in ops:
             np.multiply(work, 1.0, out=work)
+        if args.compute and ahead is not None:
+            p_, v_, _ = ahead.sample(steady.now().nanoseconds)
+            msg.header.stamp = clock.now().to_msg()
+            msg.position, msg.velocity = p_, v_
+            pub.publish(msg)
+            if ahead.exhausted:
+                ahead.prefetch()
+            return
         if args.compute:
             now = steady.now().nanoseconds
             dt = (now - last[0]) * 1e-9

@@ -20,6 +20,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import benchlib  # noqa: E402
+from bare_publisher import leg_names  # noqa: E402
 
 VARIANTS = {
     'node_baseline': (lambda a: [sys.executable, '-m', 'cpg_ros.cpg_node', '--ros-args', '-p',
@@ -45,17 +46,29 @@ VARIANTS = {
                                 os.path.join(benchlib.HERE, 'bare_publisher.py'), '--rate',
                                 str(a.rate), '--legs', str(a.legs), '--compute'],
                      '/bare/joint_setpoints', 'bare publisher + the node\'s computation '
-                     '(PatternGenerator, SetpointMap) in its tick'),
-    'bare_compute_multirate': (
+                     '(Lookahead, as cpg_node) in its tick'),
+    'bare_compute_per_tick': (
         lambda a: [sys.executable, os.path.join(benchlib.HERE, 'bare_publisher.py'), '--rate',
-                   str(a.rate), '--legs', str(a.legs), '--compute', '--multirate'],
-        '/bare/joint_setpoints', 'as bare_compute, with the multi-rate prototype '
-        '(bench/multirate.py)'),
+                   str(a.rate), '--legs', str(a.legs), '--compute', '--per-tick'],
+        '/bare/joint_setpoints', 'bare publisher + the computation before the lookahead '
+        '(one advance and output per tick)'),
     'bare_40_ops': (lambda a: [sys.executable,
                                os.path.join(benchlib.HERE, 'bare_publisher.py'), '--rate',
                                str(a.rate), '--legs', str(a.legs), '--ops', '40'],
                     '/bare/joint_setpoints', 'bare publisher + 40 numpy calls on 16 doubles '
                     'a tick (about what the computation makes)'),
+    'node_leg_listeners': (
+        lambda a: [benchlib.bin_path('cpg_node'), '--ros-args', '-p', f'rate_hz:={a.rate}',
+                   '-p', f'legs:={a.legs}'],
+        '/cpg_node/joint_setpoints', 'cpg_node, defaults, with a subscriber on every '
+        '~/legs/<leg> too (1 + legs messages a tick)',
+        lambda a: [f'/cpg_node/legs/{leg}' for leg in leg_names(a.legs)]),
+    'bare_per_leg_listeners': (
+        lambda a: [sys.executable, os.path.join(benchlib.HERE, 'bare_publisher.py'), '--rate',
+                   str(a.rate), '--legs', str(a.legs), '--per-leg'],
+        '/bare/joint_setpoints', 'bare publisher of 1 + legs messages, with a subscriber on '
+        'every leg topic too',
+        lambda a: [f'/bare/legs/{leg}' for leg in leg_names(a.legs)]),
     'bare_single': (lambda a: [sys.executable, os.path.join(benchlib.HERE,
                                                             'bare_publisher.py'),
                                '--rate', str(a.rate), '--legs', str(a.legs), '--executor',
@@ -65,13 +78,16 @@ VARIANTS = {
 
 
 def run_one(name, args):
-    build, topic, _ = VARIANTS[name]
+    build, topic, _, *extra = VARIANTS[name]
     env = benchlib.ros_env()
     cwd = None
     if name == 'node_baseline':  # python -m puts the working directory first on sys.path
         cwd = env['PYTHONPATH'] = os.path.abspath(args.baseline)
     with benchlib.Children() as ch:
         pub = ch.start(build(args), env, cwd=cwd)
+        for t in (extra[0](args) if extra else []):  # more subscribers, not measured
+            ch.start([sys.executable, os.path.join(benchlib.HERE, '_bare_subscriber.py'), t],
+                     env)
         res, cpu, span = benchlib.listen(ch, env, topic, args.seconds, warmup=args.warmup,
                                          watch=[pub])
         if not pub.alive():

@@ -3,13 +3,15 @@
 ``python bench/scaling.py [--legs 4,8,20,40,100,200] [--rates 1000,200] [--quick]
 [--skip-node]``
 
-1. In process, no ROS: the node's per-tick computation (``PatternGenerator.advance`` over
-   1 ms, ``SetpointMap``, ``output()``) and the message filling plus ``publish()`` of the
-   all-legs JointState and the per-leg ones (rclpy publishers without a subscriber), in
-   microseconds per tick; leg counts alternate within each round, median of the rounds.
+1. In process, no ROS: the node's computation per tick at 1 kHz (``Lookahead``: batches of
+   ``PatternGenerator.run`` and ``SetpointMap.run`` spread over the ticks) and the message
+   filling plus ``publish()`` of the all-legs JointState and the per-leg ones (rclpy
+   publishers without a subscriber), in microseconds per tick; leg counts alternate within
+   each round, median of the rounds.
 2. As a process: ``cpg_node`` (``_synthetic_node.py``) at each rate and leg count, with
    ``per_leg_topics`` true (default) and false, a listener subscribed to
-   ``~/joint_setpoints``; CPU % of a core from /proc/<pid>/stat and the achieved rate.
+   ``~/joint_setpoints`` only (so the node sends no per-leg message: it sends only to
+   topics with subscribers); CPU % of a core from /proc/<pid>/stat and the achieved rate.
    "Sustained" = median achieved rate >= 98 % of nominal and median CPU <= 50 % of a
    core over the rounds (configurations alternate within each round).
 
@@ -30,20 +32,28 @@ import synthetic  # noqa: E402
 
 
 def compute_cost(legs, ticks):
+    """The node's computation per tick at 1 kHz (``Lookahead``: batches of
+    ``PatternGenerator.run`` and ``SetpointMap.run``, a tick picks its sample)."""
+    from cpg_ros.lookahead import Lookahead
     from cpg_ros.setpoints import SetpointMap
     pg = synthetic.generator(legs)
     sp = SetpointMap(legs)
-    dt = 1e-3
+    la = Lookahead(pg, sp, 1_000_000)
+    now = 0
+
+    def tick():
+        nonlocal now
+        now += 1_000_000
+        out = la.sample(now)
+        if la.exhausted:
+            la.prefetch()
+        return out
     for _ in range(50):
-        pg.advance(dt)
-        sp.advance(dt)
-        sp.apply(*pg.output())
+        tick()
     t0 = time.perf_counter()
     for _ in range(ticks):
-        pg.advance(dt)
-        sp.advance(dt)
-        sp.apply(*pg.output())
-    return (time.perf_counter() - t0) / ticks * 1e6, sp
+        pos, vel, _ = tick()
+    return (time.perf_counter() - t0) / ticks * 1e6, np.array(pos), np.array(vel)
 
 
 class Publishing:
@@ -94,12 +104,11 @@ def in_process(legs_list, rounds, ticks):
         for _ in range(rounds):
             for n in legs_list:
                 k = max(200, ticks // max(1, n // 4))
-                us, sp = compute_cost(n, k)
+                us, pos, vel = compute_cost(n, k)
                 res[n]['compute'].append(us)
-                res[n]['publish_all'].append(pubs[n].cost(sp.position, sp.velocity, k,
-                                                          False))
-                res[n]['publish_per_leg'].append(pubs[n].cost(sp.position, sp.velocity,
-                                                              max(100, k // 4), True))
+                res[n]['publish_all'].append(pubs[n].cost(pos, vel, k, False))
+                res[n]['publish_per_leg'].append(pubs[n].cost(pos, vel, max(100, k // 4),
+                                                              True))
     finally:
         node.destroy_node()
         rclpy.try_shutdown()

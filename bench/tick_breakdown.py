@@ -1,15 +1,17 @@
 """Where a tick of the running node goes: thread CPU per tick of each part of ``_tick``.
 
 ``python bench/tick_breakdown.py [--rounds R] [--seconds S] [--baseline DIR]
-[--per-leg-topics false] [--quick]``
+[--per-leg-topics false] [--leg-listeners] [--quick]``
 
-Runs cpg_node (4 legs, 1000 Hz) as a process with a listener on ``~/joint_setpoints``, its
-``_tick`` and the calls inside it (``PatternGenerator.advance`` and ``output``,
-``SetpointMap.apply``, the publishes) wrapped to add up ``time.thread_time()``; at exit the
-child writes microseconds per tick. ``--baseline DIR`` alternates with cpg_node from another
-source tree (``git archive <commit> | tar -x -C DIR``). The wrappers cost a little
-themselves (two clock reads per wrapped call); "rest" is the tick minus the parts (clock
-reads, stamp, message filling).
+Runs cpg_node (4 legs, 1000 Hz) as a process with a listener on ``~/joint_setpoints`` (and
+with ``--leg-listeners`` subscribers on every ``~/legs/<leg>``), its ``_tick`` and the calls
+inside it (``Lookahead.sample`` and ``prefetch`` = the batch, ``_refresh``, the publishes;
+for code from before the lookahead ``PatternGenerator.advance`` and ``output`` and
+``SetpointMap.apply``) wrapped to add up ``time.thread_time()``, as microseconds per tick
+(a batch's cost spread over the ticks); at exit the child writes them. ``--baseline DIR``
+alternates with cpg_node from another source tree (``git archive <commit> | tar -x -C
+DIR``). The wrappers cost a little themselves (two clock reads per wrapped call); "rest" is
+the tick minus the parts (clock reads, stamp, message filling).
 """
 
 import argparse
@@ -36,9 +38,15 @@ def wrap(obj, name, key):
 conf = m.CpgNode.on_configure
 def on_configure(self, state):
     r = conf(self, state)
-    wrap(self.generator, 'advance', 'advance')
-    wrap(self.generator, 'output', 'output')
-    wrap(self.setpoints, 'apply', 'apply')
+    ahead = getattr(self, 'lookahead', None)
+    if ahead is not None:
+        wrap(ahead, 'sample', 'sample')
+        wrap(ahead, 'prefetch', 'batch')
+        wrap(self, '_refresh', 'refresh')
+    else:  # code from before the lookahead
+        wrap(self.generator, 'advance', 'advance')
+        wrap(self.generator, 'output', 'output')
+        wrap(self.setpoints, 'apply', 'apply')
     wrap(self.setpoint_pub, 'publish', 'publish all-legs')
     for p in getattr(self, 'leg_pubs', []):
         wrap(p, 'publish', 'publish per-leg')
@@ -59,7 +67,8 @@ sys.argv = ['cpg_node'] + sys.argv[1:]
 sys.exit(m.main())
 '''
 
-PARTS = ('advance', 'output', 'apply', 'publish all-legs', 'publish per-leg')
+PARTS = ('sample', 'batch', 'refresh', 'advance', 'output', 'apply', 'publish all-legs',
+         'publish per-leg')
 
 
 def run(child, args, baseline):
@@ -76,6 +85,10 @@ def run(child, args, baseline):
                              f'per_leg_topics:={args.per_leg_topics}'] if not baseline else
                             [sys.executable, child, '--ros-args', '-p', 'rate_hz:=1000.0'],
                             env, cwd=cwd)
+            if args.leg_listeners:
+                for leg in ('left_hind', 'right_hind', 'left_fore', 'right_fore'):
+                    ch.start([sys.executable, os.path.join(benchlib.HERE, '_bare_subscriber.py'),
+                              f'/cpg_node/legs/{leg}'], env)
             _, cpu, _ = benchlib.listen(ch, env, '/cpg_node/joint_setpoints', args.seconds,
                                         warmup=1.0, watch=[node])
         with open(out) as fh:
@@ -92,6 +105,8 @@ def main(argv=None):
     p.add_argument('--seconds', type=float, default=6.0)
     p.add_argument('--baseline', default=None)
     p.add_argument('--per-leg-topics', default='true', choices=('true', 'false'))
+    p.add_argument('--leg-listeners', action='store_true',
+                   help='subscribers on every ~/legs/<leg> too')
     p.add_argument('--quick', action='store_true')
     args = p.parse_args(argv)
     if args.quick:

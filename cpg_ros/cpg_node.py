@@ -4,7 +4,6 @@ A thin ROS 2 shell (a managed, lifecycle node) around ``PatternGenerator``: para
 ``sensor_msgs/JointState`` out. See the README for the interface.
 """
 
-import array
 import sys
 import time
 
@@ -24,6 +23,7 @@ from std_srvs.srv import Trigger
 from .executor import spin
 from .gaits import STAND, GaitFileError, load_library
 from .limit_cycle import NoLimitCycle, for_gait
+from .lookahead import Lookahead
 from .pattern_generator import PatternGenerator
 from .setpoints import FIELDS, SetpointMap
 
@@ -147,6 +147,7 @@ class CpgNode(LifecycleNode):
         self.joint_names = [f'{leg}_{j}' for leg in self.leg_names for j in ('hip', 'knee')]
         self.generator = None
         self.setpoints = None
+        self.lookahead = None
         self.timer = None
         self.active = False
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
@@ -206,11 +207,22 @@ class CpgNode(LifecycleNode):
             elif p.name == 'rate_hz' and self.timer is not None:
                 self._make_timer()
             elif p.name == 'stride_frequency_hz' and self.generator is not None:
+                self._rewind()
                 self.generator.stride_frequency = float(p.value)
             elif p.name in FIELDS and self.setpoints is not None:
+                self._rewind()
                 self.setpoints.set(p.name, p.value, self._stride_frequency())
             elif p.name == 'use_sim_time':
                 self._clk = self._tick_clock()
+                self._last_ns = None
+                if self.lookahead is not None:
+                    self.lookahead.reanchor()
+
+    def _rewind(self):
+        """Before the engine changes: back to the last sample published (see
+        ``lookahead``), so that the change takes effect from there."""
+        if self.lookahead is not None:
+            self.lookahead.rewind()
 
     def _stride_frequency(self):
         return float(self.get_parameter('stride_frequency_hz').value)
@@ -219,6 +231,7 @@ class CpgNode(LifecycleNode):
         if self.generator is None:
             return  # applied at configure
         before = self.generator.gait
+        self._rewind()
         if self.generator.switch(name):
             self.get_logger().info(f'gait {before} -> {name}')
         self._publish_gait()
@@ -262,6 +275,7 @@ class CpgNode(LifecycleNode):
                                           stride_frequency=self._stride_frequency())
         self.setpoints = SetpointMap(self.legs, *(self.get_parameter(f).value
                                                   for f in FIELDS))
+        self.lookahead = Lookahead(self.generator, self.setpoints, self._period_ns())
         self.setpoint_pub = self.create_lifecycle_publisher(JointState, '~/joint_setpoints',
                                                             10)
         self.leg_pubs = [self.create_lifecycle_publisher(JointState, f'~/legs/{leg}', 10)
@@ -278,6 +292,7 @@ class CpgNode(LifecycleNode):
 
     def on_activate(self, state):
         self._last_ns = None
+        self.lookahead.reanchor()
         self._make_timer()
         self.active = True
         return super().on_activate(state)
@@ -306,12 +321,15 @@ class CpgNode(LifecycleNode):
             if pub is not None:
                 self.destroy_lifecycle_publisher(pub)
         self.setpoint_pub, self.leg_pubs = None, []
-        self.generator = None
+        self.generator = self.lookahead = None
 
     def _tick_clock(self):
         if self.get_parameter('use_sim_time').value:
             return self.get_clock()
         return self._steady
+
+    def _period_ns(self):
+        return round(1e9 / float(self.get_parameter('rate_hz').value))
 
     def _make_timer(self):
         if self.timer is not None:
@@ -319,48 +337,61 @@ class CpgNode(LifecycleNode):
         self._period = 1.0 / float(self.get_parameter('rate_hz').value)
         self._last_ns = None
         self._clk = self._tick_clock()
+        self.lookahead.set_period(self._period_ns())
         self.timer = self.create_timer(self._period, self._tick, clock=self._clk)
 
     # -- the hot path ----------------------------------------------------------------
 
     def _tick(self):
         now = self._clk.now().nanoseconds  # _tick_clock(), kept by _make_timer
-        stamp = self.get_clock().now().to_msg()
-        gen = self.generator
+        la = self.lookahead
         last = self._last_ns
         self._last_ns = now
-        if last is None:
-            dt = 0.0
-        else:
-            dt = (now - last) * 1e-9
-            if dt < 0.0:            # the clock jumped back (sim time restarted): re-anchor
+        if last is not None:
+            if now < last:          # the clock jumped back (sim time restarted): re-anchor
                 self._clock_resets += 1
-                dt = 0.0
-            elif dt > LATE_FACTOR * self._period:
+                la.reanchor()
+            elif now - last > LATE_FACTOR * la.period_ns:
                 self._late += 1
-        gen.advance(dt)
-        self.setpoints.advance(dt)
-        if gen.take_divergence():
+        pos, vel, t_ns = la.sample(now)
+        if la.cursor == 1:          # a new batch
+            self._check_divergence()
+            self._refresh()
+        msg = self._msg
+        stamp = msg.header.stamp
+        stamp.sec, stamp.nanosec = divmod(t_ns + self._offset_ns, 1_000_000_000)
+        msg.position = pos
+        msg.velocity = vel
+        if self._heard:
+            self.setpoint_pub.publish(msg)
+        for pub, leg_msg, i in self._legs_heard:
+            leg_msg.header.stamp = stamp
+            leg_msg.position = pos[i:i + 2]
+            leg_msg.velocity = vel[i:i + 2]
+            pub.publish(leg_msg)
+        self._ticks += 1
+        if la.exhausted:            # the next ticks' samples, now that this one is out
+            la.prefetch()
+
+    def _refresh(self):
+        """Once a batch (see ``lookahead``): the node clock's offset from the tick clock,
+        and which setpoint topics have subscribers (volatile topics: a message nobody
+        hears is lost anyway, so it is not sent; a new subscriber is served from the next
+        batch)."""
+        ros_clock = self.get_clock()
+        self._offset_ns = 0
+        if self._clk is not ros_clock:
+            self._offset_ns = ros_clock.now().nanoseconds - self._clk.now().nanoseconds
+        self._heard = self.setpoint_pub.get_subscription_count() > 0
+        self._legs_heard = [(pub, m, 2 * k) for k, (pub, m) in enumerate(
+            zip(self.leg_pubs, self._leg_msgs)) if pub.get_subscription_count()]
+
+    def _check_divergence(self):
+        if self.generator.take_divergence():
             self._last_error = (time.monotonic(), 'network state diverged; reset to the stand')
             self.get_logger().error('network state diverged; reset to the stand')
             self.set_parameters([Parameter('gait', Parameter.Type.STRING, STAND)])
             self._publish_gait()
-        value, rate = gen.output()
-        pos, vel = self.setpoints.apply(value, rate)
-        msg = self._msg
-        msg.header.stamp = stamp
-        pb, vb = pos.tobytes(), vel.tobytes()
-        msg.position = array.array('d', pb)
-        msg.velocity = array.array('d', vb)
-        self.setpoint_pub.publish(msg)
-        i = 0
-        for pub, leg_msg in zip(self.leg_pubs, self._leg_msgs):  # 16 bytes = hip, knee
-            leg_msg.header.stamp = stamp
-            leg_msg.position = array.array('d', pb[i:i + 16])
-            leg_msg.velocity = array.array('d', vb[i:i + 16])
-            pub.publish(leg_msg)
-            i += 16
-        self._ticks += 1
 
     # -- status ----------------------------------------------------------------------
 

@@ -181,6 +181,45 @@ class Network:
             z = step
         return (z, self.rhs(z)) if field else z
 
+    def rk4_samples(self, z, h, steps, n, k1=None):
+        """``n`` successive ``rk4(z, h, steps, k1, field=True)`` calls, each from the last
+        one's state: (states, fields), each (n, size). The same arithmetic as those calls (so
+        the same numbers), without converting the state in between; None if the cell model
+        offers no split."""
+        if self._split() is None:
+            return None
+        if self._stepper is not None:
+            zl = z.tolist()
+            fl = None if k1 is None else k1.tolist()
+            h = float(h)
+            states, fields = [], []
+            add_z, add_f, step = states.append, fields.append, self._stepper
+            for _ in range(n):
+                zl, fl = step(zl, h, steps, fl)
+                add_z(zl)
+                add_f(fl)
+            return np.array(states), np.array(fields)
+        states, fields = np.empty((n, self.size)), np.empty((n, self.size))
+        for i in range(n):
+            z, k1 = self.rk4(z, h, steps, k1, field=True)
+            states[i], fields[i] = z, k1
+        return states, fields
+
+    def rhs_many(self, states):
+        """Eq. (15) at every row of ``states`` (k, size) at once -> (k, size)."""
+        split = self._split()
+        if split is None:
+            return np.array([self.rhs(z) for z in states])
+        m, _, _, _, features = split
+        k, size = states.shape[0], self.size
+        width = m.shape[1]
+        v = np.empty((width, k))
+        v[:size] = states.T
+        features(v[:size].reshape(self.dim, self.cells, k),
+                 v[size:width - 1].reshape(-1, self.cells, k))
+        v[-1] = 1.0
+        return np.asarray(m @ v).T
+
     def rhs(self, z):
         """Eq. (15): the network vector field at the flat state ``z``."""
         if self._split() is not None:

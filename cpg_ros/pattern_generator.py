@@ -15,8 +15,10 @@ released over ``hold_strides`` strides, with the state on the new gait's limit c
 published values are always those of the integrated network.
 """
 
+import functools
 import math
 from dataclasses import dataclass
+from typing import NamedTuple, Optional, Tuple
 
 import numpy as np
 
@@ -26,6 +28,15 @@ STAND = 'stand'
 def smoothstep(s):
     s = min(max(s, 0.0), 1.0)
     return s * s * (3.0 - 2.0 * s)
+
+
+class Samples(NamedTuple):
+    """What ``PatternGenerator.run`` gives: see there."""
+
+    value: np.ndarray
+    rate: np.ndarray
+    theta: np.ndarray
+    trace: Optional[Tuple[np.ndarray, np.ndarray]]
 
 
 @dataclass
@@ -62,6 +73,27 @@ def _sample(waveform, phases):
     i0 %= samples
     i1 = (i0 + 1) % samples
     return (waveform[i0] * (1.0 - frac)[:, None] + waveform[i1] * frac[:, None]).T
+
+
+@functools.lru_cache(maxsize=64)
+def _hermite_weights(n, m):
+    """Cubic Hermite interpolation of ``n`` equally spaced samples (at k m / n steps, k =
+    1..n) from ``m`` steps, as a matrix over (the states at the m + 1 steps, h x the field
+    there): error O(h^4); the last sample is the last step."""
+    w = np.zeros((n, 2 * m + 2))
+    pos = np.arange(1, n + 1) * (m / n)
+    i = np.minimum(pos.astype(np.intp), m - 1)
+    u = pos - i
+    u2, u3 = u * u, u * u * u
+    rows = np.arange(n)
+    w[rows, i] = 2.0 * u3 - 3.0 * u2 + 1.0
+    w[rows, i + 1] = 3.0 * u2 - 2.0 * u3
+    w[rows, m + 1 + i] = u3 - 2.0 * u2 + u
+    w[rows, m + 2 + i] = u3 - u2
+    w[-1] = 0.0
+    w[-1, m] = 1.0
+    w.setflags(write=False)
+    return w
 
 
 class Transition:
@@ -251,6 +283,102 @@ class PatternGenerator:
             self._rk4(self.network.rhs, tau)
         self._guard()
 
+    def run(self, dt, n):
+        """``n`` times ``advance(dt)``, each followed by ``output()``: for the node's
+        lookahead. Returns ``Samples``: the outputs (value, rate), each (n, dim, legs), the
+        reference phase (strides) after each step (n,), and, for a steady gait, the states
+        and fields at the samples (for ``resume``).
+
+        A steady gait is integrated with steps of up to ``h_max`` over the whole span and
+        sampled by cubic Hermite interpolation between the steps (from the states and the
+        field at both ends; error O(h^4), below the RK4 step's own), the velocities from the
+        vector field at the sampled states: so the work hardly depends on the tick rate.
+        Switches and the stand go step by step, exactly as ``advance``.
+        """
+        value = np.empty((n, self.dim, self.legs))
+        rate = np.empty((n, self.dim, self.legs))
+        theta = np.empty(n)
+        if dt > 0.0 and n > 0:
+            trace = self._run_steady(dt, n, value, rate, theta)
+            if trace is not None:
+                return Samples(value, rate, theta, trace)
+        for i in range(n):
+            self.advance(dt)
+            value[i], rate[i] = self.output()
+            theta[i] = self.theta
+        return Samples(value, rate, theta, None)
+
+    def resume(self, saved, samples, k, dt):
+        """Back to where the generator was after the ``k``-th of ``samples``, which
+        ``run(dt, ...)`` made from the state ``save()`` gave as ``saved``."""
+        self.restore(saved)
+        if k <= 0:
+            return
+        if samples.trace is None:
+            self.run(dt, k)   # step by step: the same numbers again
+            return
+        states, fields = samples.trace
+        self.z = states[k - 1].copy()
+        self._fz = (self.network, self.z.tobytes(), fields[k - 1])
+        self.theta = samples.theta[k - 1]
+
+    def _run_steady(self, dt, n, value, rate, theta):
+        if self.transition is not None or self.gait == STAND:
+            return None
+        period, net = self.shape.period, self.network
+        tau = dt * self.stride_frequency * period
+        if tau > self.max_steps * self.h_max:
+            return None
+        span = n * tau
+        m = max(1, math.ceil(span / self.h_max - 1e-9))
+        h = span / m
+        z0 = self.z
+        with np.errstate(over='ignore', invalid='ignore'):
+            f0 = self._field(z0)
+            out = net.rk4_samples(z0, h, 1, m, f0)
+            if out is None:
+                return None
+            nodes, node_fields = out
+            if not np.maximum.reduce(np.abs(nodes), axis=None) <= self.divergence_bound:
+                return None  # diverges on the way: step by step, so the guard acts in time
+        zs = np.empty((2 * m + 2, z0.size))   # states, then h x fields, at the steps
+        zs[0], zs[1:m + 1], zs[m + 1] = z0, nodes, f0
+        zs[m + 2:] = node_fields
+        zs[m + 1:] *= h
+        states = _hermite_weights(n, m) @ zs
+        states[-1] = nodes[-1]                      # the span ends on a step
+        fields = net.rhs_many(states)
+        fields[-1] = node_fields[-1]
+        self.z = nodes[-1]
+        self._fz = (net, self.z.tobytes(), node_fields[-1])
+        np.multiply(np.arange(1, n + 1), tau / period, out=theta)
+        theta += self.theta
+        self.theta = float(theta[-1])
+        mid, half = self._normalisation()
+        legs, cells = self.legs, self.cells
+        np.subtract(states.reshape(n, self.dim, cells)[:, :, :legs], mid, out=value)
+        value /= half
+        np.multiply(fields.reshape(n, self.dim, cells)[:, :, :legs], self.model_rate(),
+                    out=rate)
+        rate /= half
+        return states, fields
+
+    # -- saving and restoring (the lookahead's rewind) ---------------------------------
+
+    def save(self):
+        """Everything that ``advance``, ``switch`` and ``start`` change, for ``restore``."""
+        tr = self.transition
+        return (self.z.copy(), self.theta, self.gait, self.network, self.shape, tr,
+                None if tr is None else (tr.progress, tr.theta), self._fz, self._norm)
+
+    def restore(self, saved):
+        (z, self.theta, self.gait, self.network, self.shape, tr, progress, self._fz,
+         self._norm) = saved
+        self.z = z.copy()
+        self.transition = tr
+        if tr is not None:
+            tr.progress, tr.theta = progress
+
     def _field(self, z):
         """``network.rhs(z)``, remembered for the last state: the velocities of
         ``output()`` and the next step's k1 are the same evaluation. Keyed by the state's
@@ -385,18 +513,22 @@ class PatternGenerator:
             return self.transition.ranges()
         return self.shape.lo, self.shape.hi
 
+    def _normalisation(self):
+        """(mid, half), each (dim, 1): the ranges' centre and half-width now."""
+        norm = self._norm
+        if self.transition is None and norm is not None and norm[0] is self.shape:
+            return norm[1], norm[2]
+        lo, hi = self.ranges()
+        mid = 0.5 * (hi + lo)[:, None]
+        half = np.maximum(0.5 * (hi - lo), 1e-12)[:, None]
+        if self.transition is None:
+            self._norm = (self.shape, mid, half)
+        return mid, half
+
     def output(self):
         """Normalised signals of the leg cells: (value, rate), each (dim, legs); value in
         [-1, 1] over the active gait's cycle, rate in 1/s."""
-        norm = self._norm
-        if self.transition is None and norm is not None and norm[0] is self.shape:
-            mid, half = norm[1], norm[2]
-        else:
-            lo, hi = self.ranges()
-            mid = 0.5 * (hi + lo)[:, None]
-            half = np.maximum(0.5 * (hi - lo), 1e-12)[:, None]
-            if self.transition is None:
-                self._norm = (self.shape, mid, half)
+        mid, half = self._normalisation()
         legs = self.legs
         u = self.z.reshape(self.dim, self.cells)[:, :legs]
         du = self.derivative().reshape(self.dim, self.cells)[:, :legs]

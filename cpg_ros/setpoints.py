@@ -55,3 +55,31 @@ class SetpointMap:
             v += self.slope[0::2, None] * signal
             v += self.slope[1::2, None]
         return pos, vel
+
+    def run(self, signal, rate, dt):
+        """For each of n samples, ``advance(dt)`` then ``apply``: ``signal``, ``rate`` (n, 2,
+        legs) -> positions and velocities (n, 2 legs), hip, knee per leg. Without a ramp, all
+        samples at once."""
+        n = signal.shape[0]
+        pos = np.empty((n, self.legs, 2))
+        vel = np.empty((n, self.legs, 2))
+        if np.count_nonzero(self.slope):   # ramping: sample by sample
+            for i in range(n):
+                self.advance(dt)
+                p, v = self.apply(signal[i], rate[i])
+                pos[i].reshape(-1)[:] = p
+                vel[i].reshape(-1)[:] = v
+            return pos.reshape(n, 2 * self.legs), vel.reshape(n, 2 * self.legs)
+        amp, off = self.value[0::2, None], self.value[1::2, None]
+        p = pos.transpose(0, 2, 1)         # views (n, 2, legs)
+        np.multiply(signal, amp, out=p)
+        p += off
+        np.multiply(rate, amp, out=vel.transpose(0, 2, 1))
+        return pos.reshape(n, 2 * self.legs), vel.reshape(n, 2 * self.legs)
+
+    def save(self):
+        return self.value.copy(), self.target.copy(), self.slope.copy()
+
+    def restore(self, saved):
+        value, target, slope = saved
+        self.value, self.target, self.slope = value.copy(), target.copy(), slope.copy()

@@ -242,13 +242,13 @@ def test_diagnostics_report_rate_and_gait(rig):
 
 
 def test_stall_lands_where_the_clock_says(rig):
-    gen = rig.node.generator
-    assert rig.spin_until(lambda: gen.theta > 0.2)
-    t0, th0 = time.monotonic(), gen.theta
+    la = rig.node.lookahead          # the phase of the last sample published
+    assert rig.spin_until(lambda: la.theta > 0.2)
+    t0, th0 = time.monotonic(), la.theta
     time.sleep(0.5)                 # the executor stalls
     rig.spin_for(0.05)
     elapsed = time.monotonic() - t0
-    assert gen.theta - th0 == pytest.approx(elapsed, abs=0.03)  # 1 stride per second
+    assert la.theta - th0 == pytest.approx(elapsed, abs=0.03)  # 1 stride per second
 
 
 @pytest.mark.parametrize('params,words', [

@@ -143,3 +143,18 @@ def test_fast_rk4_paths_match_a_plain_rk4(n):
     ours = net.rk4(z, 0.05, 7)
     assert ours is not None
     assert np.allclose(ours, _plain_rk4(net, z, 0.05, 7), rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize('n', [2, 20])  # generated Python and numpy paths
+def test_rk4_samples_are_successive_rk4_calls(n):
+    """The lookahead's batch of steps gives exactly the numbers of one call per step."""
+    rng = np.random.default_rng(n + 1)
+    net = make(n, *rng.uniform(-0.05, 0.05, 4))
+    z = rng.normal(scale=0.5, size=net.size)
+    states, fields = net.rk4_samples(z, 0.03, 2, 5)
+    assert states.shape == fields.shape == (5, net.size)
+    k1 = None
+    for i in range(5):
+        z, k1 = net.rk4(z, 0.03, 2, k1, field=True)
+        assert np.array_equal(states[i], z) and np.array_equal(fields[i], k1)
+    assert np.allclose(fields[-1], net.rhs(z), rtol=1e-12, atol=1e-14)

@@ -1,0 +1,210 @@
+"""The node's lookahead: samples computed ahead equal the step-by-step engine, and nothing
+that changes the engine is delayed by them (no ROS)."""
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from cpg_ros.gaits import load_library
+from cpg_ros.limit_cycle import compute
+from cpg_ros.lookahead import Lookahead
+from cpg_ros.pattern_generator import PatternGenerator
+from cpg_ros.phases import upward_crossings
+from cpg_ros.setpoints import SetpointMap
+
+LIB = load_library()
+GAITS = LIB.gaits(4)
+CYCLES = {name: compute(g.network(), g.pattern) for name, g in GAITS.items()
+          if name in ('walk', 'trot')}
+PERIOD_NS = 1_000_000          # 1 kHz
+DT = PERIOD_NS * 1e-9
+TOL, VTOL = 3e-6, 1e-4   # rad and rad/s: the batched engine's integration error (0.3 rad
+#                          amplitude, velocities up to about 8 rad/s at 2 strides per second)
+
+
+def engine():
+    return PatternGenerator(GAITS, CYCLES, 'walk', stride_frequency=2.0)
+
+
+class StepByStep:
+    """The reference: one advance of the engine per tick, as the node did before."""
+
+    def __init__(self):
+        self.gen, self.sp = engine(), SetpointMap(4)
+
+    def tick(self, dt=DT):
+        self.gen.advance(dt)
+        self.sp.advance(dt)
+        pos, vel = self.sp.apply(*self.gen.output())
+        return pos.copy(), vel.copy()
+
+
+def served(la, now):
+    pos, vel, t = la.sample(now)
+    out = np.array(pos), np.array(vel), t
+    if la.exhausted:
+        la.prefetch()
+    return out
+
+
+def test_run_steady_stays_on_the_step_by_step_engine_and_switches_exactly():
+    """PatternGenerator.run: a steady gait, integrated in steps of up to h_max and sampled
+    between them, within 1e-5 (of the [-1, 1] signal) of one RK4 step per tick; a switch,
+    step by step, gives the same numbers as advance() then output()."""
+    a, b = engine(), engine()
+    for chunk in range(30):
+        if chunk == 10:
+            b.restore(a.save())        # from the same state
+            assert a.switch('trot') and b.switch('trot')
+        s = a.run(DT, 40)
+        assert (s.trace is None) == (a.switching or b.switching or chunk in (10, 11))
+        for i in range(40):
+            b.advance(DT)
+            v, r = b.output()
+            if s.trace is None:
+                assert np.array_equal(s.value[i], v) and np.array_equal(s.rate[i], r)
+            else:
+                assert np.allclose(s.value[i], v, rtol=0, atol=1e-5)
+                assert np.allclose(s.rate[i], r, rtol=0, atol=1e-4 * np.abs(r).max())
+            assert s.theta[i] == pytest.approx(b.theta, abs=1e-12)
+    assert np.allclose(a.z, b.z, atol=1e-5)
+
+
+def test_resume_puts_the_engine_at_a_served_sample():
+    for switching in (False, True):
+        gen = engine()
+        if switching:
+            gen.switch('trot')
+        saved = gen.save()
+        s = gen.run(DT, 30)
+        gen.resume(saved, s, 12, DT)
+        assert gen.theta == s.theta[11]
+        again = gen.run(DT, 18)       # and carries on as if the batch had stopped there
+        assert np.allclose(again.value, s.value[12:], atol=1e-6)
+        assert (s.trace is None) == switching
+
+
+@pytest.mark.parametrize('name', ['walk', 'pronk'])
+def test_run_phase_accuracy_over_100_strides(name):
+    """Phases of the batched engine stay within 0.002 cycle of solve_ivp (rtol 1e-9)."""
+    pg = PatternGenerator(GAITS, CYCLES | {'pronk': compute(GAITS['pronk'].network(),
+                                                            GAITS['pronk'].pattern)}, name)
+    rate, batch = 1000.0, 50
+    z0 = pg.z.copy()
+    period = pg.shape.period
+    ticks = int(100 * rate)
+    tail = int(3 * rate)
+    xs = np.empty((8, tail))
+    for start in range(0, ticks, batch):
+        s = pg.run(1.0 / rate, batch)
+        assert s.trace is not None
+        for i in range(batch):
+            k = start + i - (ticks - tail)
+            if k >= 0:
+                xs[:, k] = s.trace[0][i, :8]
+    model_t = (np.arange(ticks - tail, ticks) + 1) / rate * period
+    ref = solve_ivp(GAITS[name].network(), (0.0, model_t[-1]), z0, method='DOP853',
+                    rtol=1e-9, atol=1e-12, t_eval=model_t).y[:8]
+    for cell in range(8):
+        level = 0.5 * (ref[cell].max() + ref[cell].min())
+        inner = (model_t[0] + 0.1 * period, model_t[-1] - 0.1 * period)  # not the edges
+
+        def crossings(x):
+            c = upward_crossings(model_t, x, level)
+            return c[(c > inner[0]) & (c < inner[1])]
+        ours, theirs = crossings(xs[cell]), crossings(ref[cell])
+        assert ours.size == theirs.size >= 2
+        assert np.max(np.abs(ours - theirs)) / period < 0.002
+
+
+def test_setpoint_run_equals_advance_then_apply():
+    a, b = SetpointMap(4), SetpointMap(4)
+    rng = np.random.default_rng(3)
+    sig, rate = rng.uniform(-1, 1, (30, 2, 4)), rng.normal(size=(30, 2, 4))
+    for sp in (a, b):
+        sp.set('hip_amplitude', 0.5, 10.0)     # a ramp over 0.1 s: ends inside the batch
+    pos, vel = a.run(sig, rate, 0.005)
+    for i in range(30):
+        b.advance(0.005)
+        p, v = b.apply(sig[i], rate[i])
+        assert np.array_equal(pos[i], p) and np.array_equal(vel[i], v)
+    pos, vel = a.run(sig, rate, 0.005)          # steady now: all at once
+    for i in range(30):
+        b.advance(0.005)
+        p, v = b.apply(sig[i], rate[i])
+        assert np.allclose(pos[i], p, rtol=0, atol=1e-15) and np.array_equal(vel[i], v)
+
+
+def test_samples_on_the_grid_equal_the_step_by_step_engine():
+    ref = StepByStep()
+    la = Lookahead(engine(), SetpointMap(4), PERIOD_NS)
+    t0 = 5_000_000_000
+    for k in range(300):
+        jitter = 0 if k == 0 else (137_000 if k % 3 else -211_000)  # the first anchors
+        now = t0 + k * PERIOD_NS + jitter
+        pos, vel, t = served(la, now)
+        assert t == t0 + k * PERIOD_NS       # the sample's time, the stamp
+        rp, rv = ref.tick()
+        assert np.allclose(pos, rp, rtol=0, atol=TOL)
+        assert np.allclose(vel, rv, rtol=0, atol=VTOL)
+    assert 1 < la.depth_limit <= 25          # computed ahead, 25 ms at most
+
+
+def test_late_tick_takes_the_sample_of_its_time():
+    ref = StepByStep()
+    la = Lookahead(engine(), SetpointMap(4), PERIOD_NS)
+    t0 = 10 ** 9
+    served(la, t0)
+    ref.tick()
+    for late in (3, 45):                      # inside and beyond the batch
+        pos, vel, t = served(la, t0 + late * PERIOD_NS + 100)
+        assert t == t0 + late * PERIOD_NS
+        rp, rv = ref.tick(late * DT)          # the reference jumps the same time
+        assert np.allclose(pos, rp, atol=TOL) and np.allclose(vel, rv, atol=VTOL)
+        t0 += late * PERIOD_NS
+    # an early tick never serves the same sample twice
+    _, _, t1 = served(la, t0 + PERIOD_NS - 400_000)
+    _, _, t2 = served(la, t0 + PERIOD_NS + 10)
+    assert t2 == t1 + PERIOD_NS
+
+
+def test_switch_and_parameter_take_effect_at_the_last_sample_served():
+    """A switch between ticks acts from the sample just published, not from the end of the
+    samples computed ahead: the same numbers as switching the step-by-step engine then."""
+    ref = StepByStep()
+    gen, sp = engine(), SetpointMap(4)
+    la = Lookahead(gen, sp, PERIOD_NS)
+    t0 = 0
+    for k in range(1, 200):
+        if k == 57:
+            la.rewind()
+            assert gen.switch('trot') and ref.gen.switch('trot')
+        if k == 131:
+            la.rewind()
+            sp.set('knee_offset', 0.2, 2.0)
+            ref.sp.set('knee_offset', 0.2, 2.0)
+        pos, vel, t = served(la, t0 + k * PERIOD_NS)
+        assert t == k * PERIOD_NS
+        rp, rv = ref.tick()
+        assert np.allclose(pos, rp, rtol=0, atol=TOL), k
+        assert np.allclose(vel, rv, rtol=0, atol=VTOL), k
+    la.rewind()
+    assert np.allclose(gen.z, ref.gen.z, atol=1e-5)
+    assert la.theta == pytest.approx(ref.gen.theta, abs=1e-12)
+
+
+def test_reanchor_and_new_period_restart_the_grid_from_the_last_sample():
+    ref = StepByStep()
+    la = Lookahead(engine(), SetpointMap(4), PERIOD_NS)
+    for k in range(1, 8):
+        served(la, k * PERIOD_NS)
+        ref.tick()
+    la.reanchor()                    # e.g. sim time restarted: no time passes
+    pos, _, t = served(la, 123)
+    assert t == 123
+    assert np.allclose(pos, ref.tick()[0], atol=TOL)
+    la.set_period(5_000_000)         # 200 Hz
+    assert la.depth_limit == 5
+    pos, _, t = served(la, 10_000_000)
+    assert t == 10_000_000
+    assert np.allclose(pos, ref.tick(0.005)[0], atol=TOL)
