@@ -88,21 +88,18 @@ class Lookahead:
 
     def rewind(self):
         """Put the engine back at the last sample served and drop the samples computed
-        beyond it. Counters and the divergence flag keep their values: the replayed steps
-        were counted already."""
+        beyond it (the generator's counters and divergence flag keep their values)."""
         if not self.count:
             return
         self.base += self.cursor * self.period_ns
         if self.cursor == self.count:  # the engine is at the last sample already
             self.cursor = self.count = 0
             return
-        gen, sp = self.generator, self.setpoints
-        keep = (gen.resets, gen.skipped_periods, getattr(gen, 'diverged', False))
-        gen.resume(self._saved[0], self._samples, self.cursor, self.dt)
-        sp.restore(self._saved[1])
         k = self.cursor
-        sp.run(self._samples.value[:k], self._samples.rate[:k], self.dt)
-        gen.resets, gen.skipped_periods, gen.diverged = keep
+        self.generator.resume(self._saved[0], self._samples, k)
+        sp = self.setpoints
+        sp.restore(self._saved[1])
+        sp.run(self._samples.value[:k], self._samples.rate[:k], self.dt)  # the ramps again
         self.cursor = self.count = 0
 
     # -- computing -------------------------------------------------------------------

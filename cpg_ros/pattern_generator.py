@@ -36,7 +36,8 @@ class Samples(NamedTuple):
     value: np.ndarray
     rate: np.ndarray
     theta: np.ndarray
-    trace: Optional[Tuple[np.ndarray, np.ndarray]]
+    steady: Optional[Tuple[np.ndarray, np.ndarray]]   # states and fields at the samples
+    steps: Optional[list]                             # save() after each step otherwise
 
 
 @dataclass
@@ -286,8 +287,9 @@ class PatternGenerator:
     def run(self, dt, n):
         """``n`` times ``advance(dt)``, each followed by ``output()``: for the node's
         lookahead. Returns ``Samples``: the outputs (value, rate), each (n, dim, legs), the
-        reference phase (strides) after each step (n,), and, for a steady gait, the states
-        and fields at the samples (for ``resume``).
+        reference phase (strides) after each step (n,), and what ``resume`` needs: for a
+        steady gait the states and fields at the samples, otherwise ``save()`` after each
+        step.
 
         A steady gait is integrated with steps of up to ``h_max`` over the whole span and
         sampled by cubic Hermite interpolation between the steps (from the states and the
@@ -299,25 +301,28 @@ class PatternGenerator:
         rate = np.empty((n, self.dim, self.legs))
         theta = np.empty(n)
         if dt > 0.0 and n > 0:
-            trace = self._run_steady(dt, n, value, rate, theta)
-            if trace is not None:
-                return Samples(value, rate, theta, trace)
+            steady = self._run_steady(dt, n, value, rate, theta)
+            if steady is not None:
+                return Samples(value, rate, theta, steady, None)
+        steps = []
         for i in range(n):
             self.advance(dt)
             value[i], rate[i] = self.output()
             theta[i] = self.theta
-        return Samples(value, rate, theta, None)
+            steps.append(self.save())
+        return Samples(value, rate, theta, None, steps)
 
-    def resume(self, saved, samples, k, dt):
-        """Back to where the generator was after the ``k``-th of ``samples``, which
-        ``run(dt, ...)`` made from the state ``save()`` gave as ``saved``."""
-        self.restore(saved)
+    def resume(self, saved, samples, k):
+        """Back to where the generator was after the ``k``-th of ``samples``, which ``run``
+        made from the state ``save()`` gave as ``saved`` (counters keep their values)."""
         if k <= 0:
+            self.restore(saved)
             return
-        if samples.trace is None:
-            self.run(dt, k)   # step by step: the same numbers again
+        if samples.steady is None:
+            self.restore(samples.steps[k - 1])
             return
-        states, fields = samples.trace
+        self.restore(saved)
+        states, fields = samples.steady
         self.z = states[k - 1].copy()
         self._fz = (self.network, self.z.tobytes(), fields[k - 1])
         self.theta = samples.theta[k - 1]

@@ -57,11 +57,11 @@ def test_run_steady_stays_on_the_step_by_step_engine_and_switches_exactly():
             b.restore(a.save())        # from the same state
             assert a.switch('trot') and b.switch('trot')
         s = a.run(DT, 40)
-        assert (s.trace is None) == (a.switching or b.switching or chunk in (10, 11))
+        assert (s.steady is None) == (a.switching or b.switching or chunk in (10, 11))
         for i in range(40):
             b.advance(DT)
             v, r = b.output()
-            if s.trace is None:
+            if s.steady is None:
                 assert np.array_equal(s.value[i], v) and np.array_equal(s.rate[i], r)
             else:
                 assert np.allclose(s.value[i], v, rtol=0, atol=1e-5)
@@ -77,11 +77,14 @@ def test_resume_puts_the_engine_at_a_served_sample():
             gen.switch('trot')
         saved = gen.save()
         s = gen.run(DT, 30)
-        gen.resume(saved, s, 12, DT)
+        gen.resume(saved, s, 12)
         assert gen.theta == s.theta[11]
         again = gen.run(DT, 18)       # and carries on as if the batch had stopped there
-        assert np.allclose(again.value, s.value[12:], atol=1e-6)
-        assert (s.trace is None) == switching
+        assert (s.steady is None) == switching
+        if switching:                 # step by step: exactly the same
+            assert np.array_equal(again.value, s.value[12:])
+        else:                         # from a sampled state, with other steps
+            assert np.allclose(again.value, s.value[12:], rtol=0, atol=1e-6)
 
 
 @pytest.mark.parametrize('name', ['walk', 'pronk'])
@@ -97,11 +100,11 @@ def test_run_phase_accuracy_over_100_strides(name):
     xs = np.empty((8, tail))
     for start in range(0, ticks, batch):
         s = pg.run(1.0 / rate, batch)
-        assert s.trace is not None
+        assert s.steady is not None
         for i in range(batch):
             k = start + i - (ticks - tail)
             if k >= 0:
-                xs[:, k] = s.trace[0][i, :8]
+                xs[:, k] = s.steady[0][i, :8]
     model_t = (np.arange(ticks - tail, ticks) + 1) / rate * period
     ref = solve_ivp(GAITS[name].network(), (0.0, model_t[-1]), z0, method='DOP853',
                     rtol=1e-9, atol=1e-12, t_eval=model_t).y[:8]

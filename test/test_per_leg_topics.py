@@ -28,3 +28,23 @@ def test_per_leg_topics(per_leg):
         assert not result.successful and 'read-only' in result.reason
     finally:
         h.close()
+
+
+def test_only_topics_with_subscribers_are_sent_and_a_late_subscriber_is_served():
+    node = CpgNode(node_name='cpg_node_heard', parameter_overrides=[
+        Parameter('rate_hz', value=500.0)])
+    h = Harness(node)
+    try:
+        ns = '/' + node.get_name()
+        allm = h.collect(JointState, ns + '/joint_setpoints')
+        assert h.spin_until(lambda: len(allm) > 20)
+        assert node._legs_heard == []            # no subscriber on ~/legs/*: nothing sent
+        fore = h.collect(JointState, ns + '/legs/left_fore')
+        assert h.spin_until(lambda: len(fore) > 20, 5.0)
+        assert [p for p, _, _ in node._legs_heard] == [node.leg_pubs[2]]
+        m = fore[-1]
+        assert list(m.name) == ['left_fore_hip', 'left_fore_knee']
+        same = [a for a in allm if a.header.stamp == m.header.stamp]
+        assert same and list(same[0].position[4:6]) == list(m.position)
+    finally:
+        h.close()
