@@ -133,7 +133,7 @@ def node_run(legs, rate, per_leg, seconds, warmup):
         node = ch.start(argv, env)
         res, cpu, _ = benchlib.listen(ch, env, '/cpg_node/joint_setpoints', seconds,
                                       warmup=warmup, watch=[node])
-    return 100.0 * cpu[node.pid], res['stamp']['rate_hz'], res['stamp']['p99_us']
+    return 100.0 * cpu[node.pid], res['stamp']['rate_hz'], res['recv']['p99_us']
 
 
 def as_process(legs_list, rates, seconds, warmup, rounds):
@@ -155,7 +155,7 @@ def as_process(legs_list, rates, seconds, warmup, rounds):
         rows.append([f'{rate:g}', 'yes' if per_leg else 'no', n, f'{cpu:.1f}',
                      f'{achieved:.1f}', f'{p99:.0f}', 'yes' if ok else 'no'])
     out = benchlib.table(rows, ['rate Hz', 'per-leg topics', 'legs', 'CPU % core',
-                                'achieved Hz', 'stamp jitter p99 us', 'sustained'])
+                                'achieved Hz', 'recv jitter p99 us', 'sustained'])
     lines = [out, '']
     for (rate, per_leg), n in sorted(best.items()):
         lines.append(f'largest sustained at {rate:g} Hz, per-leg topics '

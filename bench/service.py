@@ -4,9 +4,10 @@ publishing rate under 100 calls a second.
 ``python bench/service.py [--rounds R] [--seconds S] [--quick]``
 
 cpg_node (4 legs, ``rate_hz`` 1000) runs as a process; ``_listener.py`` (another process)
-measures the rate and jitter of ``~/joint_setpoints`` from the header stamps; this process
-is the client (``std_srvs/Trigger``, an rclpy SingleThreadedExecutor spun until each answer).
-Each round has three windows, in turn: no calls; calls at 10/s; calls at 100/s. Every
+measures the rate of ``~/joint_setpoints`` from the header stamps and the jitter from its
+receive times (the stamps are the samples' grid times, see ``cpg_ros/lookahead.py``); this
+process is the client (``std_srvs/Trigger``, an rclpy SingleThreadedExecutor spun until
+each answer). Each round has three windows, in turn: no calls; calls at 10/s; calls at 100/s. Every
 call switches gait (walk and trot alternately), so the node is steering most of the time at
 100/s. Round trip = ``call_async`` to the answer in this process. CPU of the node from
 /proc/<pid>/stat over each window.
@@ -75,8 +76,8 @@ def window(ch, env, node_proc, client, executor, rate, seconds):
         stop.set()
         cth.join()
     res, cpu, span = out['res']
-    return {'rate': res['stamp']['rate_hz'], 'p99': res['stamp']['p99_us'],
-            'max': res['stamp']['max_us'], 'cpu': 100.0 * cpu[node_proc.pid],
+    return {'rate': res['stamp']['rate_hz'], 'p99': res['recv']['p99_us'],
+            'max': res['recv']['max_us'], 'cpu': 100.0 * cpu[node_proc.pid],
             'rtts': rtts, 'ok': sum(answers), 'calls': len(answers),
             'call_span': answers.end - answers.start}
 
@@ -110,7 +111,7 @@ def main(argv=None):
                     results[rate].append(w)
                     rt = benchlib.percentiles(w['rtts']) if w['rtts'] else [float('nan')] * 2
                     print(f'round {r + 1} calls/s {rate:>3}: rate {w["rate"]:7.1f} Hz, '
-                          f'jitter p99 {w["p99"]:6.0f} us, node CPU {w["cpu"]:5.1f} %, '
+                          f'recv jitter p99 {w["p99"]:6.0f} us, node CPU {w["cpu"]:5.1f} %, '
                           f'{w["calls"]} calls ({w["ok"]} ok), round trip p50/p99 '
                           f'{rt[0] * 1e3:.2f} / {rt[1] * 1e3:.2f} ms', flush=True)
             if not node.alive():
@@ -132,7 +133,7 @@ def main(argv=None):
                      f'{med([w["cpu"] for w in ws]):.1f}'])
     print()
     print(benchlib.table(rows, ['calls/s asked', 'calls/s made', 'round trip p50 / p99 ms',
-                                'publishing rate Hz', 'stamp jitter p99 us',
+                                'publishing rate Hz', 'recv jitter p99 us',
                                 'node CPU % core']))
     return 0
 
