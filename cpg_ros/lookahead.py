@@ -18,7 +18,8 @@ computing ahead: before anything changes the engine (a gait switch, a parameter)
 How many ticks go in a batch is a matter of cost (it moves the values only within the
 integration error): at most ``horizon`` seconds' worth (and ``max_depth``); a batch that
 took longer than 0.7 period (the next tick would wait) halves the next one, which then
-grows back by one a batch.
+grows back by one a batch. During a switch, which is integrated step by step and costs
+more a step, one tick ahead: computing more at once would only make one tick wait.
 """
 
 import array
@@ -116,7 +117,8 @@ class Lookahead:
 
     def _fill(self):
         gen, sp = self.generator, self.setpoints
-        depth = self.depth
+        switching = gen.switching   # step by step anyway: one tick ahead, as work allows
+        depth = 1 if switching else self.depth
         self._saved = (gen.save(), sp.save())
         t0 = time.perf_counter()
         self._samples = samples = gen.run(self.dt, depth)
@@ -126,6 +128,8 @@ class Lookahead:
         self._pos = array.array('d', pos.tobytes())    # a tick takes a slice
         self._vel = array.array('d', vel.tobytes())
         self.cursor, self.count = 0, depth
+        if switching:
+            return
         if time.perf_counter() - t0 > 0.7 * self.dt:  # the next tick would wait
             self.depth = max(1, depth // 2)
         elif depth < self.depth_limit:
