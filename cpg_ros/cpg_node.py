@@ -32,6 +32,7 @@ HEXAPOD_LEGS = ['left_hind', 'right_hind', 'left_middle', 'right_middle', 'left_
                 'right_fore']
 DEFAULT_GAIT = {4: 'walk', 6: 'tripod'}
 LATE_FACTOR = 1.5  # a tick later than this many periods after the previous one is late
+REFRESH_NS = 25_000_000  # subscribers and clock offset looked up at most this often
 
 
 def default_leg_names(legs):
@@ -214,7 +215,7 @@ class CpgNode(LifecycleNode):
                 self.setpoints.set(p.name, p.value, self._stride_frequency())
             elif p.name == 'use_sim_time':
                 self._clk = self._tick_clock()
-                self._last_ns = None
+                self._last_ns = self._refreshed = None
                 if self.lookahead is not None:
                     self.lookahead.reanchor()
 
@@ -335,7 +336,7 @@ class CpgNode(LifecycleNode):
         if self.timer is not None:
             self.destroy_timer(self.timer)
         self._period = 1.0 / float(self.get_parameter('rate_hz').value)
-        self._last_ns = None
+        self._last_ns = self._refreshed = None
         self._clk = self._tick_clock()
         self.lookahead.set_period(self._period_ns())
         self.timer = self.create_timer(self._period, self._tick, clock=self._clk)
@@ -356,7 +357,9 @@ class CpgNode(LifecycleNode):
         pos, vel, t_ns = la.sample(now)
         if la.cursor == 1:          # a new batch
             self._check_divergence()
-            self._refresh()
+            if self._refreshed is None or not 0 <= now - self._refreshed < REFRESH_NS:
+                self._refresh()
+                self._refreshed = now
         msg = self._msg
         stamp = msg.header.stamp
         stamp.sec, stamp.nanosec = divmod(t_ns + self._offset_ns, 1_000_000_000)
@@ -374,10 +377,10 @@ class CpgNode(LifecycleNode):
             la.prefetch()
 
     def _refresh(self):
-        """Once a batch (see ``lookahead``): the node clock's offset from the tick clock,
-        and which setpoint topics have subscribers (volatile topics: a message nobody
-        hears is lost anyway, so it is not sent; a new subscriber is served from the next
-        batch)."""
+        """At a new batch, at most every ``REFRESH_NS`` (see ``lookahead``): the node
+        clock's offset from the tick clock, and which setpoint topics have subscribers
+        (volatile topics: a message nobody hears is lost anyway, so it is not sent; a new
+        subscriber is served within 25 ms)."""
         ros_clock = self.get_clock()
         self._offset_ns = 0
         if self._clk is not ros_clock:

@@ -66,14 +66,23 @@ def stand_shape(equilibrium, like):
 
 
 def _sample(waveform, phases):
-    """waveform (samples, dim) at each of ``phases`` (cells,) -> (dim, cells)."""
+    """waveform (samples, dim) at ``phases`` (..., cells) -> (..., dim, cells), linearly
+    interpolated."""
     samples = waveform.shape[0]
     pos = np.mod(phases, 1.0) * samples
     i0 = pos.astype(np.intp)
-    frac = pos - i0
+    frac = (pos - i0)[..., None]
     i0 %= samples
-    i1 = (i0 + 1) % samples
-    return (waveform[i0] * (1.0 - frac)[:, None] + waveform[i1] * frac[:, None]).T
+    i1 = i0 + 1
+    i1 %= samples
+    out = waveform[i0] * (1.0 - frac)
+    out += waveform[i1] * frac
+    return np.swapaxes(out, -1, -2)
+
+
+def _smoothstep_array(s):
+    s = np.clip(s, 0.0, 1.0)
+    return s * s * (3.0 - 2.0 * s)
 
 
 @functools.lru_cache(maxsize=64)
@@ -108,6 +117,9 @@ class Transition:
         self.progress = 0.0                    # strides since the start
         delta = np.mod(dst.phases - src.phases + 0.5, 1.0) - 0.5  # in [-0.5, 0.5)
         self.delta = delta
+        self._both = None   # both waveforms side by side: one lookup for the two
+        if src.waveform.shape[0] == dst.waveform.shape[0]:
+            self._both = np.concatenate([src.waveform, dst.waveform], axis=1)
 
     @property
     def length(self):
@@ -139,13 +151,26 @@ class Transition:
 
     def reference(self, theta, progress):
         """The steering target, (dim, cells), at reference phase ``theta``."""
-        w = self.weight(progress)
-        ph = theta + self.src.phases + w * self.delta
-        if w <= 0.0:
-            return _sample(self.src.waveform, ph)
-        if w >= 1.0:
-            return _sample(self.dst.waveform, ph)
-        return (1.0 - w) * _sample(self.src.waveform, ph) + w * _sample(self.dst.waveform, ph)
+        return self.references(np.array([theta]), np.array([progress]))[0]
+
+    def references(self, theta, progress):
+        """``reference`` at many (theta, progress), arrays of one shape S -> S + (dim,
+        cells), in one go."""
+        w = _smoothstep_array(progress / self.duration)[..., None]
+        ph = theta[..., None] + self.src.phases + w * self.delta
+        if self._both is not None:
+            ab = _sample(self._both, ph)
+            dim = self.src.waveform.shape[1]
+            a, b = ab[..., :dim, :], ab[..., dim:, :]
+        else:
+            a = _sample(self.src.waveform, ph)
+            b = _sample(self.dst.waveform, ph)
+        w = w[..., None]
+        return a * (1.0 - w) + w * b
+
+    def gains(self, progress):
+        """``gain_at`` at every element of ``progress``."""
+        return np.array([self.gain_at(p) for p in progress.ravel()]).reshape(progress.shape)
 
     def snapshot(self):
         """The shape the reference has now (to start another switch from mid-way)."""
@@ -189,6 +214,7 @@ class PatternGenerator:
         self.z = None
         self._fz = None     # (network, state bytes, rhs): the last vector field evaluated
         self._norm = None   # (shape, mid, half): the steady normalisation of output()
+        self._steer_at = None  # (transition, progress, theta, gain, reference) at the state
         self.start(gait)
 
     # -- gait selection --------------------------------------------------------------
@@ -440,28 +466,49 @@ class PatternGenerator:
         if use * tr.period() > self.max_steps * self.h_max:
             self._finish_transition()  # a stall longer than the switch: land directly
             return strides - use
-        net = self.network if self.gait != STAND else None
+        rhs = self.network.rhs if self.gait != STAND else None
         steps = max(1, math.ceil(use * tr.period() / self.h_max - 1e-9))
         ds = use / steps
+        # every stage's (progress, phase) is known in advance: references all at once
+        k = np.arange(steps) * ds
+        p0, th0 = tr.progress + k, tr.theta + k
+        stage = np.array([0.0, 0.5 * ds, ds])
+        ps = p0[:, None] + stage
+        refs = tr.references(th0[:, None] + stage, ps).reshape(steps, 3, -1)
+        gains = tr.gains(ps).tolist()
+        hs = [ds * tr.period(p) for p in p0.tolist()]
         z = self.z
-        for _ in range(steps):
-            p0 = tr.progress
-            h = ds * tr.period(p0)
-            th0 = tr.theta
-            p_mid, p1 = p0 + 0.5 * ds, p0 + ds
-
-            def f(zz, th, p):
-                u = zz.reshape(self.dim, self.cells)
-                steer = tr.gain_at(p) * (tr.reference(th, p) - u)
-                if net is None:
-                    return steer.reshape(-1)
-                return net.rhs(zz) + steer.reshape(-1)
-            k1 = f(z, th0, p0)
-            k2 = f(z + (0.5 * h) * k1, th0 + 0.5 * ds, p_mid)
-            k3 = f(z + (0.5 * h) * k2, th0 + 0.5 * ds, p_mid)
-            k4 = f(z + h * k3, th0 + ds, p1)
-            z = z + (h / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
-            tr.progress, tr.theta = p1, th0 + ds
+        for i in range(steps):
+            g0, gm, g1 = gains[i]
+            r0, rm, r1 = refs[i]
+            h = hs[i]
+            k1 = r0 - z
+            k1 *= g0
+            if rhs is not None:
+                k1 += rhs(z)
+            t = z + (0.5 * h) * k1
+            k2 = rm - t
+            k2 *= gm
+            if rhs is not None:
+                k2 += rhs(t)
+            t = z + (0.5 * h) * k2
+            k3 = rm - t
+            k3 *= gm
+            if rhs is not None:
+                k3 += rhs(t)
+            t = z + h * k3
+            k4 = r1 - t
+            k4 *= g1
+            if rhs is not None:
+                k4 += rhs(t)
+            k2 += k3
+            k2 *= 2.0
+            k2 += k1
+            k2 += k4
+            k2 *= h / 6.0
+            z = z + k2
+        tr.progress, tr.theta = float(p0[-1] + ds), float(th0[-1] + ds)
+        self._steer_at = (tr, tr.progress, tr.theta, g1, r1)   # for derivative()
         self.z = z
         self.theta = tr.theta
         self._guard()
@@ -506,11 +553,16 @@ class PatternGenerator:
         if tr is None:
             dz = self._field(self.z)
         else:
-            u = self.z.reshape(self.dim, self.cells)
-            dz = (tr.gain_at(tr.progress) * (tr.reference(tr.theta, tr.progress) - u)
-                  ).reshape(-1)
+            at = self._steer_at
+            if at is not None and at[0] is tr and at[1] == tr.progress and at[2] == tr.theta:
+                gain, ref = at[3], at[4]      # the last stage of the last step
+            else:
+                gain = tr.gain_at(tr.progress)
+                ref = tr.reference(tr.theta, tr.progress).reshape(-1)
+            dz = ref - self.z
+            dz *= gain
             if self.gait != STAND:
-                dz = dz + self.network.rhs(self.z)
+                dz += self.network.rhs(self.z)
         return dz * self.model_rate()
 
     def ranges(self):

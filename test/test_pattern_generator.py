@@ -9,7 +9,8 @@ from scipy.integrate import solve_ivp
 
 from cpg_ros.gaits import load_library
 from cpg_ros.limit_cycle import compute
-from cpg_ros.pattern_generator import STAND, PatternGenerator
+from cpg_ros.pattern_generator import (STAND, PatternGenerator, Transition, cycle_shape,
+                                       smoothstep)
 from cpg_ros.phases import upward_crossings
 from cpg_ros.switch_metrics import run_switch
 
@@ -195,3 +196,28 @@ def test_hexapod_switches_meet_the_same_requirements():
         lands.append(trial.strides_to_land)
         assert trial.max_step <= 2.0 * trial.steady_step, (a, b)
     assert np.median(lands) <= 2.0 and max(lands) <= 4.0
+
+
+def test_steering_references_all_at_once_equal_the_definition():
+    """Transition.references: at each (theta, progress), the old and new waveforms, linearly
+    interpolated at theta + old phase + w delta, blended with weight w = smoothstep."""
+    src, dst = cycle_shape(CYCLES['walk']), cycle_shape(CYCLES['pronk'])
+    tr = Transition(src, dst, 0.3, 1.0, 0.25, 4.0)
+    rng = np.random.default_rng(5)
+    theta, prog = rng.uniform(-2, 3, (4, 3)), rng.uniform(-0.1, 1.3, (4, 3))
+    got = tr.references(theta, prog)
+    assert got.shape == (4, 3, 2, 8)
+
+    def lerp(wave, ph):
+        n = wave.shape[0]
+        x = (ph % 1.0) * n
+        i = int(np.floor(x))
+        f = x - i
+        return (1 - f) * wave[i % n] + f * wave[(i + 1) % n]
+    for idx in np.ndindex(4, 3):
+        w = smoothstep(prog[idx])
+        for c in range(8):
+            ph = theta[idx] + src.phases[c] + w * tr.delta[c]
+            want = (1 - w) * lerp(src.waveform, ph) + w * lerp(dst.waveform, ph)
+            assert np.allclose(got[idx][:, c], want, rtol=0, atol=1e-12)
+    assert np.allclose(tr.reference(theta[1, 2], prog[1, 2]), got[1, 2], atol=0)
