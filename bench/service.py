@@ -1,7 +1,7 @@
 """Round trip of ``~/set_gait/<gait>`` while cpg_node publishes at 1000 Hz, and the
 publishing rate under 100 calls a second.
 
-``python bench/service.py [--rounds R] [--seconds S] [--quick]``
+``python bench/service.py [--rounds R] [--seconds S] [--baseline DIR] [--quick]``
 
 cpg_node (4 legs, ``rate_hz`` 1000) runs as a process; ``_listener.py`` (another process)
 measures the rate of ``~/joint_setpoints`` from the header stamps and the jitter from its
@@ -86,6 +86,8 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument('--rounds', type=int, default=3)
     p.add_argument('--seconds', type=float, default=8.0)
+    p.add_argument('--baseline', default=None, help='also cpg_node from this source tree '
+                   '(git archive <commit> | tar -x -C DIR), in turn')
     p.add_argument('--quick', action='store_true')
     args = p.parse_args(argv)
     if args.quick:
@@ -100,22 +102,30 @@ def main(argv=None):
     client = rclpy.create_node('bench_service_client')
     executor = SingleThreadedExecutor()
     executor.add_node(client)
-    results = {0: [], 10: [], 100: []}
+    codes = ['current'] + (['baseline'] if args.baseline else [])
+    results = {(c, rate): [] for c in codes for rate in (0, 10, 100)}
     try:
-        with benchlib.Children() as ch:
-            node = ch.start([benchlib.bin_path('cpg_node'), '--ros-args', '-p',
-                             'rate_hz:=1000.0'], env)
-            for r in range(args.rounds):
-                for rate in (0, 10, 100):
-                    w = window(ch, env, node, client, executor, rate, args.seconds)
-                    results[rate].append(w)
-                    rt = benchlib.percentiles(w['rtts']) if w['rtts'] else [float('nan')] * 2
-                    print(f'round {r + 1} calls/s {rate:>3}: rate {w["rate"]:7.1f} Hz, '
-                          f'recv jitter p99 {w["p99"]:6.0f} us, node CPU {w["cpu"]:5.1f} %, '
-                          f'{w["calls"]} calls ({w["ok"]} ok), round trip p50/p99 '
-                          f'{rt[0] * 1e3:.2f} / {rt[1] * 1e3:.2f} ms', flush=True)
-            if not node.alive():
-                raise RuntimeError('cpg_node exited')
+        for r in range(args.rounds):
+            for code in codes:
+                cenv, cwd, argv = dict(env), None, [benchlib.bin_path('cpg_node')]
+                if code == 'baseline':   # python -m puts the working directory first
+                    cwd = cenv['PYTHONPATH'] = os.path.abspath(args.baseline)
+                    argv = [sys.executable, '-m', 'cpg_ros.cpg_node']
+                with benchlib.Children() as ch:
+                    node = ch.start(argv + ['--ros-args', '-p', 'rate_hz:=1000.0'], cenv,
+                                    cwd=cwd)
+                    for rate in (0, 10, 100):
+                        w = window(ch, env, node, client, executor, rate, args.seconds)
+                        results[(code, rate)].append(w)
+                        rt = (benchlib.percentiles(w['rtts']) if w['rtts']
+                              else [float('nan')] * 2)
+                        print(f'round {r + 1} {code} calls/s {rate:>3}: rate '
+                              f'{w["rate"]:7.1f} Hz, recv jitter p99 {w["p99"]:6.0f} us, '
+                              f'node CPU {w["cpu"]:5.1f} %, {w["calls"]} calls ({w["ok"]} '
+                              f'ok), round trip p50/p99 {rt[0] * 1e3:.2f} / '
+                              f'{rt[1] * 1e3:.2f} ms', flush=True)
+                    if not node.alive():
+                        raise RuntimeError('cpg_node exited')
     finally:
         executor.remove_node(client)
         client.destroy_node()
@@ -123,16 +133,16 @@ def main(argv=None):
         rclpy.try_shutdown()
     rows = []
     med = benchlib.median
-    for rate, ws in results.items():
+    for (code, rate), ws in results.items():
         rtts = [x for w in ws for x in w['rtts']]
         rt = benchlib.percentiles(rtts) if rtts else None
         achieved = sum(w['calls'] for w in ws) / max(sum(w['call_span'] for w in ws), 1e-9)
-        rows.append([rate, f'{achieved:.1f}' if rate else '-',
+        rows.append([code, rate, f'{achieved:.1f}' if rate else '-',
                      f'{rt[0] * 1e3:.2f} / {rt[1] * 1e3:.2f}' if rt else '-',
                      f'{med([w["rate"] for w in ws]):.1f}', f'{med([w["p99"] for w in ws]):.0f}',
                      f'{med([w["cpu"] for w in ws]):.1f}'])
     print()
-    print(benchlib.table(rows, ['calls/s asked', 'calls/s made', 'round trip p50 / p99 ms',
+    print(benchlib.table(rows, ['code', 'calls/s asked', 'calls/s made', 'round trip p50 / p99 ms',
                                 'publishing rate Hz', 'recv jitter p99 us',
                                 'node CPU % core']))
     return 0

@@ -19,7 +19,8 @@ How many ticks go in a batch is a matter of cost (it moves the values only withi
 integration error): at most ``horizon`` seconds' worth (and ``max_depth``); a batch that
 took longer than 0.7 period (the next tick would wait) halves the next one, which then
 grows back by one a batch. During a switch, which is integrated step by step and costs
-more a step, one tick ahead: computing more at once would only make one tick wait.
+more a step, each tick computes its own sample: computing more at once would only make one
+tick wait.
 """
 
 import array
@@ -82,8 +83,10 @@ class Lookahead:
 
     def prefetch(self):
         """After the last sample of a batch was served: compute the next batch now, so
-        that the next tick only picks its sample."""
-        if self.exhausted:
+        that the next tick only picks its sample. Not during a switch: its steps are
+        computed when a tick needs them (one at a time, and a switch or parameter change
+        in between, which switches make likely, wastes none)."""
+        if self.exhausted and not self.generator.switching:
             self.base += self.count * self.period_ns
             self._fill()
 
@@ -117,7 +120,7 @@ class Lookahead:
 
     def _fill(self):
         gen, sp = self.generator, self.setpoints
-        switching = gen.switching   # step by step anyway: one tick ahead, as work allows
+        switching = gen.switching   # step by step anyway: one sample at a time
         depth = 1 if switching else self.depth
         self._saved = (gen.save(), sp.save())
         t0 = time.perf_counter()

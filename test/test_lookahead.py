@@ -188,8 +188,8 @@ def test_switch_and_parameter_take_effect_at_the_last_sample_served():
             ref.sp.set('knee_offset', 0.2, 2.0)
         pos, vel, t = served(la, t0 + k * PERIOD_NS)
         assert t == k * PERIOD_NS
-        if gen.switching:   # step by step: only the next tick's sample is computed
-            assert la.count == 1
+        if gen.switching:   # step by step: each tick computes its own sample
+            assert la.count == 1 and la.exhausted
         rp, rv = ref.tick()
         assert np.allclose(pos, rp, rtol=0, atol=TOL), k
         assert np.allclose(vel, rv, rtol=0, atol=VTOL), k
