@@ -202,6 +202,26 @@ def test_lifecycle(rig):
     assert rig.spin_until(lambda: len(msgs) > n + 20)
 
 
+def test_stamps_are_the_node_clock_on_a_grid_of_one_period(rig):
+    """Each sample is stamped with its time on the node clock (ROS time): close to the
+    time it arrives, and the stamps one period apart (5 ms at the default 200 Hz), or a
+    whole number of periods where a late tick skipped samples."""
+    got = []
+    clock = rig.node.get_clock()
+    rig.probe.create_subscription(
+        JointState, rig.ns + '/joint_setpoints',
+        lambda m: got.append((m.header.stamp.sec * 10**9 + m.header.stamp.nanosec,
+                              clock.now().nanoseconds)), 10)
+    assert rig.spin_until(lambda: len(got) > 100)
+    stamps, arrived = np.array(got).T
+    lag = (arrived - stamps) * 1e-9
+    assert np.median(lag) < 0.01 and lag.min() > -0.003   # not in the future either
+    steps = np.diff(stamps) / 5_000_000   # to 50 us: the offset from the steady clock
+    whole = np.round(steps)               # is measured again every 25 ms
+    assert np.all(whole >= 1) and np.allclose(steps, whole, rtol=0, atol=0.01)
+    assert np.mean(whole == 1) > 0.9
+
+
 def test_divergence_resets_to_stand_with_error(rig):
     msgs = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
     diags = rig.collect(DiagnosticArray, '/diagnostics')
