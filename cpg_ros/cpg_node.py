@@ -373,8 +373,7 @@ class CpgNode(LifecycleNode):
             leg_msg.velocity = vel[i:i + 2]
             pub.publish(leg_msg)
         self._ticks += 1
-        if la.exhausted:            # the next ticks' samples, now that this one is out
-            la.prefetch()
+        la.prefetch()               # the next ticks' samples, once this batch is out
 
     def _refresh(self):
         """At a new batch, at most every ``REFRESH_NS`` (see ``lookahead``): the node

@@ -376,8 +376,7 @@ class PatternGenerator:
         zs[0], zs[1:m + 1], zs[m + 1] = z0, nodes, f0
         zs[m + 2:] = node_fields
         zs[m + 1:] *= h
-        states = _hermite_weights(n, m) @ zs
-        states[-1] = nodes[-1]                      # the span ends on a step
+        states = _hermite_weights(n, m) @ zs        # the last row is the last step
         fields = net.rhs_many(states)
         fields[-1] = node_fields[-1]
         self.z = nodes[-1]
