@@ -23,8 +23,8 @@ setup(
     entry_points={
         'console_scripts': [
             'cpg = cpg_ros.cli:main',
-            'cpg_node = cpg_ros.cpg_node:main',
-            'cpg_monitor = cpg_ros.cpg_monitor:main',
+            'cpg_node = cpg_ros.ros.cpg_node:main',
+            'cpg_monitor = cpg_ros.ros.cpg_monitor:main',
         ],
     },
 )

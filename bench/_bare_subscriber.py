@@ -9,7 +9,7 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
-from cpg_ros.executor import spin
+from cpg_ros.ros.executor import spin
 
 
 def main():

@@ -13,7 +13,7 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import synthetic  # noqa: E402
 
-from cpg_ros import cpg_node  # noqa: E402
+from cpg_ros.ros import cpg_node  # noqa: E402
 
 
 def main():

@@ -59,12 +59,12 @@ def main(argv=None):
     vel = np.linspace(0.1, 0.2, 2 * len(legs))
     clock = node.get_clock()
     if args.compute:
-        from cpg_ros.gaits import load_library
-        from cpg_ros.limit_cycle import for_gait
-        from cpg_ros.pattern_generator import PatternGenerator
-        from cpg_ros.setpoints import SetpointMap
+        from cpg_ros.model.gaits import load_library
+        from cpg_ros.engine.limit_cycle import for_gait
+        from cpg_ros.engine.pattern_generator import PatternGenerator
+        from cpg_ros.engine.setpoints import SetpointMap
         gaits = load_library().gaits(args.legs)
-        from cpg_ros.lookahead import Lookahead
+        from cpg_ros.engine.lookahead import Lookahead
         gen = PatternGenerator(gaits, {'walk': for_gait(gaits['walk'])}, 'walk')
         sp = SetpointMap(args.legs)
         pos, vel = sp.position, sp.velocity

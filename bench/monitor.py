@@ -23,8 +23,8 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import benchlib  # noqa: E402
 
-from cpg_ros.gaits import load_library  # noqa: E402
-from cpg_ros.symmetry import circular_distance  # noqa: E402
+from cpg_ros.model.gaits import load_library  # noqa: E402
+from cpg_ros.model.symmetry import circular_distance  # noqa: E402
 
 SEQUENCE = ('trot', 'pace', 'bound', 'pronk', 'jump', 'walk')
 

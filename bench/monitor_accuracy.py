@@ -11,8 +11,8 @@ import sys
 
 import numpy as np
 
-from cpg_ros.phase_tracking import PhaseTracker
-from cpg_ros.symmetry import circular_distance, primary_patterns
+from cpg_ros.analysis.phase_tracking import PhaseTracker
+from cpg_ros.model.symmetry import circular_distance, primary_patterns
 
 
 def worst_error(legs, seeds):

@@ -20,10 +20,10 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import benchlib  # noqa: E402
 
-from cpg_ros.gaits import load_library  # noqa: E402
-from cpg_ros.limit_cycle import for_gait  # noqa: E402
-from cpg_ros.pattern_generator import PatternGenerator  # noqa: E402
-from cpg_ros.switch_metrics import run_switch  # noqa: E402
+from cpg_ros.model.gaits import load_library  # noqa: E402
+from cpg_ros.engine.limit_cycle import for_gait  # noqa: E402
+from cpg_ros.engine.pattern_generator import PatternGenerator  # noqa: E402
+from cpg_ros.analysis.switch_metrics import run_switch  # noqa: E402
 
 
 def matrix(legs, rate, after, names=None):

@@ -10,9 +10,9 @@ of the same vector field, the normalisation, the messages) does not depend on th
 import numpy as np
 import yaml
 
-from cpg_ros.gaits import load_library
-from cpg_ros.limit_cycle import LimitCycle, for_gait
-from cpg_ros.symmetry import Pattern
+from cpg_ros.model.gaits import load_library
+from cpg_ros.engine.limit_cycle import LimitCycle, for_gait
+from cpg_ros.model.symmetry import Pattern
 
 LIB = load_library()
 
@@ -52,8 +52,8 @@ def synthetic_cycle(gait):
 def generator(legs, stride_frequency=1.0):
     """A PatternGenerator for ``legs`` legs: the library's gaits where it has them, else the
     synthetic walk."""
-    from cpg_ros.gaits import parse_library
-    from cpg_ros.pattern_generator import PatternGenerator
+    from cpg_ros.model.gaits import parse_library
+    from cpg_ros.engine.pattern_generator import PatternGenerator
     if legs in LIB.leg_counts():
         gaits = LIB.gaits(legs)
         cycles = {n: for_gait(g) for n, g in gaits.items()}

@@ -25,7 +25,7 @@ import benchlib  # noqa: E402
 
 CHILD = r'''
 import atexit, json, os, sys, time
-import cpg_ros.cpg_node as m
+import cpg_ros.ros.cpg_node as m
 acc = {}
 def wrap(obj, name, key):
     f = getattr(obj, name)

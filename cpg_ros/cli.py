@@ -11,10 +11,10 @@ import sys
 
 import numpy as np
 
-from . import gaits as gait_mod
-from .simulation import paper_initial_condition, settle
-from .stability import modes
-from .symmetry import circular_distance, format_fraction, primary_patterns
+from cpg_ros.model import gaits as gait_mod
+from cpg_ros.analysis.simulation import paper_initial_condition, settle
+from cpg_ros.model.stability import modes
+from cpg_ros.model.symmetry import circular_distance, format_fraction, primary_patterns
 
 
 class CliError(Exception):
@@ -170,7 +170,7 @@ def _design_check(args, design_mod):
 
 
 def cmd_design(args):
-    from . import design as design_mod   # scipy.optimize only when designing
+    from cpg_ros.analysis import design as design_mod  # scipy.optimize only when designing
     if args.check:
         return _design_check(args, design_mod)
     n = args.legs // 2
@@ -274,7 +274,7 @@ def _setup_design(p):
 def _ros():
     """The rclpy half of the command, imported only when a subcommand needs it."""
     try:
-        from . import cli_ros
+        from cpg_ros.ros import cli_ros
     except ImportError as exc:
         raise CliError(f'this subcommand needs rclpy (ROS 2 Jazzy): {exc}') from None
     return cli_ros
@@ -311,7 +311,7 @@ def _setup_watch(p):
 
 
 def cmd_plot(args):
-    from . import plot as plot_mod   # matplotlib only when plotting
+    from cpg_ros import plot as plot_mod  # matplotlib only when plotting
     lib = _library(args)
     names = lib.names(args.legs)
     wanted = [args.gait] if args.gait else list(args.switch)

@@ -17,12 +17,12 @@ matplotlib is imported here only, lazily, with the Agg canvas (no display needed
 
 import numpy as np
 
-from .gaits import STAND
-from .limit_cycle import for_gait
-from .pattern_generator import PatternGenerator
-from .phases import estimate
-from .switch_metrics import run_switch
-from .symmetry import circular_distance
+from cpg_ros.model.gaits import STAND
+from cpg_ros.engine.limit_cycle import for_gait
+from cpg_ros.engine.pattern_generator import PatternGenerator
+from cpg_ros.analysis.phases import estimate
+from cpg_ros.analysis.switch_metrics import run_switch
+from cpg_ros.model.symmetry import circular_distance
 
 
 def _figure(width, height):

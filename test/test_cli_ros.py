@@ -11,9 +11,10 @@ import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
-from cpg_ros import cli, cli_ros
+from cpg_ros import cli
 
-cpg_node = pytest.importorskip('cpg_ros.cpg_node', reason='cpg_node not in the tree yet')
+from cpg_ros.ros import cli_ros
+from cpg_ros.ros import cpg_node
 
 
 def test_offline_cli_does_not_import_rclpy():
@@ -28,7 +29,7 @@ def test_offline_cli_does_not_import_rclpy():
 def running():
     """cpg_node (5 strides/s) and cpg_monitor spun in a background thread."""
     rclpy.init()
-    from cpg_ros.cpg_monitor import CpgMonitor
+    from cpg_ros.ros.cpg_monitor import CpgMonitor
     node = cpg_node.CpgNode(parameter_overrides=[Parameter('stride_frequency_hz', value=5.0)])
     mon = CpgMonitor()
     ex = SingleThreadedExecutor()

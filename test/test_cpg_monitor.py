@@ -22,9 +22,9 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray, String
 
-from cpg_ros import cpg_monitor as mon_mod
-from cpg_ros.cpg_monitor import PARAMS, ConfigError, CpgMonitor
-from cpg_ros.symmetry import circular_distance, pattern_by_name
+from cpg_ros.ros import cpg_monitor as mon_mod
+from cpg_ros.ros.cpg_monitor import PARAMS, ConfigError, CpgMonitor
+from cpg_ros.model.symmetry import circular_distance, pattern_by_name
 
 LEGS4 = ['left_hind', 'right_hind', 'left_fore', 'right_fore']
 LEGS6 = ['left_hind', 'right_hind', 'left_middle', 'right_middle', 'left_fore', 'right_fore']

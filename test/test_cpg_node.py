@@ -13,9 +13,9 @@ from rclpy.lifecycle import TransitionCallbackReturn
 from rclpy.parameter import Parameter
 from std_srvs.srv import Trigger
 
-from cpg_ros.cpg_node import CpgNode, StartupError
-from cpg_ros.gaits import load_library
-from cpg_ros.symmetry import circular_distance
+from cpg_ros.ros.cpg_node import CpgNode, StartupError
+from cpg_ros.model.gaits import load_library
+from cpg_ros.model.symmetry import circular_distance
 from rosharness import LATCHED, Harness, JointState, String, joint_series, \
     measured_leg_phases
 

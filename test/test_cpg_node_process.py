@@ -123,7 +123,7 @@ def test_colcon_build_and_run_through_the_ament_index(tmp_path, monkeypatch):
     finally:
         stop(proc)
     probe = subprocess.run(
-        [sys.executable, '-c', 'import cpg_ros.gaits as g; print(g.__file__); '
+        [sys.executable, '-c', 'import cpg_ros.model.gaits as g; print(g.__file__); '
          'print(g.default_path())'], env=env, cwd=tmp_path, capture_output=True, text=True)
     out = probe.stdout.split()
     assert out[0].startswith(str(prefix)) and out[1].startswith(str(prefix)), probe.stdout

@@ -8,13 +8,13 @@ import numpy as np
 import pytest
 import yaml
 
-from cpg_ros import design
+from cpg_ros.analysis import design
 from cpg_ros.cli import main
-from cpg_ros.gaits import load_library
-from cpg_ros.network import Coupling, Network, paper_couplings
-from cpg_ros.cells import FitzHughNagumo
-from cpg_ros.stability import block, modes
-from cpg_ros.symmetry import Pattern, circular_distance
+from cpg_ros.model.gaits import load_library
+from cpg_ros.model.network import Coupling, Network, paper_couplings
+from cpg_ros.model.cells import FitzHughNagumo
+from cpg_ros.model.stability import block, modes
+from cpg_ros.model.symmetry import Pattern, circular_distance
 
 LIB = load_library()
 DESIGNED = [(legs, name) for legs in LIB.leg_counts() if legs != 4 for name in LIB.gaits(legs)]

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from cpg_ros.gait_recognition import (SECONDARY_QUADRUPED, GaitRecognizer,
-                                      waveform_difference)
-from cpg_ros.gaits import load_library
-from cpg_ros.symmetry import circular_distance, primary_patterns
+from cpg_ros.analysis.gait_recognition import (SECONDARY_QUADRUPED, GaitRecognizer,
+                                               waveform_difference)
+from cpg_ros.model.gaits import load_library
+from cpg_ros.model.symmetry import circular_distance, primary_patterns
 
 h, q, tq = 0.5, 0.25, 0.75
 # Table 1, legs LH, RH, LF, RF (cells 1-4; bottom two rows of the table), '+' variants

@@ -3,7 +3,7 @@
 import pytest
 import yaml
 
-from cpg_ros.gaits import GaitFileError, STAND, load_library
+from cpg_ros.model.gaits import GaitFileError, STAND, load_library
 
 # Table 5 of the paper, typed in: gait -> (c, alpha, beta, gamma, delta)
 TABLE_5 = {

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from cpg_ros.gaits import load_library
-from cpg_ros.limit_cycle import NoLimitCycle, compute, pattern_error
-from cpg_ros.simulation import settle
-from cpg_ros.symmetry import Pattern
+from cpg_ros.model.gaits import load_library
+from cpg_ros.engine.limit_cycle import NoLimitCycle, compute, pattern_error
+from cpg_ros.analysis.simulation import settle
+from cpg_ros.model.symmetry import Pattern
 
 LIB = load_library()
 

@@ -5,12 +5,12 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from cpg_ros.gaits import load_library
-from cpg_ros.limit_cycle import compute
-from cpg_ros.lookahead import Lookahead
-from cpg_ros.pattern_generator import PatternGenerator
-from cpg_ros.phases import upward_crossings
-from cpg_ros.setpoints import SetpointMap
+from cpg_ros.model.gaits import load_library
+from cpg_ros.engine.limit_cycle import compute
+from cpg_ros.engine.lookahead import Lookahead
+from cpg_ros.engine.pattern_generator import PatternGenerator
+from cpg_ros.analysis.phases import upward_crossings
+from cpg_ros.engine.setpoints import SetpointMap
 
 LIB = load_library()
 GAITS = LIB.gaits(4)

@@ -19,11 +19,11 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray, String
 from std_srvs.srv import Trigger
 
-from cpg_ros.gaits import load_library
-from cpg_ros.phases import upward_crossings
-from cpg_ros.symmetry import circular_distance
+from cpg_ros.model.gaits import load_library
+from cpg_ros.analysis.phases import upward_crossings
+from cpg_ros.model.symmetry import circular_distance
 
-cpg_node = pytest.importorskip('cpg_ros.cpg_node', reason='cpg_node not in the tree yet')
+from cpg_ros.ros import cpg_node
 
 FREQ = 5.0          # strides per second (cpg_node's stride_frequency_hz)
 DWELL = 1.6         # seconds in each gait: 8 strides
@@ -37,7 +37,7 @@ def run():
     lib = load_library()
     node = cpg_node.CpgNode(parameter_overrides=[
         Parameter('stride_frequency_hz', value=FREQ)])
-    from cpg_ros.cpg_monitor import CpgMonitor
+    from cpg_ros.ros.cpg_monitor import CpgMonitor
     mon = CpgMonitor()
     probe = rclpy.create_node('e2e_probe')
     ex = SingleThreadedExecutor()

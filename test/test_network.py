@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from cpg_ros.cells import FitzHughNagumo
-from cpg_ros.network import Coupling, Network, paper_couplings
-from cpg_ros.symmetry import kappa, omega
+from cpg_ros.model.cells import FitzHughNagumo
+from cpg_ros.model.network import Coupling, Network, paper_couplings
+from cpg_ros.model.symmetry import kappa, omega
 
 
 def make(n, alpha=0.01, beta=0.02, gamma=-0.03, delta=0.04, c=0.44, extra=()):

@@ -7,12 +7,12 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from cpg_ros.gaits import load_library
-from cpg_ros.limit_cycle import compute
-from cpg_ros.pattern_generator import (STAND, PatternGenerator, Transition, cycle_shape,
-                                       smoothstep)
-from cpg_ros.phases import upward_crossings
-from cpg_ros.switch_metrics import run_switch
+from cpg_ros.model.gaits import load_library
+from cpg_ros.engine.limit_cycle import compute
+from cpg_ros.engine.pattern_generator import (STAND, PatternGenerator, Transition, cycle_shape,
+                                              smoothstep)
+from cpg_ros.analysis.phases import upward_crossings
+from cpg_ros.analysis.switch_metrics import run_switch
 
 LIB = load_library()
 GAITS = LIB.gaits(4)

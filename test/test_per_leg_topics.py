@@ -3,7 +3,7 @@
 import pytest
 from rclpy.parameter import Parameter
 
-from cpg_ros.cpg_node import CpgNode
+from cpg_ros.ros.cpg_node import CpgNode
 from rosharness import Harness, JointState
 
 pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module

@@ -10,9 +10,9 @@ import time
 import numpy as np
 import pytest
 
-from cpg_ros.phase_tracking import (PhaseTracker, period_from_crossings,
-                                    upward_crossings_hysteresis)
-from cpg_ros.symmetry import circular_distance, primary_patterns
+from cpg_ros.analysis.phase_tracking import (PhaseTracker, period_from_crossings,
+                                             upward_crossings_hysteresis)
+from cpg_ros.model.symmetry import circular_distance, primary_patterns
 
 
 def stream(tracker, phases, freq, rate, strides, rng, noise=0.0, jitter=0.0, t0=1.7e9,

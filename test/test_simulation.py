@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from cpg_ros.gaits import load_library
-from cpg_ros.phases import estimate, upward_crossings
-from cpg_ros.simulation import paper_initial_condition, settle
-from cpg_ros.symmetry import circular_distance
+from cpg_ros.model.gaits import load_library
+from cpg_ros.analysis.phases import estimate, upward_crossings
+from cpg_ros.analysis.simulation import paper_initial_condition, settle
+from cpg_ros.model.symmetry import circular_distance
 
 LIB = load_library()
 

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from cpg_ros.cells import FitzHughNagumo
-from cpg_ros.gaits import load_library
-from cpg_ros.network import Coupling, Network, paper_couplings
-from cpg_ros.stability import block, block_eigenvalues, modes
+from cpg_ros.model.cells import FitzHughNagumo
+from cpg_ros.model.gaits import load_library
+from cpg_ros.model.network import Coupling, Network, paper_couplings
+from cpg_ros.model.stability import block, block_eigenvalues, modes
 
 
 def sorted_eigs(values):

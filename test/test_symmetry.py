@@ -4,7 +4,7 @@ from fractions import Fraction as F
 
 import pytest
 
-from cpg_ros.symmetry import Pattern, pattern_by_name, primary_patterns
+from cpg_ros.model.symmetry import Pattern, pattern_by_name, primary_patterns
 
 h, q, tq = F(1, 2), F(1, 4), F(3, 4)
 

@@ -12,9 +12,9 @@ from pathlib import Path
 
 import yaml
 
-from .cells import FitzHughNagumo
-from .network import Coupling, Network, paper_couplings
-from .symmetry import Pattern, pattern_by_name
+from cpg_ros.model.cells import FitzHughNagumo
+from cpg_ros.model.network import Coupling, Network, paper_couplings
+from cpg_ros.model.symmetry import Pattern, pattern_by_name
 
 STAND = 'stand'
 DEFAULT_CELL = {'a': 0.02, 'b': 0.2}  # paper §6: "Setting a = 0.02 and b = 0.2"
@@ -100,7 +100,7 @@ class GaitLibrary:
 
 def default_path():
     """``config/gaits.yaml`` of this package: the source tree's, else the installed share."""
-    here = Path(__file__).resolve().parent.parent / 'config' / 'gaits.yaml'
+    here = Path(__file__).resolve().parents[2] / 'config' / 'gaits.yaml'
     if here.is_file():
         return str(here)
     try:

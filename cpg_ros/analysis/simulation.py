@@ -5,8 +5,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from . import phases as phase_mod
-from .symmetry import circular_distance
+from cpg_ros.analysis import phases as phase_mod
+from cpg_ros.model.symmetry import circular_distance
 
 PAPER_INITIAL = (0.06, -0.04)  # §6: (x1, y1) = (0.06, -0.04), every other cell (0, 0)
 

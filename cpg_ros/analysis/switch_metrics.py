@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .phases import lags, upward_crossings
-from .symmetry import circular_distance
+from cpg_ros.analysis.phases import lags, upward_crossings
+from cpg_ros.model.symmetry import circular_distance
 
 
 @dataclass

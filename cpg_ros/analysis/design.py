@@ -35,12 +35,12 @@ import numpy as np
 import yaml
 from scipy.optimize import minimize
 
-from . import phases as phase_mod
-from .cells import FitzHughNagumo
-from .network import Coupling, Network, paper_couplings
-from .simulation import integrate
-from .stability import block, modes
-from .symmetry import PATTERN_NAMES, Pattern, circular_distance, primary_patterns
+from cpg_ros.analysis import phases as phase_mod
+from cpg_ros.model.cells import FitzHughNagumo
+from cpg_ros.model.network import Coupling, Network, paper_couplings
+from cpg_ros.analysis.simulation import integrate
+from cpg_ros.model.stability import block, modes
+from cpg_ros.model.symmetry import PATTERN_NAMES, Pattern, circular_distance, primary_patterns
 
 PAPER_TERMS = ((1, False), (0, True))   # eq. (15): (α, β) one-way i -> i+2; (γ, δ) 2i-1 <-> 2i
 DEFAULT_CELL = (0.02, 0.2)              # a, b of §6
@@ -648,7 +648,7 @@ HEADER = ('# cpg_ros gait library (rewritten by `cpg design --write`, which coul
 def check_writable(path, legs, name):
     """``ValueError`` unless ``write_gait`` may add ``name`` under ``legs`` in ``path``;
     returns the file's text and data."""
-    from .gaits import NAME_RE, STAND, load_library
+    from cpg_ros.model.gaits import NAME_RE, STAND, load_library
     if not NAME_RE.match(name) or name == STAND:
         raise ValueError(f'gait name {name!r} must match [a-z][a-z0-9_]* and not be {STAND}')
     load_library(path)   # a valid library, or GaitFileError
@@ -671,7 +671,7 @@ def write_gait(path, legs, name, fields):
     parse to the old data plus this entry, and to validate as a library; otherwise the file
     is rewritten from the data with a header saying so. Returns 'inserted', 'replaced' or
     'rewritten'. Entries not written by ``cpg design`` (Table 5) are never replaced."""
-    from .gaits import parse_library
+    from cpg_ros.model.gaits import parse_library
     text, data = check_writable(path, legs, name)
     how = 'replaced' if name in data['legs'].get(legs, {}) else 'inserted'
     expected = copy.deepcopy(data)

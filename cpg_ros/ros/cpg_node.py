@@ -20,12 +20,12 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
-from .executor import spin
-from .gaits import STAND, GaitFileError, load_library
-from .limit_cycle import NoLimitCycle, for_gait
-from .lookahead import Lookahead
-from .pattern_generator import PatternGenerator
-from .setpoints import FIELDS, SetpointMap
+from cpg_ros.ros.executor import spin
+from cpg_ros.model.gaits import STAND, GaitFileError, load_library
+from cpg_ros.engine.limit_cycle import NoLimitCycle, for_gait
+from cpg_ros.engine.lookahead import Lookahead
+from cpg_ros.engine.pattern_generator import PatternGenerator
+from cpg_ros.engine.setpoints import FIELDS, SetpointMap
 
 QUADRUPED_LEGS = ['left_hind', 'right_hind', 'left_fore', 'right_fore']
 HEXAPOD_LEGS = ['left_hind', 'right_hind', 'left_middle', 'right_middle', 'left_fore',

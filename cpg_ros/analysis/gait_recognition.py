@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .symmetry import circular_distance, primary_patterns
+from cpg_ros.model.symmetry import circular_distance, primary_patterns
 
 STAND = 'stand'
 UNKNOWN = 'unknown'

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .symmetry import Pattern
+from cpg_ros.model.symmetry import Pattern
 
 
 def block(network, j, k):

@@ -24,10 +24,10 @@ from rclpy.validate_topic_name import validate_topic_name
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray, MultiArrayDimension, String
 
-from . import gaits as gait_mod
-from .executor import spin
-from .gait_recognition import (STAND, UNKNOWN, GaitRecognizer, waveform_difference)
-from .phase_tracking import PhaseTracker
+from cpg_ros.model import gaits as gait_mod
+from cpg_ros.ros.executor import spin
+from cpg_ros.analysis.gait_recognition import (STAND, UNKNOWN, GaitRecognizer, waveform_difference)
+from cpg_ros.analysis.phase_tracking import PhaseTracker
 
 NODE_NAME = 'cpg_monitor'
 # reasons a message is skipped (or, for the last three, handled), as counted in diagnostics

@@ -14,8 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from .stability import block
-from .symmetry import circular_distance
+from cpg_ros.model.stability import block
+from cpg_ros.model.symmetry import circular_distance
 
 
 class NoLimitCycle(RuntimeError):
