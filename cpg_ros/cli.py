@@ -1,8 +1,9 @@
 """The ``cpg`` command: offline work on the network, and talking to a running node.
 
 Each subcommand is a function ``cmd_<name>(args)`` registered in ``SUBCOMMANDS`` with its
-argument set-up; errors raise ``CliError`` (or a library ``ValueError``/``KeyError``) and
-become a one-line message and exit status 2.
+argument set-up; the package's own errors (``CpgError``: a bad argument or file, an unknown
+gait) become a one-line message and exit status 2. Anything else is a bug and keeps its
+traceback.
 """
 
 import argparse
@@ -11,13 +12,14 @@ import sys
 
 import numpy as np
 
+from cpg_ros.errors import CpgError
 from cpg_ros.model import gaits as gait_mod
 from cpg_ros.analysis.simulation import paper_initial_condition, settle
 from cpg_ros.model.stability import modes
 from cpg_ros.model.symmetry import circular_distance, format_fraction, primary_patterns
 
 
-class CliError(Exception):
+class CliError(CpgError):
     pass
 
 
@@ -54,10 +56,7 @@ def _gait(args):
     lib = _library(args)
     if args.gait == gait_mod.STAND:
         raise CliError('stand has no oscillation to simulate or analyse')
-    try:
-        return lib.get(args.legs, args.gait)
-    except KeyError as exc:
-        raise CliError(exc.args[0]) from None
+    return lib.get(args.legs, args.gait)
 
 
 def _pattern_grid(pattern):
@@ -174,10 +173,7 @@ def cmd_design(args):
     if args.check:
         return _design_check(args, design_mod)
     n = args.legs // 2
-    try:
-        pattern = design_mod.resolve_target(n, args.gait)
-    except KeyError as exc:
-        raise CliError(exc.args[0]) from None
+    pattern = design_mod.resolve_target(n, args.gait)
     extra = design_mod.parse_extra(args.extra, pattern) if args.extra else ()
     threshold = None if args.threshold == 'auto' else float(args.threshold)
     if args.write:
@@ -194,8 +190,8 @@ def cmd_design(args):
         return 1
     print('\n'.join(design_mod.report(res)))
     if args.write:
-        fields = res.params.gait_fields(pattern)
-        fields.update(source=_design_command(args), note=design_mod.note(res))
+        fields = {'pattern': pattern.name, **res.params.fields(),
+                  'source': _design_command(args), 'note': design_mod.note(res)}
         how = design_mod.write_gait(path, args.legs, name, fields)
         print(f'{how} gait {name!r} for {args.legs} legs in {path}')
     return 0
@@ -282,10 +278,7 @@ def _ros():
 
 def cmd_set_gait(args):
     ros = _ros()
-    try:
-        ok, _ = ros.set_gait(args.gait, node=args.node, timeout=args.timeout)
-    except ros.RosError as exc:
-        raise CliError(exc.args[0]) from None
+    ok, _ = ros.set_gait(args.gait, node=args.node, timeout=args.timeout)
     return 0 if ok else 1
 
 
@@ -390,7 +383,7 @@ def main(argv=None):
             parser.print_help()
             return 2
         return SUBCOMMANDS[args.command][1](args)
-    except (CliError, gait_mod.GaitFileError, ValueError, KeyError) as exc:
+    except CpgError as exc:
         msg = exc.args[0] if exc.args else str(exc)
         print(f'cpg: error: {msg}', file=sys.stderr)
         return 2

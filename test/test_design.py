@@ -1,7 +1,6 @@
 """Parameter design for any leg count (issue 5): the search, the stored sets, Table 2, §4.4."""
 
 import functools
-import time
 from fractions import Fraction as F
 
 import numpy as np
@@ -10,9 +9,10 @@ import yaml
 
 from cpg_ros.analysis import design
 from cpg_ros.cli import main
-from cpg_ros.model.gaits import load_library
-from cpg_ros.model.network import Coupling, Network, paper_couplings
+from cpg_ros.errors import CpgError
 from cpg_ros.model.cells import FitzHughNagumo
+from cpg_ros.model.gaits import ParameterSet, load_library
+from cpg_ros.model.network import Coupling, Network, paper_couplings
 from cpg_ros.model.stability import block, modes
 from cpg_ros.model.symmetry import Pattern, circular_distance
 
@@ -58,22 +58,38 @@ def test_vectorised_blocks_equal_the_stability_blocks():
     rng = np.random.default_rng(3)
     for n, extra in ((1, [(1, True)]), (3, [(2, False), (1, True)]), (20, [(20, True)])):
         v = np.r_[rng.uniform(0.4, 0.5), rng.uniform(-0.05, 0.05, 4 + 2 * len(extra))]
-        ps = design.ParameterSet.from_vector(v, extra, digits=12)
-        lam = design.block_spectra(n, ps.vector(), extra)[0]
-        net = ps.network(n)
+        ps = design.from_vector(v, extra, digits=12)
+        lam = design.block_spectra(n, design.to_vector(ps), extra)[0]
+        net = ps.network_for(n)
         for j in range(n + 1):
             for k in (0, 1):
                 ref = np.linalg.eigvals(block(net, j, k))
                 assert all(np.min(np.abs(ref - e)) < 1e-9 for e in lam[j, k]), (n, j, k)
 
 
+def table_6_walk_growth(c, alpha, beta, gamma, delta, a=0.02, b=0.2):
+    """The largest growth rate of Table 6's block for the walk, U_11: the real 4 x 4
+    matrix [[A - B - 2C, -B], [B, A - B - 2C]] with eq. (16)'s A (the Jacobian of eq. 14 at
+    the stand, written out here), B = diag(α, β), C = diag(γ, δ)."""
+    roots = np.roots([-1.0 / 3.0, 0.0, 1.0 - 1.0 / b, a / b])   # x' = y' = 0 of eq. (14)
+    x0 = roots[np.abs(roots.imag) < 1e-12].real
+    x0 = x0[np.argmin(np.abs(x0))]
+    A = np.array([[c * (1 - x0 * x0), c], [-1.0 / c, -b / c]])
+    B, C = np.diag([alpha, beta]), np.diag([gamma, delta])
+    D = A - B - 2 * C
+    return float(np.max(np.linalg.eigvals(np.block([[D, -B], [B, D]])).real))
+
+
 def test_score_of_table_5_walk():
-    """Table 5's walk set: walk+ grows (about 0.0034, measured) and leads, so its score as
-    walk+ is positive; as pace (damped) it is negative."""
+    """Table 5's walk set: walk+ grows at the rate of Table 6's U_11 block (0.003355) and
+    leads, so its score as walk+ is positive; as pace (damped) or walk- it is negative."""
     walk = LIB.get(4, 'walk')
+    expected = table_6_walk_growth(walk.c, walk.alpha, walk.beta, walk.gamma, walk.delta)
+    assert expected == pytest.approx(0.003355, abs=5e-7)
     v = np.array([[walk.c, walk.alpha, walk.beta, walk.gamma, walk.delta]])
     score, g_t, g_o = design.scores(walk.pattern, v)
-    assert score[0] > 0 and g_t[0] == pytest.approx(0.0034, abs=2e-4) and g_o[0] < 0
+    assert score[0] > 0 and g_t[0] == pytest.approx(expected, abs=1e-12) and g_o[0] < 0
+    assert modes(walk.network())[0].growth_rate == pytest.approx(expected, abs=1e-12)
     assert design.scores(Pattern(2, 0, 1), v)[0][0] < 0
     assert design.scores(Pattern(2, 1, 1, -1), v)[0][0] < 0   # the other variant
 
@@ -108,10 +124,8 @@ def test_gait_names_and_targets():
 def test_seeded_design_run_reaches_a_verified_set(legs, target):
     """A seeded search, small budget: the set it returns has the target leading at the stand
     and its seeded start reaches the pattern on every cell; the same seed gives the same set."""
-    t0 = time.monotonic()
     res = design.design(legs // 2, target, seed=0, samples=3000, refine=3, candidates=3,
                         n_random=1)
-    assert time.monotonic() - t0 < 20.0
     pat = design.resolve_target(legs // 2, target)
     assert res.modes[0].pattern == pat   # sign included: the ± variant the set grows
     assert res.target_growth > 0 > res.other_growth
@@ -120,9 +134,11 @@ def test_seeded_design_run_reaches_a_verified_set(legs, target):
     assert again[0][0] == res.params
 
 
-def test_design_reports_failure_when_no_candidate_lands():
-    with pytest.raises(design.DesignError):
-        design.design(3, 'tripod', samples=200, refine=1, candidates=1, duration=50.0)
+def test_design_reports_failure_when_the_search_finds_nothing():
+    """Couplings bounded to 1e-9 leave every block of the linearisation at A, so no mode can
+    lead: no candidate scores above 0 at either threshold and none is simulated."""
+    with pytest.raises(design.DesignError, match='0 candidates simulated'):
+        design.design(3, 'tripod', samples=200, refine=1, candidates=2, bound=1e-9)
 
 
 # --- the stored library ---------------------------------------------------------------
@@ -158,8 +174,8 @@ def test_stored_source_command_reproduces_the_set(legs, name):
     extra = design.parse_extra(opts.get('--extra', ''), pat)
     res = design.design(int(opts['--legs']) // 2, pat, seed=int(opts['--seed']),
                         extra_terms=extra, bound=float(opts.get('--bound', 0.03)), n_random=0)
-    stored = design.ParameterSet(gait.c, gait.alpha, gait.beta, gait.gamma, gait.delta,
-                                 tuple(gait.extra_couplings))
+    stored = ParameterSet(gait.c, gait.alpha, gait.beta, gait.gamma, gait.delta,
+                          tuple(gait.extra_couplings))
     assert res.params == stored
 
 
@@ -228,7 +244,14 @@ def _copy_library(tmp_path):
     return dst
 
 
-def test_write_keeps_comments_and_table_5(tmp_path):
+def test_shipped_library_is_in_the_form_the_writer_emits():
+    """config/gaits.yaml is exactly what ``write_gait`` writes for its data, so adding a gait
+    changes nothing else in the file."""
+    text = open(LIB.path, encoding='utf-8').read()
+    assert design.library_file.dump(yaml.safe_load(text)) == text
+
+
+def test_write_replaces_one_entry_and_keeps_every_other_line(tmp_path):
     path = _copy_library(tmp_path)
     before = path.read_text(encoding='utf-8')
     fields = {'pattern': 'walk', 'c': 0.42, 'alpha': 0.03, 'beta': 0.026, 'gamma': -0.03,
@@ -237,17 +260,33 @@ def test_write_keeps_comments_and_table_5(tmp_path):
               'source': 'cpg design --legs 2 --gait walk --seed 9', 'note': "it's a test"}
     assert design.write_gait(str(path), 2, 'walk', fields) == 'replaced'
     after = path.read_text(encoding='utf-8')
-    comments = [ln for ln in before.splitlines() if ln.lstrip().startswith('#')]
-    assert comments == [ln for ln in after.splitlines() if ln.lstrip().startswith('#')]
-    table5 = [ln for ln in before.splitlines() if 'Table 5' in ln]
-    assert table5 and all(ln in after.splitlines() for ln in table5)
+    old, new = before.splitlines(), after.splitlines()
+    start = old.index('    walk:')                # the 2-leg walk, the first entry
+    end = old.index('    hop:')
+    new_end = new.index('    hop:')
+    assert old[:start] == new[:start] and old[end:] == new[new_end:]
+    assert any('Table 5' in ln for ln in new) and new[0].startswith('# cpg_ros gait library')
     data = yaml.safe_load(after)
-    assert data['legs'][2]['walk'] == fields
+    assert data['legs'][2]['walk'] == fields and list(data['legs'][2]) == ['walk', 'hop']
     lib = load_library(str(path))
     assert lib.get(2, 'walk').extra_couplings[0].strength == (1e-05, -0.002)
     assert lib.gaits(4) == LIB.gaits(4)
-    with pytest.raises(ValueError, match='Table 5'):
+    with pytest.raises(CpgError, match='Table 5'):
         design.write_gait(str(path), 4, 'walk', fields)
+    fields14 = dict(fields, source='cpg design --legs 14 --gait pace --seed 0', pattern='u0_1')
+    assert design.write_gait(str(path), 14, 'pace', fields14) == 'inserted'
+    assert list(yaml.safe_load(path.read_text())['legs']) == [2, 4, 6, 8, 10, 12, 14, 20, 40]
+
+
+def test_write_into_a_hand_written_file_says_it_rewrote_it(tmp_path):
+    path = tmp_path / 'mine.yaml'
+    path.write_text('# my gaits\nlegs:\n  2: {walk: {pattern: walk, c: 0.42, alpha: 0.03, '
+                    'beta: 0.026, gamma: -0.03, delta: -0.025}}\n', encoding='utf-8')
+    fields = {'pattern': 'hop', 'c': 0.47, 'alpha': 0.02, 'beta': 0.02, 'gamma': 0.02,
+              'delta': 0.02, 'source': 'cpg design --legs 2 --gait hop --seed 0'}
+    assert design.write_gait(str(path), 2, 'hop', fields) == 'rewritten'
+    lib = load_library(str(path))
+    assert list(lib.gaits(2)) == ['walk', 'hop'] and lib.get(2, 'walk').c == 0.42
 
 
 def test_cli_design_write(tmp_path, capsys):

@@ -5,12 +5,13 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from cpg_ros.model.gaits import load_library
+from cpg_ros.analysis.phases import upward_crossings
+from cpg_ros.engine import batching
 from cpg_ros.engine.limit_cycle import compute
 from cpg_ros.engine.lookahead import Lookahead
 from cpg_ros.engine.pattern_generator import PatternGenerator
-from cpg_ros.analysis.phases import upward_crossings
 from cpg_ros.engine.setpoints import SetpointMap
+from cpg_ros.model.gaits import load_library
 
 LIB = load_library()
 GAITS = LIB.gaits(4)
@@ -48,7 +49,7 @@ def served(la, now):
 
 
 def test_run_steady_stays_on_the_step_by_step_engine_and_switches_exactly():
-    """PatternGenerator.run: a steady gait, integrated in steps of up to h_max and sampled
+    """batching.run: a steady gait, integrated in steps of up to h_max and sampled
     between them, within 1e-5 (of the [-1, 1] signal) of one RK4 step per tick; a switch,
     step by step, gives the same numbers as advance() then output()."""
     a, b = engine(), engine()
@@ -56,7 +57,7 @@ def test_run_steady_stays_on_the_step_by_step_engine_and_switches_exactly():
         if chunk == 10:
             b.restore(a.save())        # from the same state
             assert a.switch('trot') and b.switch('trot')
-        s = a.run(DT, 40)
+        s = batching.run(a, DT, 40)
         assert (s.steady is None) == (a.switching or b.switching or chunk in (10, 11))
         for i in range(40):
             b.advance(DT)
@@ -76,10 +77,10 @@ def test_resume_puts_the_engine_at_a_served_sample():
         if switching:
             gen.switch('trot')
         saved = gen.save()
-        s = gen.run(DT, 30)
-        gen.resume(saved, s, 12)
+        s = batching.run(gen, DT, 30)
+        batching.resume(gen, saved, s, 12)
         assert gen.theta == s.theta[11]
-        again = gen.run(DT, 18)       # and carries on as if the batch had stopped there
+        again = batching.run(gen, DT, 18)       # and carries on as if the batch had stopped there
         assert (s.steady is None) == switching
         if switching:                 # step by step: exactly the same
             assert np.array_equal(again.value, s.value[12:])
@@ -99,7 +100,7 @@ def test_run_phase_accuracy_over_100_strides(name):
     tail = int(3 * rate)
     xs = np.empty((8, tail))
     for start in range(0, ticks, batch):
-        s = pg.run(1.0 / rate, batch)
+        s = batching.run(pg, 1.0 / rate, batch)
         assert s.steady is not None
         for i in range(batch):
             k = start + i - (ticks - tail)
@@ -120,22 +121,27 @@ def test_run_phase_accuracy_over_100_strides(name):
         assert np.max(np.abs(ours - theirs)) / period < 0.002
 
 
-def test_setpoint_run_equals_advance_then_apply():
-    a, b = SetpointMap(4), SetpointMap(4)
+def test_setpoint_run_is_the_ramp_written_out():
+    """SetpointMap.run over a batch in which a ramp of the hip amplitude ends: position =
+    offset + amplitude(t) x signal, velocity = amplitude(t) x rate + amplitude'(t) x signal,
+    with the amplitude moving linearly from 0.3 to 0.5 rad over one stride (0.1 s at 10
+    strides/s) and then holding; hips are the even columns, knees the odd ones."""
+    sp = SetpointMap(4, hip_offset=0.1)
     rng = np.random.default_rng(3)
-    sig, rate = rng.uniform(-1, 1, (30, 2, 4)), rng.normal(size=(30, 2, 4))
-    for sp in (a, b):
-        sp.set('hip_amplitude', 0.5, 10.0)     # a ramp over 0.1 s: ends inside the batch
-    pos, vel = a.run(sig, rate, 0.005)
-    for i in range(30):
-        b.advance(0.005)
-        p, v = b.apply(sig[i], rate[i])
-        assert np.array_equal(pos[i], p) and np.array_equal(vel[i], v)
-    pos, vel = a.run(sig, rate, 0.005)          # steady now: all at once
-    for i in range(30):
-        b.advance(0.005)
-        p, v = b.apply(sig[i], rate[i])
-        assert np.allclose(pos[i], p, rtol=0, atol=1e-15) and np.array_equal(vel[i], v)
+    n, dt = 60, 0.005
+    sig, rate = rng.uniform(-1, 1, (n, 2, 4)), rng.normal(size=(n, 2, 4))
+    sp.set('hip_amplitude', 0.5, 10.0)
+    pos, vel = sp.run(sig[:30], rate[:30], dt)          # the ramp ends at sample 20
+    pos2, vel2 = sp.run(sig[30:], rate[30:], dt)        # steady: all at once
+    pos, vel = np.vstack([pos, pos2]), np.vstack([vel, vel2])
+    t = dt * np.arange(1, n + 1)
+    amp = np.minimum(0.3 + 2.0 * t, 0.5)                # 0.2 rad in 0.1 s
+    slope = np.where(0.3 + 2.0 * t < 0.5 - 1e-12, 2.0, 0.0)
+    assert np.allclose(pos[:, 0::2], 0.1 + amp[:, None] * sig[:, 0], rtol=0, atol=1e-12)
+    assert np.allclose(vel[:, 0::2], amp[:, None] * rate[:, 0] + slope[:, None] * sig[:, 0],
+                       rtol=0, atol=1e-12)
+    assert np.allclose(pos[:, 1::2], 0.3 * sig[:, 1], rtol=0, atol=1e-12)   # knee untouched
+    assert np.allclose(vel[:, 1::2], 0.3 * rate[:, 1], rtol=0, atol=1e-12)
 
 
 def test_samples_on_the_grid_equal_the_step_by_step_engine():

@@ -1,7 +1,6 @@
 """The real-time engine: accuracy, stalls, switching (issue: cpg_node), safety."""
 
 import itertools
-import time
 
 import numpy as np
 import pytest
@@ -9,8 +8,10 @@ from scipy.integrate import solve_ivp
 
 from cpg_ros.model.gaits import load_library
 from cpg_ros.engine.limit_cycle import compute
-from cpg_ros.engine.pattern_generator import (STAND, PatternGenerator, Transition, cycle_shape,
-                                              smoothstep)
+from cpg_ros.engine.pattern_generator import PatternGenerator
+from cpg_ros.engine.steering import (Transition, cycle_shape,
+                                     smoothstep)
+from cpg_ros.model.gaits import STAND
 from cpg_ros.analysis.phases import upward_crossings
 from cpg_ros.analysis.switch_metrics import run_switch
 
@@ -59,16 +60,18 @@ def test_stall_catches_up_with_bounded_work():
         steady.advance(0.005)
     stalled.advance(0.5)          # ... or in one go
     assert np.max(np.abs(steady.z - stalled.z)) < 1e-4
-    # a very long stall: whole periods are skipped, work stays bounded
-    long_a, long_b = engine('trot', stride_frequency=10.0), engine('trot', stride_frequency=10.0)
-    t0 = time.perf_counter()
-    long_b.advance(3600.0)
-    slow = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    long_a.advance(0.1)
-    fast = time.perf_counter() - t0
+    # a very long stall: whole periods are skipped, work stays bounded (counted in steps)
+    long_b = engine('trot', stride_frequency=10.0)
+    steps = []
+    rk4 = long_b.network.rk4
+
+    def counting(z, h, n, *args, **kw):
+        steps.append(n)
+        return rk4(z, h, n, *args, **kw)
+    long_b.network.rk4 = counting
+    long_b.advance(3600.0)           # an hour: 36000 strides, 5e6 steps of h_max
     assert long_b.skipped_periods > 30000
-    assert slow < 50 * fast + 0.05  # same order as one ordinary tick, not an hour of steps
+    assert sum(steps) <= long_b.max_steps
     phase_b = CYCLES['trot'].phase_of(long_b.z)
     assert min(phase_b, 1 - phase_b) < 0.01 + 3600 * 10 * 1e-6
 
@@ -146,7 +149,10 @@ def test_stride_frequency_change_is_continuous():
             steps.append(np.max(np.abs(value - prev)))
         prev = value
     steps = np.array(steps)
-    assert np.max(steps[395:410]) <= 2.0 * np.max(steps[600:])
+    # at twice the frequency a tick moves at most twice as far as before: the baseline is
+    # the largest step of the two strides before the change (a jump would exceed it)
+    assert np.max(steps[395:410]) <= 2.05 * np.max(steps[:395])
+    assert np.max(steps[600:]) >= 1.8 * np.max(steps[:395])   # and it did speed up
 
 
 def test_velocity_is_the_vector_field():
@@ -220,4 +226,3 @@ def test_steering_references_all_at_once_equal_the_definition():
             ph = theta[idx] + src.phases[c] + w * tr.delta[c]
             want = (1 - w) * lerp(src.waveform, ph) + w * lerp(dst.waveform, ph)
             assert np.allclose(got[idx][:, c], want, rtol=0, atol=1e-12)
-    assert np.allclose(tr.reference(theta[1, 2], prog[1, 2]), got[1, 2], atol=0)

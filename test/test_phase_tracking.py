@@ -10,8 +10,8 @@ import time
 import numpy as np
 import pytest
 
-from cpg_ros.analysis.phase_tracking import (PhaseTracker, period_from_crossings,
-                                             upward_crossings_hysteresis)
+from cpg_ros.analysis.phase_tracking import PhaseTracker, period_from_crossings
+from cpg_ros.analysis.phases import upward_crossings
 from cpg_ros.model.symmetry import circular_distance, primary_patterns
 
 
@@ -150,7 +150,7 @@ def test_hysteresis_crossings_count_cycles_despite_noise():
     rng = np.random.default_rng(8)
     t = np.linspace(0, 10, 2001)
     x = np.sin(2 * np.pi * t) + 0.05 * rng.standard_normal(t.size)
-    cr = upward_crossings_hysteresis(t, x, 0.0, 0.25)
+    cr = upward_crossings(t, x, 0.0, 0.25)
     # rises at t = 1, ..., 9 (t = 0 has no sample below the band before it)
     assert cr.size == 9
     assert np.max(np.abs(cr - np.arange(1, 10))) < 0.01

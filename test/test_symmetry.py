@@ -2,6 +2,7 @@
 
 from fractions import Fraction as F
 
+import numpy as np
 import pytest
 
 from cpg_ros.model.symmetry import Pattern, pattern_by_name, primary_patterns
@@ -75,9 +76,15 @@ def test_biped_and_systematic_names():
 
 @pytest.mark.parametrize('n', [2, 3, 5, 20])
 def test_waves_along_leg_cells_are_integer_or_half_odd(n):
-    """§4.4: the number of waves fitting into cells 1..2n is an integer or half an odd one."""
+    """§4.4: the number of waves fitting into cells 1..2n is an integer or half an odd one.
+    Measured from the phases: the step between neighbouring cells of one side is the same
+    all along it, and n steps make j/2 waves ('+') or n - j/2 ('-', the wave runs back)."""
     for p in primary_patterns(n):
-        # the phase advance from one leg pair to the next, times the n pairs
-        step = (p.fractions[2] - p.fractions[0]) % 1
-        assert (step * n) % F(1, 2) == 0
-        assert (2 * p.waves).denominator == 1
+        for side in (0, 1):
+            cells = p.phases[side::2]                       # one side, pairs 1..2n
+            steps = np.mod(np.diff(np.r_[cells, cells[0]]), 1.0)
+            assert np.allclose(steps, steps[0], atol=1e-12), p.name
+        waves = n * steps[0]
+        assert abs(2 * waves - round(2 * waves)) < 1e-9        # integer or half an odd
+        expect = p.j / 2 if (p.sign or 1) > 0 else n - p.j / 2
+        assert waves == pytest.approx(expect, abs=1e-9)

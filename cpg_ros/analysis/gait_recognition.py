@@ -36,9 +36,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from cpg_ros.model.gaits import STAND
 from cpg_ros.model.symmetry import circular_distance, primary_patterns
 
-STAND = 'stand'
 UNKNOWN = 'unknown'
 DEFAULT_TOLERANCE = 0.05
 
@@ -97,16 +97,6 @@ class Recognition:
     waveform: tuple = ()      # A/B per leg for a secondary gait
 
 
-def _leg_phases(pat):
-    """Eq. (12) for the leg cells 1..2n in floating point (``Pattern.leg_phases`` uses exact
-    fractions, too slow for 200 legs at run time)."""
-    m = np.arange(1, 2 * pat.n_pairs + 1)
-    base = np.where(m % 2 == 1, m - 1, m - 2)
-    sign = pat.sign or 1
-    ph = sign * base * pat.j / (4.0 * pat.n_pairs) + np.where(m % 2 == 0, pat.k / 2.0, 0.0)
-    return np.mod(ph, 1.0)
-
-
 class GaitRecognizer:
     """Match leg phases of ``legs`` legs against the predicted patterns.
 
@@ -121,7 +111,7 @@ class GaitRecognizer:
         self.legs = legs
         self.tolerance = float(tolerance)
         self.patterns = primary_patterns(legs // 2)
-        self._table = np.array([_leg_phases(p) for p in self.patterns])
+        self._table = np.array([p.leg_phases for p in self.patterns])
         self.secondary = SECONDARY_QUADRUPED if legs == 4 else ()
         self.library_names = {}
         if library is not None:

@@ -23,6 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from cpg_ros.analysis.phases import upward_crossings
+
 HYSTERESIS = 0.25  # Schmitt thresholds at mid level ± this fraction of the half swing
 
 
@@ -39,43 +41,6 @@ class TrackEstimate:
     reason: str = ''          # why not, when not ok
     samples: int = 0          # samples in the buffer
     waveform: dict = field(default_factory=dict)  # per-leg data of the newest stride
-
-
-def upward_crossings_hysteresis(t, x, level, band):
-    """Times where ``x`` rises from below ``level - band`` to above ``level + band``.
-
-    Each is the zero of a least-squares line through the samples from the last one below
-    the lower threshold to the first one above the upper threshold (sub-sample, and
-    averaging the noise of the samples on the way).
-    """
-    s = np.asarray(x, dtype=float) - level
-    n = s.size
-    if n < 2:
-        return np.empty(0)
-    mark = np.zeros(n, dtype=np.int8)
-    mark[s < -band] = -1
-    mark[s > band] = 1
-    nz = np.nonzero(mark)[0]
-    if nz.size < 2:
-        return np.empty(0)
-    m = mark[nz]
-    up = np.nonzero((m[:-1] < 0) & (m[1:] > 0))[0]
-    out = np.empty(up.size)
-    for i, u in enumerate(up):
-        a, b = nz[u], nz[u + 1]  # last sample below, first above
-        tt = t[a:b + 1]
-        ss = s[a:b + 1]
-        if b - a == 1:
-            out[i] = tt[0] + ss[0] / (ss[0] - ss[1]) * (tt[1] - tt[0])
-            continue
-        tc = tt - tt.mean()
-        var = float(np.dot(tc, tc))
-        slope = float(np.dot(tc, ss - ss.mean())) / var if var > 0 else 0.0
-        if slope <= 0:
-            out[i] = tt[0] + 0.5 * (tt[-1] - tt[0])
-        else:
-            out[i] = min(max(tt.mean() - ss.mean() / slope, tt[0]), tt[-1])
-    return out
 
 
 def _regular_run(cr, med, tol):
@@ -251,8 +216,8 @@ class PhaseTracker:
         crossings = []
         for j in range(n):
             if half[j] > 0:
-                crossings.append(upward_crossings_hysteresis(tw, xw[:, j], level[j],
-                                                             HYSTERESIS * half[j]))
+                crossings.append(upward_crossings(tw, xw[:, j], level[j],
+                                                  HYSTERESIS * half[j]))
             else:
                 crossings.append(np.empty(0))
         # the typical interval pooled over the legs, robust to a few irregular ones
@@ -268,9 +233,8 @@ class PhaseTracker:
         leg_f = np.where(leg_periods > 0, 1.0 / np.where(leg_periods > 0, leg_periods, 1.0),
                          0.0)
         # swing over the newest stride (or the window while the period is unknown)
-        p_recent = self.period if self.period is not None else None
-        if p_recent is not None:
-            rs = np.searchsorted(t, t_end - p_recent)
+        if self.period is not None:
+            rs = np.searchsorted(t, t_end - self.period)
             swings = x[rs:].max(axis=0) - x[rs:].min(axis=0) if t.size - rs >= 2 else 2 * half
         else:
             swings = 2 * half

@@ -14,29 +14,16 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from cpg_ros.model.stability import block
+from cpg_ros.analysis.phases import upward_crossings
+from cpg_ros.model.stability import eigenvector_seed
 from cpg_ros.model.symmetry import circular_distance
+
+
+SEED_AMPLITUDE = 0.3   # largest deviation of the start from the stand
 
 
 class NoLimitCycle(RuntimeError):
     """The gait does not settle into an oscillation (it decays, diverges or wanders)."""
-
-
-def mode_seed(network, pattern, amplitude=0.3):
-    """A state near the stand along the pattern's eigenvector (eq. 10 times the block's
-    leading eigenvector), scaled so cell variables deviate by ``amplitude`` at most."""
-    n = network.n_pairs
-    jj = pattern.j if pattern.sign >= 0 else (2 * n - pattern.j) % (2 * n)
-    eigval, eigvec = np.linalg.eig(block(network, jj, pattern.k))
-    lead = np.argmax(eigval.real + 1e-12 * np.abs(eigval.imag))
-    u = eigvec[:, lead]
-    idx = np.arange(network.cells)
-    pos, side = idx // 2, idx % 2
-    zeta = np.exp(1j * np.pi / n)
-    coeff = zeta ** (pos * jj) * (-1.0) ** (pattern.k * side)
-    dev = np.real(u[:, None] * coeff[None, :])  # (dim, cells)
-    dev *= amplitude / max(np.max(np.abs(dev)), 1e-300)
-    return network.stand() + dev.reshape(-1)
 
 
 @dataclass
@@ -75,10 +62,11 @@ class LimitCycle:
 
 def compute(network, pattern=None, z0=None, samples=1024, max_time=6000.0, tol=1e-7,
             min_amplitude=0.02):
-    """Settle ``network`` from ``z0`` (default: ``mode_seed`` of ``pattern``) and tabulate
-    its periodic solution. Raises ``NoLimitCycle`` if it does not settle."""
+    """Settle ``network`` from ``z0`` (default: the stand plus the pattern's own mode,
+    ``eigenvector_seed`` at ``SEED_AMPLITUDE``) and tabulate its periodic solution. Raises
+    ``NoLimitCycle`` if it does not settle."""
     if z0 is None:
-        z0 = mode_seed(network, pattern)
+        z0 = eigenvector_seed(network, pattern, SEED_AMPLITUDE)
     n = network.cells
     stand = network.stand()
 
@@ -87,7 +75,7 @@ def compute(network, pattern=None, z0=None, samples=1024, max_time=6000.0, tol=1
     section.direction = 1.0
 
     z = np.asarray(z0, dtype=float)
-    t, last, returns = 0.0, None, []
+    t, returns = 0.0, []
     chunk = 200.0
     while t < max_time:
         sol = solve_ivp(network, (t, t + chunk), z, method='DOP853', rtol=1e-9, atol=1e-11,
@@ -101,9 +89,8 @@ def compute(network, pattern=None, z0=None, samples=1024, max_time=6000.0, tol=1
             returns.append((te, ze))
         if len(returns) >= 3:
             (t1, z1), (t2, z2) = returns[-2], returns[-1]
-            if last is not None and np.max(np.abs(z2 - z1)) < tol:
+            if np.max(np.abs(z2 - z1)) < tol:
                 break
-            last = z2
     else:
         if len(returns) < 3:
             raise NoLimitCycle(f'no oscillation within {max_time} time units')
@@ -126,10 +113,7 @@ def compute(network, pattern=None, z0=None, samples=1024, max_time=6000.0, tol=1
     x1 = u[:, 0, 0]
     mid = 0.5 * (x1.max() + x1.min())
     fine = np.linspace(t2, t2 + period, 16 * samples + 1)
-    xf = sol.sol(fine)[0]
-    up = np.nonzero((xf[:-1] < mid) & (xf[1:] >= mid))[0]
-    i = up[0]
-    t0 = fine[i] + (mid - xf[i]) / (xf[i + 1] - xf[i]) * (fine[i + 1] - fine[i])
+    t0 = upward_crossings(fine, sol.sol(fine)[0], mid)[0]
     grid = t0 + period * np.arange(samples) / samples
     grid = np.where(grid > t2 + period, grid - period, grid)  # wrap into the dense span
     states = sol.sol(grid).T

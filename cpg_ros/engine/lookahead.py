@@ -3,17 +3,17 @@
 A 1 kHz process pays for every distinct piece of code it runs in a tick: between ticks it
 sleeps and its caches go cold, so a few microseconds of numpy in a tight loop cost several
 times that in the live node. ``Lookahead`` therefore computes the setpoints of the next
-``depth`` ticks in one go (``PatternGenerator.run`` and ``SetpointMap.run``), right after a
+``depth`` ticks in one go (``batching.run`` and ``SetpointMap.run``), right after a
 tick has published, and a tick only picks its sample.
 
 The samples lie on a grid of times ``base + k period`` (the clock's nanoseconds); a tick at
 time ``now`` takes the next sample, or the one nearest to ``now`` if it is late, and the
 sample's time is the message's stamp. The values are those of the engine advanced by one
-period per tick (``PatternGenerator.run``: a steady gait integrated over the batch in steps
+period per tick (``batching.run``: a steady gait integrated over the batch in steps
 of up to ``h_max`` and sampled between them, a switch step by step). Nothing is delayed by
 computing ahead: before anything changes the engine (a gait switch, a parameter),
 ``rewind()`` puts the generator and the setpoint map back at the last sample served
-(``PatternGenerator.resume``) and drops the rest.
+(``batching.resume``) and drops the rest.
 
 How many ticks go in a batch is a matter of cost (it moves the values only within the
 integration error): at most ``horizon`` seconds' worth (and ``max_depth``); a batch that
@@ -25,6 +25,8 @@ tick wait.
 
 import array
 import time
+
+from cpg_ros.engine import batching
 
 
 class Lookahead:
@@ -100,7 +102,7 @@ class Lookahead:
             self.cursor = self.count = 0
             return
         k = self.cursor
-        self.generator.resume(self._saved[0], self._samples, k)
+        batching.resume(self.generator, self._saved[0], self._samples, k)
         sp = self.setpoints
         sp.restore(self._saved[1])
         sp.run(self._samples.value[:k], self._samples.rate[:k], self.dt)  # the ramps again
@@ -124,7 +126,7 @@ class Lookahead:
         depth = 1 if switching else self.depth
         self._saved = (gen.save(), sp.save())
         t0 = time.perf_counter()
-        self._samples = samples = gen.run(self.dt, depth)
+        self._samples = samples = batching.run(gen, self.dt, depth)
         self._theta = samples.theta.tolist()
         pos, vel = sp.run(samples.value, samples.rate, self.dt)
         self.width = pos.shape[1]

@@ -8,6 +8,11 @@ A cell model is any object with
   for cell i),
 * ``equilibrium()``: a state of one cell, shape ``(dim,)``, with ``rhs = 0`` (the stand).
 
+The parameters of a cell may be arrays of one shape (a batch of cells of different
+parameters, one per column of ``u``): ``rhs`` and ``jacobian`` broadcast over them. The
+design search (``cpg_ros.analysis.design``) evaluates the Jacobian at the stand of many
+candidate sets at once this way.
+
 Optionally, for speed (``Network.rhs`` then does one matrix product per call), a cell model
 whose field is linear in its state and a few nonlinear features offers
 
@@ -22,9 +27,9 @@ The network (``cpg_ros.network``) only uses this interface, so another cell type
 added here without touching it.
 """
 
-import math
-
 import numpy as np
+
+PAPER_CELL = {'a': 0.02, 'b': 0.2}   # §6: "Setting a = 0.02 and b = 0.2"
 
 
 class FitzHughNagumo:
@@ -36,15 +41,15 @@ class FitzHughNagumo:
     dim = 2
     variables = ('x', 'y')
 
-    def __init__(self, a=0.02, b=0.2, c=0.44):
+    def __init__(self, a=PAPER_CELL['a'], b=PAPER_CELL['b'], c=0.44):
         for name, value in (('a', a), ('b', b), ('c', c)):
-            if not math.isfinite(value):
+            if not np.all(np.isfinite(value)):
                 raise ValueError(f'FitzHugh-Nagumo parameter {name}={value!r} is not finite')
-        if c == 0.0:
+        if np.any(np.asarray(c) == 0.0):
             raise ValueError('FitzHugh-Nagumo parameter c=0 divides by zero in eq. (14)')
         self.a = float(a)
         self.b = float(b)
-        self.c = float(c)
+        self.c = float(c) if np.ndim(c) == 0 else np.asarray(c, dtype=float)
 
     def __repr__(self):
         return f'FitzHughNagumo(a={self.a}, b={self.b}, c={self.c})'
@@ -79,7 +84,7 @@ class FitzHughNagumo:
     def jacobian(self, u):
         x = u[0]
         c = self.c
-        jac = np.empty((2, 2) + x.shape)
+        jac = np.empty((2, 2) + np.broadcast_shapes(x.shape, np.shape(c)))
         jac[0, 0] = c * (1.0 - x * x)
         jac[0, 1] = c
         jac[1, 0] = -1.0 / c
@@ -87,7 +92,7 @@ class FitzHughNagumo:
         return jac
 
     def equilibrium(self):
-        """The stand: the real root of eq. (14) with x' = y' = 0.
+        """The stand: the real root of eq. (14) with x' = y' = 0 (it does not depend on c).
 
         y = (a - x) / b, so x solves -x^3/3 + (1 - 1/b) x + a/b = 0 (b != 0), or
         x = a (b = 0, then x^3/3 = x + y fixes y). Where several roots exist, the one

@@ -12,41 +12,42 @@ from pathlib import Path
 
 import yaml
 
-from cpg_ros.model.cells import FitzHughNagumo
+from cpg_ros.errors import CpgError
+from cpg_ros.model.cells import PAPER_CELL, FitzHughNagumo
 from cpg_ros.model.network import Coupling, Network, paper_couplings
 from cpg_ros.model.symmetry import Pattern, pattern_by_name
 
-STAND = 'stand'
-DEFAULT_CELL = {'a': 0.02, 'b': 0.2}  # paper §6: "Setting a = 0.02 and b = 0.2"
+STAND = 'stand'   # §6.1: the trivial steady state, every cell at rest; always available
 REQUIRED = ('pattern', 'c', 'alpha', 'beta', 'gamma', 'delta')
 OPTIONAL = ('a', 'b', 'source', 'note', 'extra_couplings')
 COUPLING_FIELDS = ('offset', 'cross', 'x', 'y')
 NAME_RE = re.compile(r'^[a-z][a-z0-9_]*$')
 
 
-class GaitFileError(ValueError):
+class GaitFileError(CpgError, ValueError):
     """A gaits file that cannot be used; the message names the file and the field."""
 
 
+class UnknownGait(CpgError, KeyError):
+    """No such gait in the library for that leg count; the message lists the known ones."""
+
+    def __str__(self):
+        return self.args[0] if self.args else ''
+
+
 @dataclass(frozen=True)
-class Gait:
-    name: str
-    legs: int
-    pattern: Pattern
+class ParameterSet:
+    """The numbers of eq. (14)-(15): the cell's a, b, c, the strengths (α, β) of the one-way
+    coupling i -> i+2 and (γ, δ) of 2i-1 <-> 2i, and extra Γ-orbits (``Coupling``, §3)."""
+
     c: float
     alpha: float
     beta: float
     gamma: float
     delta: float
-    a: float = DEFAULT_CELL['a']
-    b: float = DEFAULT_CELL['b']
     extra_couplings: tuple = ()
-    source: str = ''
-    note: str = ''
-
-    @property
-    def n_pairs(self):
-        return self.legs // 2
+    a: float = PAPER_CELL['a']
+    b: float = PAPER_CELL['b']
 
     def cell(self):
         return FitzHughNagumo(self.a, self.b, self.c)
@@ -55,18 +56,43 @@ class Gait:
         return paper_couplings(self.alpha, self.beta, self.gamma, self.delta) + list(
             self.extra_couplings)
 
-    def network(self):
-        return Network(self.n_pairs, self.cell(), self.couplings())
+    def network_for(self, n_pairs):
+        return Network(n_pairs, self.cell(), self.couplings())
 
-    def as_dict(self):
-        out = {'pattern': self.pattern.name, 'c': self.c, 'alpha': self.alpha,
-               'beta': self.beta, 'gamma': self.gamma, 'delta': self.delta}
-        if (self.a, self.b) != (DEFAULT_CELL['a'], DEFAULT_CELL['b']):
+    def fields(self):
+        """The numbers as fields of a gaits-file entry (a and b only where they differ from
+        the paper's)."""
+        out = {'c': self.c, 'alpha': self.alpha, 'beta': self.beta, 'gamma': self.gamma,
+               'delta': self.delta}
+        if (self.a, self.b) != (PAPER_CELL['a'], PAPER_CELL['b']):
             out.update(a=self.a, b=self.b)
         if self.extra_couplings:
             out['extra_couplings'] = [
                 {'offset': t.offset, 'cross': t.cross, 'x': t.strength[0], 'y': t.strength[1]}
                 for t in self.extra_couplings]
+        return out
+
+
+@dataclass(frozen=True, kw_only=True)
+class Gait(ParameterSet):
+    """A library entry: a parameter set with its name, leg count, pattern and origin."""
+
+    name: str
+    legs: int
+    pattern: Pattern
+    source: str = ''
+    note: str = ''
+
+    @property
+    def n_pairs(self):
+        return self.legs // 2
+
+    def network(self):
+        return self.network_for(self.n_pairs)
+
+    def as_dict(self):
+        """The entry as the gaits file holds it."""
+        out = {'pattern': self.pattern.name, **self.fields()}
         if self.source:
             out['source'] = self.source
         if self.note:
@@ -94,7 +120,8 @@ class GaitLibrary:
         gaits = self.by_legs.get(int(legs), {})
         if name not in gaits:
             known = ', '.join(self.names(legs))
-            raise KeyError(f'no gait {name!r} for {legs} legs in {self.path} (available: {known})')
+            raise UnknownGait(f'no gait {name!r} for {legs} legs in {self.path} '
+                              f'(available: {known})')
         return gaits[name]
 
 
@@ -182,7 +209,7 @@ def _gait(path, legs, name, entry):
         raise GaitFileError(f'{path}: {where}: field \'pattern\': {exc.args[0]}') from None
     values = {k: _number(path, where, k, entry[k]) for k in REQUIRED[1:]}
     for k in ('a', 'b'):
-        values[k] = _number(path, where, k, entry.get(k, DEFAULT_CELL[k]))
+        values[k] = _number(path, where, k, entry.get(k, PAPER_CELL[k]))
     if values['c'] == 0.0:
         raise GaitFileError(f'{path}: {where}: field \'c\' must not be 0 (eq. 14 divides by c)')
     extra = entry.get('extra_couplings', [])

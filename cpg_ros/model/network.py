@@ -19,8 +19,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cpg_ros.model.rk4 import rk4
+from cpg_ros.model.stepper import PYTHON_MAX, python_stepper
+
 DENSE_MAX = 192  # state size up to which the linear part is a dense matrix (else sparse)
-PYTHON_MAX = 48  # state size up to which RK4 runs as generated straight-line Python
 
 
 @dataclass(frozen=True)
@@ -74,13 +76,15 @@ class Network:
         self._strengths = [np.asarray(t.strength, dtype=float)[:, None] for t in self.couplings]
         self._shape = (self.dim, self.cells)
         self._split_key = None
-        self._linear = None  # (matrix, constant, nonlinear) when the cell offers a split
+        self._linear = None   # (matrix, dense, z view, phi view, features): _build_linear
+        self._v = self._vz = None   # its work vector (z, phi, 1) and the z part of it
+        self._stepper = None  # the generated stepper of small networks
 
     def _build_linear(self, key):
         """Eq. (15) as one matrix over v = (z, phi, 1): the cell model's linear part and
         every coupling term act on the flat state z, the cell's nonlinear features phi
         (``linear_split``) enter linearly, the constant through the last column. Dense for
-        small networks, CSR for large ones. ``self._v`` is the work vector."""
+        small networks, CSR for large ones."""
         A, k, B, features = self.cell.linear_split()
         n, dim, size = self.cells, self.dim, self.size
         feats = B.shape[1]
@@ -116,13 +120,12 @@ class Network:
         v = np.zeros(width)
         v[-1] = 1.0
         self._v = v
-        self._k = np.empty((4, size))   # the RK4 stages
         self._vz = v[:size]
         self._linear = (m, size <= DENSE_MAX, v[:size].reshape(self._shape),
                         v[size:size + feats * n].reshape(feats, n), features)
         self._split_key = key
         code = getattr(self.cell, 'feature_code', None)
-        self._stepper = (_python_stepper(m, size, n, code())
+        self._stepper = (python_stepper(m, size, n, code())
                          if code is not None and size <= PYTHON_MAX else None)
 
     def _split(self):
@@ -149,46 +152,22 @@ class Network:
 
     def rk4(self, z, h, steps, k1=None, field=False):
         """``steps`` classical Runge-Kutta steps of size ``h`` from ``z`` (``k1``: the field
-        at ``z`` if known); None if the cell model offers no split. With ``field``, returns
-        (new state, the field there). Small networks (``PYTHON_MAX``) run a generated
-        straight-line Python function (``_python_stepper``), others numpy in work buffers."""
-        if self._split() is None:
-            return None
-        if self._stepper is not None:
+        at ``z`` if known). With ``field``, returns (new state, the field there). Small
+        networks (``PYTHON_MAX``) whose cell model offers a split run a generated
+        straight-line Python function (``cpg_ros.model.stepper``), others ``model.rk4``
+        on eq. (15) as one matrix product (or on the cell model's own field)."""
+        if self._split() is not None and self._stepper is not None:
             zl, fl = self._stepper(z.tolist(), float(h), steps,  # float: no numpy scalars
                                    None if k1 is None else k1.tolist())
             return (np.array(zl), np.array(fl)) if field else np.array(zl)
-        k, vz, ev = self._k, self._vz, self._eval
-        hh = 0.5 * h
-        w = np.array([h / 6.0, h / 3.0, h / 3.0, h / 6.0])
-        for i in range(steps):
-            if i == 0 and k1 is not None:
-                k[0] = k1
-            else:
-                np.copyto(vz, z)
-                ev(k[0])
-            np.multiply(k[0], hh, out=vz)
-            vz += z
-            ev(k[1])
-            np.multiply(k[1], hh, out=vz)
-            vz += z
-            ev(k[2])
-            np.multiply(k[2], h, out=vz)
-            vz += z
-            ev(k[3])
-            step = w @ k           # h/6 (k1 + 2 k2 + 2 k3 + k4)
-            step += z
-            z = step
+        z = rk4(lambda i, stage, v: self.rhs(v), z, h, steps, k1)
         return (z, self.rhs(z)) if field else z
 
     def rk4_samples(self, z, h, steps, n, k1=None):
         """``n`` successive ``rk4(z, h, steps, k1, field=True)`` calls, each from the last
         one's state: (states, fields), each (n, size). The same arithmetic as those calls (so
-        the same numbers), without converting the state in between; None if the cell model
-        offers no split."""
-        if self._split() is None:
-            return None
-        if self._stepper is not None:
+        the same numbers), without converting the state in between."""
+        if self._split() is not None and self._stepper is not None:
             zl = z.tolist()
             fl = None if k1 is None else k1.tolist()
             h = float(h)
@@ -265,53 +244,3 @@ class Network:
         """One variable (0 = x) of every cell, from a flat state or a (size, T) trajectory."""
         n = self.cells
         return z[variable * n:(variable + 1) * n]
-
-
-def _python_stepper(m, size, cells, feature_code):
-    """Generate ``step(z, h, steps, k1) -> (z, field at z)`` for ``rk4``: classical RK4 on
-    lists of floats, every row of the matrix form (``m`` over (z, phi, 1), dense) written out
-    as one expression with its coefficients as literals, the features from the cell's
-    ``feature_code``. Rows are summed in column order; results agree with numpy's to
-    rounding."""
-    m = np.asarray(m)
-    width = m.shape[1]
-    dim = size // cells
-
-    def row(i, s, q):
-        terms = []
-        for j in np.flatnonzero(m[i]):
-            c = repr(float(m[i, j]))
-            if j < size:
-                terms.append(f'{c} * {s}{j}')
-            elif j < width - 1:
-                terms.append(f'{c} * {q}{j - size}')
-            else:
-                terms.append(c)
-        return ' + '.join(terms) or '0.0'
-
-    def field(s, out):
-        lines = []
-        for f, code in enumerate(feature_code):
-            for c in range(cells):
-                names = [f'{s}{p * cells + c}' for p in range(dim)]
-                lines.append(f'q{f * cells + c} = ' + code.format(*names))
-        lines += [f'{out}{i} = ' + row(i, s, 'q') for i in range(size)]
-        return lines
-
-    zs = ', '.join(f'z{i}' for i in range(size))
-    body = [f'{zs}, = z', 'hh = 0.5 * h', 'h6 = h / 6.0', 'if k1 is None:']
-    body += ['    ' + x for x in field('z', 'a')]
-    body += ['else:', '    ' + ', '.join(f'a{i}' for i in range(size)) + ', = k1',
-             'for _ in range(steps):']
-    loop = []
-    for src, fac, dst in (('a', 'hh', 'b'), ('b', 'hh', 'c'), ('c', 'h', 'd')):
-        loop += [f's{i} = z{i} + {fac} * {src}{i}' for i in range(size)]
-        loop += field('s', dst)
-    loop += [f'z{i} = z{i} + h6 * (a{i} + 2.0 * (b{i} + c{i}) + d{i})' for i in range(size)]
-    loop += field('z', 'a')
-    body += ['    ' + x for x in loop]
-    body.append(f'return [{zs}], [' + ', '.join(f'a{i}' for i in range(size)) + ']')
-    src = 'def step(z, h, steps, k1):\n' + '\n'.join('    ' + x for x in body) + '\n'
-    namespace = {}
-    exec(compile(src, f'<eq. 15 stepper, {size} states>', 'exec'), namespace)
-    return namespace['step']

@@ -34,6 +34,31 @@ def block(network, j, k):
     return out
 
 
+def variant_eigenpair(network, pattern):
+    """The eigenvalue of the pattern's block (j, k) that grows its variant, and its
+    eigenvector (one cell's state, complex): of the two eigenvalues of block j, the one with
+    positive imaginary part for '+' (and for patterns without variants, j = 0 or n, whose
+    real block has a conjugate pair), negative for '-' (block 2n - j's, conjugated)."""
+    lam, vec = np.linalg.eig(block(network, pattern.j, pattern.k))
+    want = np.sign(lam.imag) == (pattern.sign or 1)
+    i = int(np.argmax(np.where(want, lam.real, -np.inf)))
+    return complex(lam[i]), vec[:, i]
+
+
+def eigenvector_seed(network, pattern, amplitude):
+    """The stand plus the pattern's own mode: the cell at position p, side s (``network``)
+    is moved by Re(w zeta^(j p) (-1)^(k s)) (eq. 10), w from ``variant_eigenpair``, scaled
+    so that no variable moves by more than ``amplitude``. The flow keeps this state's
+    spatial symmetry, so it settles (if at all) into the pattern's periodic solution."""
+    _, w = variant_eigenpair(network, pattern)
+    zeta = np.exp(1j * np.pi / network.n_pairs)
+    idx = np.arange(network.cells)
+    shape = zeta ** (pattern.j * (idx // 2)) * (-1.0) ** (pattern.k * (idx % 2))
+    dev = np.real(w[:, None] * shape[None, :])   # (dim, cells)
+    dev *= amplitude / max(float(np.max(np.abs(dev))), 1e-300)
+    return network.stand() + dev.reshape(-1)
+
+
 def block_eigenvalues(network):
     """Eigenvalues of every block, keyed (j, k) with 0 <= j < 2n."""
     return {(j, k): np.linalg.eigvals(block(network, j, k))

@@ -10,6 +10,8 @@ from fractions import Fraction
 
 import numpy as np
 
+from cpg_ros.errors import CpgError
+
 # Table 1 (quadrupeds) and Table 2 (hexapods): the name of the pattern on U_jk, keyed (j, k).
 TABLE_1_NAMES = {(0, 0): 'pronk', (0, 1): 'pace', (1, 0): 'jump', (1, 1): 'walk',
                  (2, 0): 'bound', (2, 1): 'trot'}
@@ -19,6 +21,13 @@ TABLE_2_NAMES = {(0, 0): 'pronk', (0, 1): 'pace', (3, 0): 'lurch', (3, 1): 'trip
 # §4.1: the two bipedal patterns, legs in phase (hop) and half a period apart (walk).
 BIPED_NAMES = {(0, 0): 'hop', (0, 1): 'walk'}
 PATTERN_NAMES = {1: BIPED_NAMES, 2: TABLE_1_NAMES, 3: TABLE_2_NAMES}
+
+
+class UnknownPattern(CpgError, KeyError):
+    """No primary pattern of that name; the message lists the known ones."""
+
+    def __str__(self):
+        return self.args[0] if self.args else ''
 
 
 def omega(n_pairs):
@@ -32,17 +41,14 @@ def kappa(n_pairs):
     return np.arange(4 * n_pairs) ^ 1
 
 
-def phase_fractions(n_pairs, j, k, sign=1):
-    """Eq. (12) as exact fractions of a cycle, for cells 1..4n."""
+def phase_numerators(n_pairs, j, k, sign=1):
+    """Eq. (12) for cells 1..4n as whole numbers of 1/(4n) cycle: cell m (odd) has phase
+    sign (m - 1) j / 4n, cell m (even) sign (m - 2) j / 4n + k / 2, modulo one cycle. The
+    one definition of eq. (12): ``Pattern.fractions`` and ``Pattern.phases`` divide it."""
     cells = 4 * n_pairs
-    out = []
-    for m in range(1, cells + 1):
-        if m % 2:
-            ph = sign * Fraction((m - 1) * j, cells)
-        else:
-            ph = sign * Fraction((m - 2) * j, cells) + Fraction(k, 2)
-        out.append(ph % 1)
-    return out
+    m = np.arange(1, cells + 1)
+    base = np.where(m % 2 == 1, m - 1, m - 2)
+    return np.mod(sign * base * j + np.where(m % 2 == 0, 2 * n_pairs * k, 0), cells)
 
 
 @dataclass(frozen=True)
@@ -72,12 +78,18 @@ class Pattern:
 
     @property
     def fractions(self):
-        return phase_fractions(self.n_pairs, self.j, self.k, self.sign or 1)
+        """Eq. (12): the phase of every cell as an exact fraction of a cycle."""
+        cells = 4 * self.n_pairs
+        return [Fraction(int(v), cells) for v in self.numerators]
+
+    @property
+    def numerators(self):
+        return phase_numerators(self.n_pairs, self.j, self.k, self.sign or 1)
 
     @property
     def phases(self):
         """Phase of every cell relative to cell 1, in cycles: x_m(t) = x_1(t + phase_m)."""
-        return np.array([float(f) for f in self.fractions])
+        return self.numerators / float(4 * self.n_pairs)
 
     @property
     def leg_phases(self):
@@ -110,7 +122,8 @@ def pattern_by_name(n_pairs, name):
         if pat.name == name:
             return pat
     known = ', '.join(p.name for p in primary_patterns(n_pairs))
-    raise KeyError(f'no primary pattern {name!r} for {2 * n_pairs} legs (known: {known})')
+    raise UnknownPattern(f'no primary pattern {name!r} for {2 * n_pairs} legs '
+                         f'(known: {known})')
 
 
 def circular_distance(a, b):

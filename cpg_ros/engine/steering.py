@@ -1,0 +1,166 @@
+"""Steered gait switches: the network pushed along a reference from one pattern to another.
+
+Carrying the state over to the new parameters often fails (each gait's symmetric state lies
+in an invariant subspace of the others' dynamics), and restarting near the stand is slow
+(the walk grows at 0.0034 per time unit). So a switch *steers*: for ``duration`` strides the
+new gait's network is integrated with an added input K (r(t) - z), where the reference r(t)
+moves every cell smoothly from its phase in the old pattern to its phase in the new one, and
+from the old waveform to the new one; then K is released over ``hold`` strides, with the
+state on the new gait's limit cycle. The published values are those of the integrated
+network.
+
+A ``Shape`` is what a reference is made of (a gait's limit cycle, the stand, or a switch
+caught half-way); a ``Transition`` is one switch, and ``Transition.integrate`` its RK4.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cpg_ros.model.rk4 import rk4
+
+
+def smoothstep(s):
+    """3 s^2 - 2 s^3 on [0, 1], 0 below, 1 above; for a number or an array."""
+    if isinstance(s, np.ndarray):
+        s = np.clip(s, 0.0, 1.0)
+    else:
+        s = min(max(s, 0.0), 1.0)
+    return s * s * (3.0 - 2.0 * s)
+
+
+@dataclass
+class Shape:
+    """What a steering reference is made of: cell 1's waveform over one cycle (samples, dim),
+    every cell's phase, the variable ranges and the period."""
+
+    waveform: np.ndarray
+    phases: np.ndarray
+    lo: np.ndarray
+    hi: np.ndarray
+    period: float
+
+
+def cycle_shape(cycle):
+    return Shape(cycle.waveform(), cycle.phases.copy(), cycle.lo.copy(), cycle.hi.copy(),
+                 cycle.period)
+
+
+def stand_shape(equilibrium, like):
+    """The stand as a shape: a constant waveform, keeping ``like``'s phases, ranges and
+    period (so that the clock and the normalisation carry on)."""
+    samples = like.waveform.shape[0]
+    wave = np.repeat(np.asarray(equilibrium, dtype=float)[None, :], samples, axis=0)
+    return Shape(wave, like.phases.copy(), like.lo.copy(), like.hi.copy(), like.period)
+
+
+def sample_waveform(waveform, phases):
+    """waveform (samples, dim) at ``phases`` (..., cells) -> (..., dim, cells), linearly
+    interpolated."""
+    samples = waveform.shape[0]
+    pos = np.mod(phases, 1.0) * samples
+    i0 = pos.astype(np.intp)
+    frac = (pos - i0)[..., None]
+    i0 %= samples
+    i1 = i0 + 1
+    i1 %= samples
+    out = waveform[i0] * (1.0 - frac)
+    out += waveform[i1] * frac
+    return np.swapaxes(out, -1, -2)
+
+
+class Transition:
+    """A steered switch from shape ``src`` to shape ``dst``, starting at cell 1's reference
+    phase ``theta`` (cycles): ``duration`` strides of steering at gain ``gain`` (ramped in
+    over its first fifth), then ``hold`` strides of release."""
+
+    def __init__(self, src, dst, theta, duration, hold, gain):
+        self.src, self.dst = src, dst
+        self.theta = theta                     # cell 1's reference phase, cycles
+        self.duration, self.hold = duration, hold
+        self.gain = gain
+        self.progress = 0.0                    # strides since the start
+        self.delta = np.mod(dst.phases - src.phases + 0.5, 1.0) - 0.5  # in [-0.5, 0.5)
+        self._both = None   # both waveforms side by side: one lookup for the two
+        if src.waveform.shape[0] == dst.waveform.shape[0]:
+            self._both = np.concatenate([src.waveform, dst.waveform], axis=1)
+
+    @property
+    def length(self):
+        return self.duration + self.hold
+
+    @property
+    def done(self):
+        return self.progress >= self.length
+
+    def weight(self, progress=None):
+        """How far the reference has moved from the old shape to the new one (0..1)."""
+        p = self.progress if progress is None else progress
+        return smoothstep(p / self.duration)
+
+    def gains(self, progress):
+        """The steering gain K at ``progress`` (strides; a number or an array)."""
+        p = np.asarray(progress, dtype=float)
+        ramp_in = smoothstep(p / (0.2 * self.duration))   # the start may not sit on the ref
+        release = 1.0 - smoothstep((p - self.duration) / self.hold)
+        out = self.gain * np.where(p < 0.2 * self.duration, ramp_in,
+                                   np.where(p > self.duration, release, 1.0))
+        return float(out) if out.ndim == 0 else out
+
+    def period(self, progress=None):
+        w = self.weight(progress)
+        return (1.0 - w) * self.src.period + w * self.dst.period
+
+    def ranges(self):
+        w = self.weight()
+        return (1.0 - w) * self.src.lo + w * self.dst.lo, (1.0 - w) * self.src.hi + w * (
+            self.dst.hi)
+
+    def references(self, theta, progress):
+        """The steering target at many (theta, progress), arrays of one shape S -> S +
+        (dim, cells), in one lookup of both waveforms."""
+        w = smoothstep(np.asarray(progress, dtype=float) / self.duration)[..., None]
+        ph = np.asarray(theta, dtype=float)[..., None] + self.src.phases + w * self.delta
+        if self._both is not None:
+            ab = sample_waveform(self._both, ph)
+            dim = self.src.waveform.shape[1]
+            a, b = ab[..., :dim, :], ab[..., dim:, :]
+        else:
+            a = sample_waveform(self.src.waveform, ph)
+            b = sample_waveform(self.dst.waveform, ph)
+        w = w[..., None]
+        return a * (1.0 - w) + w * b
+
+    def snapshot(self):
+        """The shape the reference has now (to start another switch from mid-way)."""
+        w = self.weight()
+        wave = (1.0 - w) * self.src.waveform + w * self.dst.waveform
+        lo, hi = self.ranges()
+        return Shape(wave, np.mod(self.src.phases + w * self.delta, 1.0), lo, hi,
+                     self.period())
+
+    def integrate(self, z, strides, h_max, rhs=None):
+        """Steer the state ``z`` for ``strides`` strides (at most what is left): RK4 on
+        rhs(z) + K (r - z) (rhs None: the stand's network is not integrated, the state just
+        follows the reference), in steps of at most ``h_max`` model time. Every stage's
+        reference and gain are looked up in one go. Advances ``progress`` and ``theta``;
+        returns (new state, (gain, reference) at the end, for the velocities)."""
+        steps = max(1, int(np.ceil(strides * self.period() / h_max - 1e-9)))
+        ds = strides / steps
+        k = np.arange(steps) * ds
+        p0, th0 = self.progress + k, self.theta + k
+        stage = np.array([0.0, 0.5 * ds, ds])
+        ps = p0[:, None] + stage
+        refs = self.references(th0[:, None] + stage, ps).reshape(steps, 3, -1)
+        gains = self.gains(ps)
+        hs = [ds * self.period(p) for p in p0.tolist()]
+
+        def field(i, s, v):
+            out = refs[i, s] - v
+            out *= gains[i, s]
+            if rhs is not None:
+                out += rhs(v)
+            return out
+        z = rk4(field, z, hs, steps)
+        self.progress, self.theta = float(p0[-1] + ds), float(th0[-1] + ds)
+        return z, (float(gains[-1, 2]), refs[-1, 2])
