@@ -33,17 +33,15 @@ class Watcher:
     def __init__(self):
         import rclpy
         from rclpy.executors import SingleThreadedExecutor
-        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        from cpg_ros.ros.qos import LATCHED
         from std_msgs.msg import Float64MultiArray, String
         self.node = rclpy.create_node('bench_monitor_watcher')
         self.ex = SingleThreadedExecutor()
         self.ex.add_node(self.node)
-        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.gaits, self.phases = [], []
         self.node.create_subscription(String, '/cpg_monitor/gait',
                                       lambda m: self.gaits.append((time.monotonic(), m.data)),
-                                      latched)
+                                      LATCHED)
         self.node.create_subscription(
             Float64MultiArray, '/cpg_monitor/phases',
             lambda m: self.phases.append((time.monotonic(), np.array(m.data))), 10)

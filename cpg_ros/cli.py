@@ -278,26 +278,33 @@ def _ros():
 
 def cmd_set_gait(args):
     ros = _ros()
-    ok, _ = ros.set_gait(args.gait, node=args.node, timeout=args.timeout)
+    ok, _ = ros.set_gait(args.gait, node=args.node, timeout=args.timeout, namespace=args.ns)
     return 0 if ok else 1
 
 
 def cmd_watch(args):
     return _ros().watch(node=args.node, monitor=args.monitor, interval=args.interval,
-                        count=args.count)
+                        count=args.count, namespace=args.ns)
+
+
+def _add_node_names(p):
+    p.add_argument('--node', default='cpg_node',
+                   help='the node: relative names are under --ns (default cpg_node)')
+    p.add_argument('--ns', default=None,
+                   help='namespace of relative names (default: $ROS_NAMESPACE, else /)')
 
 
 def _setup_set_gait(p):
     p.add_argument('gait', help='gait name (the node offers one service per gait, and stand)')
-    p.add_argument('--node', default='/cpg_node', help='the node (default /cpg_node)')
+    _add_node_names(p)
     p.add_argument('--timeout', type=_positive, default=5.0,
                    help='seconds to wait for the service (default 5)')
 
 
 def _setup_watch(p):
-    p.add_argument('--node', default='/cpg_node', help='the node (default /cpg_node)')
-    p.add_argument('--monitor', default='/cpg_monitor',
-                   help='the monitor (default /cpg_monitor)')
+    _add_node_names(p)
+    p.add_argument('--monitor', default='cpg_monitor',
+                   help='the monitor (default cpg_monitor, under --ns)')
     p.add_argument('--interval', type=_positive, default=1.0,
                    help='seconds between lines (default 1)')
     p.add_argument('--count', type=int, default=0, help='lines to print (default: until ^C)')

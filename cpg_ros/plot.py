@@ -17,11 +17,12 @@ matplotlib is imported here only, lazily, with the Agg canvas (no display needed
 
 import numpy as np
 
-from cpg_ros.model.gaits import STAND
-from cpg_ros.engine.limit_cycle import for_gait
-from cpg_ros.engine.pattern_generator import PatternGenerator
 from cpg_ros.analysis.phases import estimate
 from cpg_ros.analysis.switch_metrics import run_switch
+from cpg_ros.engine.limit_cycle import for_gait
+from cpg_ros.engine.pattern_generator import PatternGenerator
+from cpg_ros.model.gaits import STAND
+from cpg_ros.model.legs import leg_names, short_name
 from cpg_ros.model.symmetry import circular_distance
 
 
@@ -40,13 +41,10 @@ def _colours(legs):
 
 
 def leg_labels(legs, names=None):
+    """Short labels of the legs (``model.legs``), or ``names`` as given."""
     if names:
         return list(names)
-    if legs == 4:
-        return ['LH', 'RH', 'LF', 'RF']
-    if legs == 6:
-        return ['LH', 'RH', 'LM', 'RM', 'LF', 'RF']
-    return [f'{side}{k}' for k in range(1, legs // 2 + 1) for side in ('L', 'R')]
+    return [short_name(nm) for nm in leg_names(legs)]
 
 
 def run_gait(gait, strides=2.0, rate_hz=200.0, settle=0.0):

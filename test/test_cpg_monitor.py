@@ -18,13 +18,15 @@ import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray, String
 
-from cpg_ros.ros import cpg_monitor as mon_mod
-from cpg_ros.ros.cpg_monitor import PARAMS, ConfigError, CpgMonitor
+from cpg_ros.analysis import joint_stream
 from cpg_ros.model.symmetry import circular_distance, pattern_by_name
+from cpg_ros.ros.cpg_monitor import PARAMS, CpgMonitor
+from cpg_ros.ros.parameters import ConfigError
+from cpg_ros.ros.qos import LATCHED
 
 LEGS4 = ['left_hind', 'right_hind', 'left_fore', 'right_fore']
 LEGS6 = ['left_hind', 'right_hind', 'left_middle', 'right_middle', 'left_fore', 'right_fore']
@@ -92,14 +94,15 @@ def diag_values(node):
 # ---------------------------------------------------------------- parameters
 
 def test_parameters_declared_with_descriptors_and_defaults(node):
-    expected = {'input_topic': '/cpg_node/joint_setpoints', 'joint_suffix': '_hip',
+    expected = {'input_topic': 'cpg_node/joint_setpoints', 'joint_suffix': '_hip',
                 'window_strides': 3.0, 'publish_rate_hz': 10.0, 'stand_amplitude': 0.01,
                 'gaits_file': '', 'tolerance': 0.05}
     for name, value in expected.items():
         assert node.get_parameter(name).value == value
-    for d in node.describe_parameters(list(PARAMS)):
+    specs = {spec.name: spec for spec in PARAMS}
+    for d in node.describe_parameters(list(specs)):
         assert d.description
-        if isinstance(PARAMS[d.name][0], float):
+        if isinstance(specs[d.name].default, float):
             assert len(d.floating_point_range) == 1
     assert node.get_name() == 'cpg_monitor'
     topics = {node.pub_phases.topic_name, node.pub_freq.topic_name, node.pub_gait.topic_name,
@@ -323,7 +326,7 @@ def test_fuzz_ten_thousand_malformed_messages(node):
         assert c[reason] > 100, (reason, c)
     assert c['time_reset'] >= 1
     st, vals = diag_values(node)
-    assert int(float(vals['input']['messages received'])) == node.received
+    assert int(float(vals['input']['messages received'])) == node.stream.received
     assert st['input'].level == DiagnosticStatus.WARN
     assert node.legs == LEGS4
 
@@ -354,7 +357,7 @@ def test_clock_reset_restarts_the_estimate(node):
     cap = Capture(node)
     feed(node, LEGS4, lambda t: [0, 0.5, 0.5, 0], strides=4, t0=1500.0)
     feed(node, LEGS4, lambda t: [0, 0, 0.5, 0.5], strides=4, t0=1000.0)
-    assert node.counts['time_backwards'] == mon_mod.BACKWARDS_RESET - 1
+    assert node.counts['time_backwards'] == joint_stream.BACKWARDS_RESET - 1
     assert node.counts['time_reset'] == 1
     assert cap.gait == ['trot', 'bound']
 
@@ -368,13 +371,18 @@ def test_bursts_counted_and_handled(node):
     assert cap.gait == ['trot']
 
 
-def test_stale_input_becomes_unknown(node, monkeypatch):
+def test_stale_input_becomes_unknown(node):
+    """No input for max(2 s, 2 strides) of arrival time: unknown, and the input WARNs."""
     cap = Capture(node)
+    clock = [100.0]
+    node.wall = lambda: clock[0]
     feed(node, LEGS4, lambda t: [0, 0.5, 0.5, 0], strides=8, freq=10.0, rate=200.0)
-    monkeypatch.setattr(mon_mod, 'STALE_S', 0.05)
     node.on_timer()
     assert cap.gait == ['trot']
-    time.sleep(0.3)  # > 2 strides of 0.1 s without input
+    clock[0] += 1.9       # within 2 s: still trot
+    node.on_timer()
+    assert cap.gait == ['trot']
+    clock[0] += 0.2
     node.on_timer()
     assert cap.gait == ['trot', 'unknown']
     st, _ = diag_values(node)
@@ -405,8 +413,6 @@ def test_topics_end_to_end_with_a_synthetic_publisher():
     start = time.monotonic()
     k = 0
     late = []
-    qos = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                     reliability=ReliabilityPolicy.RELIABLE)
     try:
         while time.monotonic() - start < 3.0:
             now = time.monotonic()
@@ -418,7 +424,7 @@ def test_topics_end_to_end_with_a_synthetic_publisher():
                 k += 1
                 if k == 200:  # a subscriber that comes late still gets the gait
                     src.create_subscription(String, '/cpg_monitor/gait',
-                                            lambda m: late.append(m.data), qos)
+                                            lambda m: late.append(m.data), LATCHED)
             ex.spin_once(timeout_sec=0.002)
     finally:
         ex.shutdown()

@@ -57,7 +57,7 @@ def test_console_script_publishes_and_stops_on_signal(sig):
         assert list(msgs[0].name)[0] == 'left_hind_hip'
     finally:
         code, _, err = stop(proc, sig)
-    assert code == 0 or code == -sig or code == 128 + sig, err
+    assert code == 0, err                 # a clean stop, on SIGINT and SIGTERM alike
     assert 'Traceback' not in err
 
 
@@ -84,11 +84,57 @@ def test_bad_configuration_stops_with_one_line(tmp_path, args, words):
     args = [a.replace('{bad}', str(bad)) for a in args]
     proc = subprocess.run([str(BIN / 'cpg_node'), '--ros-args'] + args, capture_output=True,
                           text=True, timeout=60)
-    assert proc.returncode != 0
+    assert proc.returncode == 2                 # executor.CONFIG_EXIT, as cpg_monitor
     lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
     assert 'Traceback' not in proc.stderr
     assert any(words in ln for ln in lines), proc.stderr
     assert len([ln for ln in lines if 'error' in ln.lower()]) == 1, proc.stderr
+
+
+def test_params_file_has_every_parameter_and_its_default():
+    """config/cpg_node.params.yaml lists exactly the node's parameters, each at the default
+    the node declares (4 legs)."""
+    import yaml
+    from rclpy.parameter import Parameter  # noqa: F401 - rclpy is initialised (fixture)
+    from cpg_ros.ros.cpg_node import CpgNode
+    data = yaml.safe_load((REPO / 'config' / 'cpg_node.params.yaml').read_text())
+    values = data['/**']['ros__parameters']
+    node = CpgNode(node_name='cpg_params_probe', parameter_overrides=[
+        Parameter('autostart', value=False)])
+    try:
+        names = [spec.name for spec in node.specs] + ['use_sim_time']   # and rclpy's own
+        declared = {p: node.get_parameter(p).value for p in names}
+    finally:
+        node.destroy_node()
+    declared['autostart'] = True            # overridden above only to keep the probe idle
+    assert set(values) == set(declared)
+    for name, value in declared.items():
+        assert values[name] == (list(value) if isinstance(value, (list, tuple)) else value), \
+            name
+
+
+def test_params_file_is_accepted_and_its_values_used(tmp_path):
+    """--params-file with the shipped file runs the node; a copy with other values is
+    what the node then runs with (its stamps step by the file's rate)."""
+    import yaml
+    text = (REPO / 'config' / 'cpg_node.params.yaml').read_text()
+    data = yaml.safe_load(text)
+    data['/**']['ros__parameters'].update(rate_hz=100.0, gait='trot')
+    mine = tmp_path / 'mine.yaml'
+    mine.write_text(yaml.safe_dump(data))
+    for path, step in ((REPO / 'config' / 'cpg_node.params.yaml', 0.005), (mine, 0.01)):
+        name = 'cpg_params_' + path.stem.replace('.', '_')
+        proc = start([BIN / 'cpg_node', '--ros-args', '--params-file', path, '-r',
+                      f'__node:={name}'])
+        try:
+            msgs = receive(f'/{name}/joint_setpoints')
+            assert len(msgs) >= 50, proc.stderr.read() if proc.poll() is not None else ''
+            t = [m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec for m in msgs]
+            steps = [b - a for a, b in zip(t, t[1:])]
+            assert min(steps) == pytest.approx(step, abs=1e-4)
+        finally:
+            code, _, err = stop(proc)
+        assert code == 0, err
 
 
 @pytest.mark.skipif(shutil.which('colcon', path=str(BIN)) is None, reason='no colcon')

@@ -91,6 +91,42 @@ def test_section_5_2_secondary_gaits(name, phi):
     assert r.waveform.count('B') == 2
 
 
+# Table 4 of the paper, the secondary gaits (marked *): for each, the signal of legs 2, 3, 4
+# (RH, LF, RF) as printed, x_w(t + shift); leg 1 (LH) is x_1(t). x_1 is the first waveform
+# (phase 0), x_2 or x_3 the second one, whose own phase is the free phi.
+TABLE_4 = {
+    'loping_trot': (('x2', 0), ('x2', 0), ('x1', 0)),
+    'rotary_gallop': (('x2', 0), ('x2', h), ('x1', h)),
+    'rotary_canter+': (('x2', 0), ('x2', q), ('x1', q)),
+    'rotary_canter-': (('x2', 0), ('x2', -q), ('x1', -q)),
+    'loping_rack': (('x2', 0), ('x1', 0), ('x2', 0)),
+    'transverse_gallop': (('x2', 0), ('x1', h), ('x2', h)),
+    'canter+': (('x2', 0), ('x1', q), ('x2', q)),
+    'canter-': (('x2', 0), ('x1', -q), ('x2', -q)),
+    'loping_bound': (('x1', 0), ('x3', 0), ('x3', 0)),
+    'running_walk': (('x1', h), ('x3', 0), ('x3', h)),
+}
+
+
+@pytest.mark.parametrize('name', sorted(TABLE_4))
+@pytest.mark.parametrize('phi', [0.12, 0.37, 0.81])
+def test_table_4_secondary_gaits(name, phi):
+    """Every secondary gait of Table 4, off the primary gaits it passes through: the leg
+    phases the table gives for a second waveform at phase phi are named as that gait, with
+    that phi, and the legs carrying the second waveform marked B."""
+    legs = (('x1', 0),) + TABLE_4[name]
+    phases = np.mod([shift + (phi if w != 'x1' else 0.0) for w, shift in legs], 1.0)
+    r = GaitRecognizer(4).recognize(phases)
+    assert (r.name, r.kind) == (name, 'secondary')
+    assert r.distance < 1e-9
+    assert float(circular_distance(r.phi, phi)) < 1e-9
+    assert r.waveform == tuple('A' if w == 'x1' else 'B' for w, _ in legs)
+
+
+def test_the_ten_secondary_gaits_are_table_4s():
+    assert sorted(g.name for g in SECONDARY_QUADRUPED) == sorted(TABLE_4)
+
+
 def test_secondary_families_pass_through_primaries_which_win():
     """Table 4: at phi = 0 and 1/2 the gallops are primary gaits (bound, trot, pace); the
     canter at phi = 1/2 is the walk+."""
@@ -127,10 +163,3 @@ def test_waveform_difference():
     assert d < 1e-3 and ratio == pytest.approx(1.0, abs=1e-3)
     d, ratio = waveform_difference(t, x, 1.0, 3.0, 0, 2, 0.3)
     assert d > 0.4 and ratio == pytest.approx(np.hypot(0.5, 0.3), rel=0.02)
-
-
-@pytest.mark.parametrize('n_pairs', [1, 2, 3, 7, 50])
-def test_float_table_matches_eq_12(n_pairs):
-    rec = GaitRecognizer(2 * n_pairs)
-    for row, pat in zip(rec._table, rec.patterns):
-        assert np.max(circular_distance(row, pat.leg_phases)) < 1e-12

@@ -75,6 +75,10 @@ def run():
         return node.get_clock().now().nanoseconds * 1e-9
 
     try:
+        end = time.monotonic() + 60
+        while not node.active and time.monotonic() < end:   # autostart, once spun
+            ex.spin_once(timeout_sec=0.01)
+        assert node.active
         spin(DWELL)  # the default walk
         for g in SEQUENCE:
             cl = clients[g]

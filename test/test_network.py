@@ -115,17 +115,20 @@ def test_bad_networks_are_rejected():
         FitzHughNagumo(c=0.0)
 
 
-def _plain_rk4(net, z, h, steps):
-    u = net.cell
+def _plain_field(net, v):
+    """Eq. (15) from the cell model and the coupling terms, no matrix form."""
     shape = (net.dim, net.cells)
+    du = net.cell.rhs(v.reshape(shape))
+    for term in net.couplings:
+        src = term.source_indices(net.n_pairs)
+        w = v.reshape(shape)
+        du += np.asarray(term.strength)[:, None] * (w[:, src] - w)
+    return du.reshape(-1)
 
-    def f(v):  # eq. (15) from the cell model and the coupling terms, no matrix form
-        du = u.rhs(v.reshape(shape))
-        for term in net.couplings:
-            src = term.source_indices(net.n_pairs)
-            w = v.reshape(shape)
-            du += np.asarray(term.strength)[:, None] * (w[:, src] - w)
-        return du.reshape(-1)
+
+def _plain_rk4(net, z, h, steps):
+    def f(v):
+        return _plain_field(net, v)
     for _ in range(steps):
         k1 = f(z)
         k2 = f(z + 0.5 * h * k1)
@@ -141,20 +144,19 @@ def test_fast_rk4_paths_match_a_plain_rk4(n):
     net = make(n, *rng.uniform(-0.05, 0.05, 4), extra=[Coupling(1, True, (0.02, -0.01))])
     z = rng.normal(scale=0.5, size=net.size)
     ours = net.rk4(z, 0.05, 7)
-    assert ours is not None
     assert np.allclose(ours, _plain_rk4(net, z, 0.05, 7), rtol=1e-12, atol=1e-12)
 
 
 @pytest.mark.parametrize('n', [2, 20])  # generated Python and numpy paths
-def test_rk4_samples_are_successive_rk4_calls(n):
-    """The lookahead's batch of steps gives exactly the numbers of one call per step."""
+def test_rk4_samples_follow_a_plain_rk4_with_the_field_of_eq_15(n):
+    """The lookahead's batch of steps: after each, the state of a plain RK4 written from the
+    cell model (no matrix form), and the field there as eq. (15) written out."""
     rng = np.random.default_rng(n + 1)
     net = make(n, *rng.uniform(-0.05, 0.05, 4))
     z = rng.normal(scale=0.5, size=net.size)
     states, fields = net.rk4_samples(z, 0.03, 2, 5)
     assert states.shape == fields.shape == (5, net.size)
-    k1 = None
     for i in range(5):
-        z, k1 = net.rk4(z, 0.03, 2, k1, field=True)
-        assert np.array_equal(states[i], z) and np.array_equal(fields[i], k1)
-    assert np.allclose(fields[-1], net.rhs(z), rtol=1e-12, atol=1e-14)
+        z = _plain_rk4(net, z, 0.03, 2)
+        assert np.allclose(states[i], z, rtol=1e-12, atol=1e-12)
+        assert np.allclose(fields[i], _plain_field(net, z), rtol=1e-12, atol=1e-13)

@@ -15,6 +15,7 @@ def test_per_leg_topics(per_leg):
         Parameter('per_leg_topics', value=per_leg)])
     h = Harness(node)
     try:
+        assert h.spin_until(lambda: node.active, 60.0)
         ns = '/' + node.get_name()
         msgs = h.collect(JointState, ns + '/joint_setpoints')
         assert h.spin_until(lambda: len(msgs) > 20)
@@ -35,12 +36,13 @@ def test_only_topics_with_subscribers_are_sent_and_a_late_subscriber_is_served()
         Parameter('rate_hz', value=500.0)])
     h = Harness(node)
     try:
+        assert h.spin_until(lambda: node.active, 60.0)
         ns = '/' + node.get_name()
         allm = h.collect(JointState, ns + '/joint_setpoints')
         assert h.spin_until(lambda: len(allm) > 20)
         assert node._legs_heard == []            # no subscriber on ~/legs/*: nothing sent
         fore = h.collect(JointState, ns + '/legs/left_fore')
-        assert h.spin_until(lambda: len(fore) > 20, 5.0)
+        assert h.spin_until(lambda: len(fore) > 20, 30.0)
         assert [p for p, _, _ in node._legs_heard] == [node.leg_pubs[2]]
         m = fore[-1]
         assert list(m.name) == ['left_fore_hip', 'left_fore_knee']

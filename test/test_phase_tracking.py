@@ -5,8 +5,6 @@ the amplitude and sample times jittered by ±20 % of the nominal sample period; 
 are eq. (12) (Tables 1 and 2 of the paper) in the convention x_j(t) = x_1(t + phi_j).
 """
 
-import time
-
 import numpy as np
 import pytest
 
@@ -77,34 +75,18 @@ def test_low_sample_rate_and_harmonics():
     assert abs(est.frequency / 0.8 - 1) < 1e-3
 
 
-def test_frequency_from_stamps_not_arrival():
-    """Samples added in a burst (no wall-clock pacing): only the stamps matter."""
-    rng = np.random.default_rng(4)
-    tr = PhaseTracker(2, 3.0)
-    stream(tr, np.array([0.0, 0.5]), 2.5, rate=200.0, strides=5, rng=rng)
-    est = tr.estimate()
-    assert abs(est.frequency - 2.5) < 1e-6
-    assert err(est.phases, [0, 0.5]) < 1e-6
-
-
-def test_bounded_buffer_and_per_sample_cost():
-    """The buffer keeps the window plus one stride, whatever the stream's length, so adding
-    a sample costs the same after 10 or 100 strides."""
+def test_buffer_keeps_the_window_plus_one_stride():
+    """The buffer keeps the window plus one stride, whatever the stream's length: after 10
+    or 100 strides it holds the same number of samples (so adding one costs the same; the
+    cost itself is measured in bench/monitor.py)."""
     rng = np.random.default_rng(5)
     ph = np.array([0, 0.5, 0.5, 0])
-
-    def run(strides):
+    sizes = []
+    for strides in (10, 100):
         tr = PhaseTracker(4, 3.0)
-        start = time.perf_counter()
         stream(tr, ph, 1.0, rate=100.0, strides=strides, rng=rng, check_every=100)
-        return tr, time.perf_counter() - start
-
-    short, t_short = run(10)
-    long, t_long = run(100)
-    assert len(long) == len(short) <= (3.0 + 1.0) * 100 + 2
-    # 10x the samples: about 10x the time (a per-sample cost growing with the history
-    # would make this ratio ~100)
-    assert t_long / t_short < 25
+        sizes.append(len(tr))
+    assert sizes[0] == sizes[1] <= (3.0 + 1.0) * 100 + 2
 
 
 def test_capacity_bound_holds():

@@ -36,6 +36,11 @@ class Lookahead:
         self.horizon, self.max_depth = float(horizon), int(max_depth)
         self.cursor, self.count = 0, 0
         self._served_theta = generator.theta
+        self._served_ns = None
+        self.base = None                     # the grid's origin (ns); None: the next tick
+        self._saved = self._samples = None   # the batch: where it started, what run() gave
+        self._theta, self.width = [], 0
+        self._pos = self._vel = array.array('d')
         self.set_period(period_ns)
 
     def set_period(self, period_ns):
@@ -70,9 +75,14 @@ class Lookahead:
             j = 1
         self.cursor = j
         self._served_theta = self._theta[j - 1]
+        self._served_ns = t = self.base + j * period
         w = self.width
-        return (self._pos[(j - 1) * w:j * w], self._vel[(j - 1) * w:j * w],
-                self.base + j * period)
+        return self._pos[(j - 1) * w:j * w], self._vel[(j - 1) * w:j * w], t
+
+    @property
+    def stamp_ns(self):
+        """The time of the last sample served (None before the first)."""
+        return self._served_ns
 
     @property
     def theta(self):

@@ -11,23 +11,29 @@ import time
 import rclpy
 from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64, Float64MultiArray, String
 from std_srvs.srv import Trigger
 
 from cpg_ros.errors import CpgError
-
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+from cpg_ros.model.legs import short_name
+from cpg_ros.ros.qos import LATCHED
 
 
 class RosError(CpgError):
     """Becomes a one-line error of the ``cpg`` command."""
 
 
-def _ns(name):
-    name = name.rstrip('/') or '/'
-    return name if name.startswith('/') else '/' + name
+def resolve(name, namespace=None):
+    """The full name of a node given as ``--node``: an absolute name (``/robot1/cpg_node``)
+    as it is, a relative one (``cpg_node``) under ``namespace`` (``--ns``; by default the
+    environment's ``ROS_NAMESPACE``, else the root), as ROS resolves relative names."""
+    if namespace is None:
+        namespace = os.environ.get('ROS_NAMESPACE', '')
+    name = name.rstrip('/')
+    if name.startswith('/'):
+        return name
+    ns = namespace.strip('/')
+    return f'/{ns}/{name}' if ns else f'/{name}'
 
 
 class _Session:
@@ -54,9 +60,10 @@ class _Session:
             rclpy.try_shutdown()
 
 
-def set_gait(gait, node='/cpg_node', timeout=5.0, out=None):
-    """Call ``<node>/set_gait/<gait>``; returns (success, message)."""
-    node = _ns(node)
+def set_gait(gait, node='cpg_node', timeout=5.0, out=None, namespace=None):
+    """Call ``<node>/set_gait/<gait>`` (``node`` resolved by ``resolve``); returns
+    (success, message)."""
+    node = resolve(node, namespace)
     srv = f'{node}/set_gait/{gait}'
     s = _Session('cpg_set_gait')
     try:
@@ -96,7 +103,7 @@ def _why_not_ready(me, node, gait, srv, timeout):
 class Watch:
     """Latest values of a node's and a monitor's topics, and a one-line summary."""
 
-    def __init__(self, session, node='/cpg_node', monitor='/cpg_monitor'):
+    def __init__(self, session, node='cpg_node', monitor='cpg_monitor', namespace=None):
         self.node_gait = None
         self.gait = None
         self.phases = None
@@ -106,7 +113,7 @@ class Watch:
         self.node_rate = None
         self.n_phases = 0
         n = session.node
-        node, monitor = _ns(node), _ns(monitor)
+        node, monitor = resolve(node, namespace), resolve(monitor, namespace)
         self.monitor = monitor
         self.node = node
         n.create_subscription(String, f'{node}/gait', self._node_gait, LATCHED)
@@ -150,27 +157,20 @@ class Watch:
         if self.phases and fresh:
             names = self.legs if len(self.legs) == len(self.phases) else [
                 str(i + 1) for i in range(len(self.phases))]
-            parts.append('phases ' + ' '.join(f'{_short(nm)} {p:.3f}'
+            parts.append('phases ' + ' '.join(f'{short_name(nm)} {p:.3f}'
                                               for nm, p in zip(names, self.phases)))
         if self.gait == 'unknown' and self.detail:
             parts.append(f'({self.detail})')
         return '  '.join(parts)
 
 
-def _short(name):
-    """left_hind -> LH, right_middle -> RM, left_3 -> L3; anything else as it is."""
-    bits = name.split('_')
-    if len(bits) == 2 and bits[0] in ('left', 'right'):
-        return bits[0][0].upper() + (bits[1][0].upper() if not bits[1].isdigit() else bits[1])
-    return name
-
-
-def watch(node='/cpg_node', monitor='/cpg_monitor', interval=1.0, count=0, out=None):
+def watch(node='cpg_node', monitor='cpg_monitor', interval=1.0, count=0, out=None,
+          namespace=None):
     """Print a line every ``interval`` s: the node's gait, the monitor's gait, frequency
     and phases. ``count`` lines (0 = until interrupted)."""
     s = _Session('cpg_watch')
     try:
-        w = Watch(s, node, monitor)
+        w = Watch(s, node, monitor, namespace)
         start = time.monotonic()
         printed = 0
         last_n = 0

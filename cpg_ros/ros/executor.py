@@ -1,11 +1,19 @@
-"""How the nodes are spun.
+"""How both nodes are spun, and their ``main()``.
 
 With the Jazzy wheels, rclpy's ``EventsExecutor`` runs a 1 kHz timer at about a fifth of the
 CPU of the ``SingleThreadedExecutor``, but its ``spin()`` fires no timer and ignores SIGTERM;
-``spin_once(timeout_sec=...)`` in a loop works. So the nodes' ``main()`` spin with this.
+``spin_once(timeout_sec=...)`` in a loop works. So the nodes spin with ``spin`` here.
 """
 
+import sys
+
 import rclpy
+from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
+from rclpy.executors import ExternalShutdownException
+
+from cpg_ros.errors import CpgError
+
+CONFIG_EXIT = 2   # exit status of a node refusing its configuration (as a CLI usage error)
 
 
 def spin(node, timeout_sec=0.1):
@@ -24,3 +32,28 @@ def spin(node, timeout_sec=0.1):
     finally:
         executor.remove_node(node)
         executor.shutdown()
+
+
+def run_node(factory, prog, args=None):
+    """The ``main()`` of both nodes, after Jazzy's ``demo_nodes_py``: ``rclpy.init``, make
+    the node, spin until SIGINT, SIGTERM or shutdown, ``destroy_node``, ``try_shutdown``.
+    Exit status 0 on a clean stop; a configuration the node refuses (the package's
+    ``CpgError``, or a parameter override outside its declared range or type) is one line
+    ``<prog>: error: ...`` on stderr and exit status ``CONFIG_EXIT``."""
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = factory()
+        spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except (CpgError, InvalidParameterValueException, InvalidParameterTypeException) as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        print(f'{prog}: error: {first}', file=sys.stderr)
+        code = CONFIG_EXIT
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code

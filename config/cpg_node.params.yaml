@@ -1,0 +1,18 @@
+# Every parameter of cpg_node with its default (4 legs), for
+#   ros2 run cpg_ros cpg_node --ros-args --params-file <this file>
+# `/**` applies it to the node whatever its name and namespace. Ranges and meanings: README.
+/**:
+  ros__parameters:
+    legs: 4                     # even, 2..200, read-only
+    gait: walk                  # a gait of the library for `legs`, or stand
+    gaits_file: ''              # empty: the package's config/gaits.yaml; read-only
+    rate_hz: 200.0              # 1..2000
+    stride_frequency_hz: 1.0    # 0.05..10
+    leg_names: [left_hind, right_hind, left_fore, right_fore]   # cell order; read-only
+    hip_amplitude: 0.3          # rad, 0..pi
+    hip_offset: 0.0             # rad, -pi..pi
+    knee_amplitude: 0.3         # rad, 0..pi
+    knee_offset: 0.0            # rad, -pi..pi
+    per_leg_topics: true        # also ~/legs/<leg>; read-only
+    autostart: true             # configure and activate once spinning; read-only
+    use_sim_time: false         # follow /clock
