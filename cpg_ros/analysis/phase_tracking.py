@@ -138,14 +138,16 @@ class PhaseTracker:
         self.capacity = int(capacity)
         self._t = np.zeros(self.capacity)
         self._x = np.zeros((self.capacity, self.legs))
-        self.reset()
-
-    def reset(self):
-        self._head = 0   # next write position
+        self._head = 0       # next write position
         self._count = 0
         self.period = None   # last period estimate, s
         self.locked = False  # the last estimate succeeded (else the whole buffer is used)
         self.last_t = None
+
+    def reset(self):
+        """Forget every sample and the period (a clock reset)."""
+        self._head = self._count = 0
+        self.period, self.locked, self.last_t = None, False, None
 
     def __len__(self):
         return self._count

@@ -41,6 +41,8 @@ class Lookahead:
         self._saved = self._samples = None   # the batch: where it started, what run() gave
         self._theta, self.width = [], 0
         self._pos = self._vel = array.array('d')
+        self.period_ns, self.dt = 1, 1e-9            # set_period sets the tick grid
+        self.depth_limit = self.depth = 1
         self.set_period(period_ns)
 
     def set_period(self, period_ns):

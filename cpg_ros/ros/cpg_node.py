@@ -14,7 +14,6 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
 from rclpy.parameter import Parameter
-from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
@@ -27,6 +26,7 @@ from cpg_ros.model.legs import leg_names
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
 from cpg_ros.ros.qos import LATCHED
+from cpg_ros.ros.setpoint_topics import SetpointTopics
 
 DEFAULT_GAIT = {4: 'walk', 6: 'tripod'}
 LATE_FACTOR = 1.5  # a tick later than this many periods after the previous one is late
@@ -113,21 +113,18 @@ class CpgNode(LifecycleNode):
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._after_set_parameters)
 
-        self._unavailable = {}  # gait -> why it cannot run (no limit cycle)
+        self.unavailable = {}  # gait -> why it cannot run (no limit cycle)
         self.generator = self.setpoints = self.lookahead = None
         self.timer = None
         self.active = False
-        self.setpoint_pub, self.leg_pubs = None, []
-        self._msg, self._leg_msgs = None, []
+        self.topics = None      # SetpointTopics, while configured
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._clk = self._steady
         self._period = 1.0 / float(values['rate_hz'])
         self._last_ns = self._refreshed = None
-        self._offset_ns = 0
-        self._heard, self._legs_heard = False, []
         self.counters = {'ticks': 0, 'late': 0, 'late_total': 0, 'clock_resets': 0}
         self._window_start = None
-        self._last_error = None
+        self.last_error = None
         self.gait_pub = self.create_publisher(String, '~/gait', LATCHED)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.diag_timer = self.create_timer(1.0, self._publish_diagnostics,
@@ -155,8 +152,8 @@ class CpgNode(LifecycleNode):
     def _on_set_parameters(self, params):
         reason = refusal(self.specs, params)
         for p in params:
-            if not reason and p.name == 'gait' and p.value in self._unavailable:
-                reason = f'gait {p.value!r} cannot run: {self._unavailable[p.value]}'
+            if not reason and p.name == 'gait' and p.value in self.unavailable:
+                reason = f'gait {p.value!r} cannot run: {self.unavailable[p.value]}'
         return SetParametersResult(successful=not reason, reason=reason)
 
     def _after_set_parameters(self, params):
@@ -170,7 +167,7 @@ class CpgNode(LifecycleNode):
                 self.generator.stride_frequency = float(p.value)
             elif p.name in FIELDS and self.setpoints is not None:
                 self._rewind()
-                self.setpoints.set(p.name, p.value, self._stride_frequency())
+                self.setpoints.set(p.name, p.value, self.stride_frequency())
             elif p.name == 'use_sim_time':
                 self._clk = self._tick_clock()
                 self._last_ns = self._refreshed = None
@@ -183,7 +180,7 @@ class CpgNode(LifecycleNode):
         if self.lookahead is not None:
             self.lookahead.rewind()
 
-    def _stride_frequency(self):
+    def stride_frequency(self):
         return float(self.get_parameter('stride_frequency_hz').value)
 
     def _apply_gait(self, name):
@@ -222,7 +219,7 @@ class CpgNode(LifecycleNode):
             try:
                 cycles[name] = for_gait(gait)
             except NoLimitCycle as exc:
-                self._unavailable[name] = str(exc)
+                self.unavailable[name] = str(exc)
                 self.get_logger().warning(f'gait {name!r} from {self.library.path} has no '
                                           f'stable oscillation ({exc}); it cannot be selected')
         if not cycles:
@@ -230,23 +227,17 @@ class CpgNode(LifecycleNode):
                                     'oscillates')
             return TransitionCallbackReturn.FAILURE
         gait = self.get_parameter('gait').value
-        if gait in self._unavailable:
+        if gait in self.unavailable:
             fallback = next(iter(cycles))
             self.get_logger().warning(f'gait {gait!r} cannot run; starting {fallback!r}')
             gait = fallback
             self.set_parameters([Parameter('gait', Parameter.Type.STRING, gait)])
         self.generator = PatternGenerator(gaits, cycles, gait,
-                                          stride_frequency=self._stride_frequency())
+                                          stride_frequency=self.stride_frequency())
         self.setpoints = SetpointMap(self.legs, *(self.get_parameter(f).value
                                                   for f in FIELDS))
         self.lookahead = Lookahead(self.generator, self.setpoints, self._period_ns())
-        self.setpoint_pub = self.create_lifecycle_publisher(JointState, '~/joint_setpoints',
-                                                            10)
-        self.leg_pubs = [self.create_lifecycle_publisher(JointState, f'~/legs/{leg}', 10)
-                         for leg in self.leg_names] if self.per_leg_topics else []
-        self._msg = JointState(name=list(self.joint_names))
-        self._leg_msgs = [JointState(name=[f'{leg}_hip', f'{leg}_knee'])
-                          for leg in self.leg_names]
+        self.topics = SetpointTopics(self, self.leg_names, per_leg=self.per_leg_topics)
         self._publish_gait()
         return TransitionCallbackReturn.SUCCESS
 
@@ -284,10 +275,9 @@ class CpgNode(LifecycleNode):
     def _teardown(self):
         self.active = False
         self._stop_timer()
-        for pub in [self.setpoint_pub] + list(self.leg_pubs):
-            if pub is not None:
-                self.destroy_lifecycle_publisher(pub)
-        self.setpoint_pub, self.leg_pubs = None, []
+        if self.topics is not None:
+            self.topics.destroy()
+            self.topics = None
         self.generator = self.setpoints = self.lookahead = None
 
     def _tick_clock(self):
@@ -326,37 +316,23 @@ class CpgNode(LifecycleNode):
             if self._refreshed is None or not 0 <= now - self._refreshed < REFRESH_NS:
                 self._refresh()
                 self._refreshed = now
-        msg = self._msg
-        stamp = msg.header.stamp
-        stamp.sec, stamp.nanosec = divmod(t_ns + self._offset_ns, 1_000_000_000)
-        msg.position = pos
-        msg.velocity = vel
-        if self._heard:
-            self.setpoint_pub.publish(msg)
-        for pub, leg_msg, i in self._legs_heard:
-            leg_msg.header.stamp = stamp
-            leg_msg.position = pos[i:i + 2]
-            leg_msg.velocity = vel[i:i + 2]
-            pub.publish(leg_msg)
+        self.topics.publish(pos, vel, t_ns)
         count['ticks'] += 1
         la.prefetch()               # the next ticks' samples, once this batch is out
 
     def _refresh(self):
         """At a new batch, at most every ``REFRESH_NS`` (see ``lookahead``): the node
-        clock's offset from the tick clock, and which setpoint topics have subscribers
-        (volatile topics: a message nobody hears is lost anyway, so it is not sent; a new
-        subscriber is served within 25 ms)."""
+        clock's offset from the tick clock, and which setpoint topics have subscribers (a
+        new subscriber is served within 25 ms)."""
         ros_clock = self.get_clock()
-        self._offset_ns = 0
+        offset = 0
         if self._clk is not ros_clock:
-            self._offset_ns = ros_clock.now().nanoseconds - self._clk.now().nanoseconds
-        self._heard = self.setpoint_pub.get_subscription_count() > 0
-        self._legs_heard = [(pub, m, 2 * k) for k, (pub, m) in enumerate(
-            zip(self.leg_pubs, self._leg_msgs)) if pub.get_subscription_count()]
+            offset = ros_clock.now().nanoseconds - self._clk.now().nanoseconds
+        self.topics.refresh(offset)
 
     def _check_divergence(self):
         if self.generator.take_divergence():
-            self._last_error = (time.monotonic(), 'network state diverged; reset to the stand')
+            self.last_error = (time.monotonic(), 'network state diverged; reset to the stand')
             self.get_logger().error('network state diverged; reset to the stand')
             self.set_parameters([Parameter('gait', Parameter.Type.STRING, STAND)])
             self._publish_gait()
@@ -376,45 +352,47 @@ class CpgNode(LifecycleNode):
         count['ticks'] = count['late'] = 0
         count['late_total'] += late
         rate = ticks / (now - start) if start is not None and now > start else 0.0
-        arr = DiagnosticArray(status=[self.status(rate, late, start is not None, now)])
+        arr = DiagnosticArray(status=[generator_status(self, rate, late, start is not None,
+                                                       now)])
         arr.header.stamp = self.get_clock().now().to_msg()
         self.diag_pub.publish(arr)
 
-    def status(self, rate, late, measured, now):
-        """The ``<node>: pattern generator`` status for one second of ``rate`` and ``late``
-        ticks (``measured``: a whole window lies behind it)."""
-        gen = self.generator
-        nominal = float(self.get_parameter('rate_hz').value)
-        values = {
-            'gait': gen.gait if gen else self.get_parameter('gait').value,
-            'active': str(self.active).lower(),
-            'legs': str(self.legs),
-            'rate_hz': f'{nominal:g}',
-            'achieved_rate_hz': f'{rate:.1f}',
-            'late_ticks': str(late),
-            'late_ticks_total': str(self.counters['late_total']),
-            'transition_in_progress': str(bool(gen and gen.switching)).lower(),
-            'stride_frequency_hz': f'{self._stride_frequency():g}',
-            'divergence_resets': str(gen.resets if gen else 0),
-            'clock_resets': str(self.counters['clock_resets']),
-            'skipped_periods': str(gen.skipped_periods if gen else 0),
-            'unavailable_gaits': ', '.join(sorted(self._unavailable)) or 'none',
-        }
-        status = DiagnosticStatus(name=f'{self.get_name()}: pattern generator',
-                                  hardware_id=self.get_fully_qualified_name(),
-                                  values=[KeyValue(key=k, value=v) for k, v in values.items()])
-        if self._last_error and now - self._last_error[0] < 10.0:
-            status.level, status.message = DiagnosticStatus.ERROR, self._last_error[1]
-        elif not self.active:
-            status.level, status.message = DiagnosticStatus.OK, 'inactive'
-        elif measured and rate < 0.9 * nominal:
-            status.level = DiagnosticStatus.WARN
-            status.message = f'publishing at {rate:.1f} Hz of {nominal:g} Hz'
-        elif late:
-            status.level, status.message = DiagnosticStatus.WARN, f'{late} late ticks'
-        else:
-            status.level, status.message = DiagnosticStatus.OK, 'running'
-        return status
+
+def generator_status(node, rate, late, measured, now):
+    """The ``<node>: pattern generator`` status of ``node`` (a cpg_node) for one second of
+    ``rate`` and ``late`` ticks (``measured``: a whole window lies behind it)."""
+    gen = node.generator
+    nominal = float(node.get_parameter('rate_hz').value)
+    values = {
+        'gait': gen.gait if gen else node.get_parameter('gait').value,
+        'active': str(node.active).lower(),
+        'legs': str(node.legs),
+        'rate_hz': f'{nominal:g}',
+        'achieved_rate_hz': f'{rate:.1f}',
+        'late_ticks': str(late),
+        'late_ticks_total': str(node.counters['late_total']),
+        'transition_in_progress': str(bool(gen and gen.switching)).lower(),
+        'stride_frequency_hz': f'{node.stride_frequency():g}',
+        'divergence_resets': str(gen.resets if gen else 0),
+        'clock_resets': str(node.counters['clock_resets']),
+        'skipped_periods': str(gen.skipped_periods if gen else 0),
+        'unavailable_gaits': ', '.join(sorted(node.unavailable)) or 'none',
+    }
+    status = DiagnosticStatus(name=f'{node.get_name()}: pattern generator',
+                              hardware_id=node.get_fully_qualified_name(),
+                              values=[KeyValue(key=k, value=v) for k, v in values.items()])
+    if node.last_error and now - node.last_error[0] < 10.0:
+        status.level, status.message = DiagnosticStatus.ERROR, node.last_error[1]
+    elif not node.active:
+        status.level, status.message = DiagnosticStatus.OK, 'inactive'
+    elif measured and rate < 0.9 * nominal:
+        status.level = DiagnosticStatus.WARN
+        status.message = f'publishing at {rate:.1f} Hz of {nominal:g} Hz'
+    elif late:
+        status.level, status.message = DiagnosticStatus.WARN, f'{late} late ticks'
+    else:
+        status.level, status.message = DiagnosticStatus.OK, 'running'
+    return status
 
 
 def main(args=None):
