@@ -44,6 +44,16 @@ def cpu_seconds(pid):
     return (int(fields[11]) + int(fields[12])) / TICK
 
 
+def node_module(tree=None):
+    """The module to run as cpg_node with ``python -m``: from this tree, or from a baseline
+    source tree of either layout (``cpg_ros/ros/cpg_node.py`` since the layers, else
+    ``cpg_ros/cpg_node.py``)."""
+    root = tree or ROOT
+    if os.path.exists(os.path.join(root, 'cpg_ros', 'ros', 'cpg_node.py')):
+        return 'cpg_ros.ros.cpg_node'
+    return 'cpg_ros.cpg_node'
+
+
 def bin_path(name):
     """A console script of the venv this interpreter runs in."""
     path = os.path.join(os.path.dirname(sys.executable), name)

@@ -11,7 +11,8 @@ jitter (|interval - median interval|) come from the header stamps the listener r
 (``recv`` = from its receive times). Figures are medians over the rounds; the ratio is the
 median of the per-round ratios to ``bare``. ``--baseline DIR`` adds ``node_baseline``:
 cpg_node from another source tree (e.g. ``git archive <commit> | tar -x -C DIR``), run as
-``python -m cpg_ros.cpg_node`` with ``PYTHONPATH=DIR``, for before/after figures.
+``python -m cpg_ros.ros.cpg_node`` (or the old layout's module) with ``PYTHONPATH=DIR``,
+for before/after figures.
 """
 
 import argparse
@@ -23,8 +24,9 @@ import benchlib  # noqa: E402
 from bare_publisher import leg_names  # noqa: E402
 
 VARIANTS = {
-    'node_baseline': (lambda a: [sys.executable, '-m', 'cpg_ros.cpg_node', '--ros-args', '-p',
-                                 f'rate_hz:={a.rate}', '-p', f'legs:={a.legs}'],
+    'node_baseline': (lambda a: [sys.executable, '-m', benchlib.node_module(a.baseline),
+                                 '--ros-args', '-p', f'rate_hz:={a.rate}', '-p',
+                                 f'legs:={a.legs}'],
                       '/cpg_node/joint_setpoints', 'cpg_node from --baseline DIR, defaults'),
     # name: (argv builder, topic, what)
     'node': (lambda a: [benchlib.bin_path('cpg_node'), '--ros-args', '-p',

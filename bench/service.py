@@ -110,7 +110,7 @@ def main(argv=None):
                 cenv, cwd, argv = dict(env), None, [benchlib.bin_path('cpg_node')]
                 if code == 'baseline':   # python -m puts the working directory first
                     cwd = cenv['PYTHONPATH'] = os.path.abspath(args.baseline)
-                    argv = [sys.executable, '-m', 'cpg_ros.cpg_node']
+                    argv = [sys.executable, '-m', benchlib.node_module(args.baseline)]
                 with benchlib.Children() as ch:
                     node = ch.start(argv + ['--ros-args', '-p', 'rate_hz:=1000.0'], cenv,
                                     cwd=cwd)

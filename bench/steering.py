@@ -14,10 +14,14 @@ import sys
 
 CHILD = r'''
 import sys, time
-import cpg_ros
-from cpg_ros.model.gaits import load_library
-from cpg_ros.engine.limit_cycle import for_gait
-from cpg_ros.engine.pattern_generator import PatternGenerator
+try:
+    from cpg_ros.model.gaits import load_library
+    from cpg_ros.engine.limit_cycle import for_gait
+    from cpg_ros.engine.pattern_generator import PatternGenerator
+except ImportError:   # a baseline tree from before the layers
+    from cpg_ros.gaits import load_library
+    from cpg_ros.limit_cycle import for_gait
+    from cpg_ros.pattern_generator import PatternGenerator
 g = load_library().gaits(4)
 gen = PatternGenerator(g, {n: for_gait(g[n]) for n in ('walk', 'trot')}, 'walk')
 gen.switch('trot')

@@ -25,7 +25,10 @@ import benchlib  # noqa: E402
 
 CHILD = r'''
 import atexit, json, os, sys, time
-import cpg_ros.ros.cpg_node as m
+try:
+    import cpg_ros.ros.cpg_node as m
+except ImportError:   # a baseline tree from before the layers
+    import cpg_ros.cpg_node as m
 acc = {}
 def wrap(obj, name, key):
     f = getattr(obj, name)
@@ -47,8 +50,9 @@ def on_configure(self, state):
         wrap(self.generator, 'advance', 'advance')
         wrap(self.generator, 'output', 'output')
         wrap(self.setpoints, 'apply', 'apply')
-    wrap(self.setpoint_pub, 'publish', 'publish all-legs')
-    for p in getattr(self, 'leg_pubs', []):
+    topics = getattr(self, 'topics', None)   # SetpointTopics, or the older attributes
+    wrap(topics.all if topics else self.setpoint_pub, 'publish', 'publish all-legs')
+    for p in (topics.legs if topics else getattr(self, 'leg_pubs', [])):
         wrap(p, 'publish', 'publish per-leg')
     return r
 m.CpgNode.on_configure = on_configure
