@@ -28,24 +28,42 @@ class _Parser(argparse.ArgumentParser):
         raise CliError(message)
 
 
+def _number(kind, lo=None, strict=False, also=()):
+    """An argparse type: a ``kind`` (int or float) number, finite, ``> lo`` (``strict``) or
+    ``>= lo``; the words in ``also`` pass as they are."""
+    what = 'a whole number' if kind is int else 'a number'
+    bound = '' if lo is None else f' {">" if strict else ">="} {lo:g}'
+    if strict and lo == 0:
+        what, bound = ('a positive whole number' if kind is int else 'a positive number'), ''
+    words = ''.join(f'{w} or ' for w in also)
+
+    def parse(value):
+        if value in also:
+            return value
+        try:
+            v = kind(value)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f'expected {words}{what}, got {value!r}') from None
+        if not np.isfinite(v) or (lo is not None and (v <= lo if strict else v < lo)):
+            raise argparse.ArgumentTypeError(f'expected {words}{what}{bound}, got {value!r}')
+        return v
+    return parse
+
+
+_positive = _number(float, 0.0, strict=True)
+_count = _number(int, 0)
+
+
+def _threshold(value):
+    _number(float, 0.0, also=('auto',))(value)
+    return value
+
+
 def _legs(value):
-    try:
-        legs = int(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'legs must be a whole number, got {value!r}') from None
-    if legs < 2 or legs % 2 or legs > 400:
+    legs = _number(int, 2)(value)
+    if legs % 2 or legs > 400:
         raise argparse.ArgumentTypeError(f'legs must be even and in 2..400, got {legs}')
     return legs
-
-
-def _positive(value):
-    try:
-        v = float(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'expected a number, got {value!r}') from None
-    if not np.isfinite(v) or v <= 0:
-        raise argparse.ArgumentTypeError(f'expected a positive number, got {value!r}')
-    return v
 
 
 def _library(args):
@@ -217,28 +235,6 @@ def _setup_simulate(p):
 
 def _setup_analyze(p):
     _add_common(p, gait=True)
-
-
-def _threshold(value):
-    if value == 'auto':
-        return value
-    try:
-        v = float(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'expected auto or a number, got {value!r}') from None
-    if not np.isfinite(v) or v < 0:
-        raise argparse.ArgumentTypeError(f'expected auto or a number >= 0, got {value!r}')
-    return value
-
-
-def _count(value):
-    try:
-        v = int(value)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f'expected a whole number, got {value!r}') from None
-    if v < 0:
-        raise argparse.ArgumentTypeError(f'expected a whole number >= 0, got {value!r}')
-    return v
 
 
 def _setup_design(p):

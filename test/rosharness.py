@@ -1,5 +1,7 @@
 """In-process ROS test harness: a probe node spun together with the node under test."""
 
+import contextlib
+import threading
 import time
 
 import numpy as np
@@ -60,6 +62,44 @@ class Harness:
         self.executor.shutdown()
 
 
+@contextlib.contextmanager
+def spinning(*nodes, active=True):
+    """``nodes`` spun by one executor in a background thread while the block runs (and
+    destroyed after it); with ``active``, first wait until every lifecycle node among
+    them has activated itself."""
+    ex = SingleThreadedExecutor()
+    for n in nodes:
+        ex.add_node(n)
+    stop = threading.Event()
+
+    def spin():
+        while not stop.is_set():
+            ex.spin_once(timeout_sec=0.01)
+    th = threading.Thread(target=spin, daemon=True)
+    th.start()
+    try:
+        if active:
+            lifecycle = [n for n in nodes if hasattr(n, 'trigger_configure')]
+            end = time.monotonic() + 60.0
+            while not all(n.active for n in lifecycle) and time.monotonic() < end:
+                time.sleep(0.02)
+            assert all(n.active for n in lifecycle), 'a node did not activate'
+        yield
+    finally:
+        stop.set()
+        th.join(5)
+        ex.shutdown()
+        for n in nodes:
+            n.destroy_node()
+
+
+def started(node):
+    """A Harness spinning ``node`` (a cpg_node), once it has activated itself."""
+    h = Harness(node)
+    assert h.spin_until(lambda: node.active, 60.0), 'the node did not activate'
+    return h
+
+
 def joint_series(msgs, suffix='_hip'):
     """Stamps (s) and, per joint ending in ``suffix``, positions: (t, (legs, samples))."""
     names = list(msgs[0].name)
@@ -87,4 +127,4 @@ def measured_leg_phases(t, pos, offset=0.0):
 
 
 __all__ = ['Harness', 'JointState', 'String', 'LATCHED', 'joint_series',
-           'measured_leg_phases']
+           'measured_leg_phases', 'spinning', 'started']

@@ -3,18 +3,17 @@
 import io
 import subprocess
 import sys
-import threading
 import time
 
 import pytest
 import rclpy
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
 from cpg_ros import cli
 
 from cpg_ros.ros import cli_ros
 from cpg_ros.ros import cpg_node
+from rosharness import spinning
 
 
 def test_offline_cli_does_not_import_rclpy():
@@ -32,25 +31,10 @@ def running():
     from cpg_ros.ros.cpg_monitor import CpgMonitor
     node = cpg_node.CpgNode(parameter_overrides=[Parameter('stride_frequency_hz', value=5.0)])
     mon = CpgMonitor()
-    ex = SingleThreadedExecutor()
-    ex.add_node(node)
-    ex.add_node(mon)
-    stop = threading.Event()
-
-    def spin():
-        while not stop.is_set():
-            ex.spin_once(timeout_sec=0.01)
-
-    th = threading.Thread(target=spin, daemon=True)
-    th.start()
     try:
-        yield node, mon
+        with spinning(node, mon):
+            yield node, mon
     finally:
-        stop.set()
-        th.join(5)
-        ex.shutdown()
-        node.destroy_node()
-        mon.destroy_node()
         rclpy.try_shutdown()
 
 

@@ -6,13 +6,13 @@ import threading
 
 import pytest
 import rclpy
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 
 from cpg_ros import cli
 from cpg_ros.ros.cli_ros import resolve
 from cpg_ros.ros.cpg_monitor import CpgMonitor
 from cpg_ros.ros.cpg_node import CpgNode
+from rosharness import spinning
 
 
 def test_resolve_follows_ros_name_rules(monkeypatch):
@@ -32,24 +32,10 @@ def two_robots():
     mine = CpgNode(namespace='/robot1', parameter_overrides=fast)   # walk, the default
     mon = CpgMonitor(namespace='/robot1')
     other = CpgNode(parameter_overrides=fast + [Parameter('gait', value='trot')])
-    ex = SingleThreadedExecutor()
-    for n in (mine, mon, other):
-        ex.add_node(n)
-    stop = threading.Event()
-
-    def spin():
-        while not stop.is_set():
-            ex.spin_once(timeout_sec=0.01)
-    th = threading.Thread(target=spin, daemon=True)
-    th.start()
     try:
-        yield mine, mon, other
+        with spinning(mine, mon, other):
+            yield mine, mon, other
     finally:
-        stop.set()
-        th.join(5)
-        ex.shutdown()
-        for n in (mine, mon, other):
-            n.destroy_node()
         rclpy.try_shutdown()
 
 

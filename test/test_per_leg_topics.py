@@ -4,7 +4,7 @@ import pytest
 from rclpy.parameter import Parameter
 
 from cpg_ros.ros.cpg_node import CpgNode
-from rosharness import Harness, JointState
+from rosharness import JointState, started
 
 pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module
 
@@ -13,9 +13,8 @@ pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module
 def test_per_leg_topics(per_leg):
     node = CpgNode(node_name=f'cpg_node_legs_{int(per_leg)}', parameter_overrides=[
         Parameter('per_leg_topics', value=per_leg)])
-    h = Harness(node)
+    h = started(node)
     try:
-        assert h.spin_until(lambda: node.active, 60.0)
         ns = '/' + node.get_name()
         msgs = h.collect(JointState, ns + '/joint_setpoints')
         assert h.spin_until(lambda: len(msgs) > 20)
@@ -34,9 +33,8 @@ def test_per_leg_topics(per_leg):
 def test_only_topics_with_subscribers_are_sent_and_a_late_subscriber_is_served():
     node = CpgNode(node_name='cpg_node_heard', parameter_overrides=[
         Parameter('rate_hz', value=500.0)])
-    h = Harness(node)
+    h = started(node)
     try:
-        assert h.spin_until(lambda: node.active, 60.0)
         ns = '/' + node.get_name()
         allm = h.collect(JointState, ns + '/joint_setpoints')
         assert h.spin_until(lambda: len(allm) > 20)
