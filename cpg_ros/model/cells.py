@@ -19,9 +19,7 @@ whose field is linear in its state and a few nonlinear features offers
 * ``split_key()``: a cheap hashable of its parameters (the split is rebuilt when it changes),
 * ``linear_split()``: ``(A, k, B, features)`` with ``rhs(u) = A @ u + k[:, None] +
   B @ phi(u)``, A (dim, dim), k (dim,), B (dim, m), where ``features(u, out)`` writes the m
-  features phi(u) of cells ``u`` (dim, N) into ``out`` (m, N),
-* and, for the straight-line Python stepper of small networks, ``feature_code()``: one
-  Python expression per feature, in the cell's variables written ``{0}``, ``{1}``, ...
+  features phi(u) of cells ``u`` (dim, N) into ``out`` (m, N).
 
 The network (``cpg_ros.network``) only uses this interface, so another cell type can be
 added here without touching it.
@@ -77,9 +75,6 @@ class FitzHughNagumo:
             np.multiply(x, x, out=out[0])
             out[0] *= x
         return A, k, B, features
-
-    def feature_code(self):
-        return ['{0} * {0} * {0}']
 
     def jacobian(self, u):
         x = u[0]

@@ -20,7 +20,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from cpg_ros.model.rk4 import rk4
-from cpg_ros.model.stepper import PYTHON_MAX, python_stepper
 
 DENSE_MAX = 192  # state size up to which the linear part is a dense matrix (else sparse)
 
@@ -78,7 +77,6 @@ class Network:
         self._split_key = None
         self._linear = None   # (matrix, dense, z view, phi view, features): _build_linear
         self._v = self._vz = None   # its work vector (z, phi, 1) and the z part of it
-        self._stepper = None  # the generated stepper of small networks
 
     def _build_linear(self, key):
         """Eq. (15) as one matrix over v = (z, phi, 1): the cell model's linear part and
@@ -124,9 +122,6 @@ class Network:
         self._linear = (m, size <= DENSE_MAX, v[:size].reshape(self._shape),
                         v[size:size + feats * n].reshape(feats, n), features)
         self._split_key = key
-        code = getattr(self.cell, 'feature_code', None)
-        self._stepper = (python_stepper(m, size, n, code())
-                         if code is not None and size <= PYTHON_MAX else None)
 
     def _split(self):
         """The matrix form of ``_build_linear`` (rebuilt if the cell's parameters changed),
@@ -151,33 +146,15 @@ class Network:
         return out
 
     def rk4(self, z, h, steps, k1=None, field=False):
-        """``steps`` classical Runge-Kutta steps of size ``h`` from ``z`` (``k1``: the field
-        at ``z`` if known). With ``field``, returns (new state, the field there). Small
-        networks (``PYTHON_MAX``) whose cell model offers a split run a generated
-        straight-line Python function (``cpg_ros.model.stepper``), others ``model.rk4``
-        on eq. (15) as one matrix product (or on the cell model's own field)."""
-        if self._split() is not None and self._stepper is not None:
-            zl, fl = self._stepper(z.tolist(), float(h), steps,  # float: no numpy scalars
-                                   None if k1 is None else k1.tolist())
-            return (np.array(zl), np.array(fl)) if field else np.array(zl)
+        """``steps`` classical Runge-Kutta steps of size ``h`` from ``z`` (``model.rk4``;
+        ``k1``: the field at ``z`` if known). With ``field``, returns (new state, the field
+        there)."""
         z = rk4(lambda i, stage, v: self.rhs(v), z, h, steps, k1)
         return (z, self.rhs(z)) if field else z
 
     def rk4_samples(self, z, h, steps, n, k1=None):
         """``n`` successive ``rk4(z, h, steps, k1, field=True)`` calls, each from the last
-        one's state: (states, fields), each (n, size). The same arithmetic as those calls (so
-        the same numbers), without converting the state in between."""
-        if self._split() is not None and self._stepper is not None:
-            zl = z.tolist()
-            fl = None if k1 is None else k1.tolist()
-            h = float(h)
-            states, fields = [], []
-            add_z, add_f, step = states.append, fields.append, self._stepper
-            for _ in range(n):
-                zl, fl = step(zl, h, steps, fl)
-                add_z(zl)
-                add_f(fl)
-            return np.array(states), np.array(fields)
+        one's state: (states, fields), each (n, size)."""
         states, fields = np.empty((n, self.size)), np.empty((n, self.size))
         for i in range(n):
             z, k1 = self.rk4(z, h, steps, k1, field=True)

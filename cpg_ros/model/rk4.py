@@ -1,9 +1,5 @@
-"""Classical fourth-order Runge–Kutta steps for any vector field: the one RK4 of the package.
-
-The network's own field has faster paths that give the same numbers to rounding:
-``Network.rk4`` (eq. 15 as one matrix product) and, for small networks, the generated
-straight-line stepper of ``cpg_ros.model.stepper``.
-"""
+"""Classical fourth-order Runge–Kutta steps for any vector field: the one RK4 of the package
+(``Network.rk4`` on eq. 15, the steering of ``cpg_ros.engine.steering``)."""
 
 
 def rk4(f, z, h, steps=1, k1=None):
