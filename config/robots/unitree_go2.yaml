@@ -1,0 +1,71 @@
+# Robot profile: Unitree Go2 (numbers from its public model: joint names, axes, link
+# lengths, ranges, torque limits, standing pose, mass). Read by cpg_ros.engine.robot_profile;
+# the MuJoCo model of cpg_ros.sim.model is generated from it.
+#
+# Body frame: x forward, y left, z up, origin at the trunk's centre. Joint angles are the
+# robot's: q_robot = sign * q_kinematic + zero (see cpg_ros.engine.kinematics for the
+# kinematic convention; the Go2's joints follow it, so every sign is 1 and every zero 0).
+name: unitree_go2
+description: Unitree Go2 quadruped (12 joints, 15.2 kg)
+mass: 15.2               # kg, the whole robot (the generated model sums to this)
+body_length: 0.387       # m, hip to hip: the unit of the "body lengths a stride" figures
+trunk:
+  size: [0.3762, 0.0935, 0.114]     # m, box (the generated model's trunk)
+  mass: 6.921
+  com: [0.0211, 0.0, -0.0054]       # m, the trunk's centre of mass (the public model's)
+leg_kind: mammal
+kinematics:              # for every leg (a leg entry may override any of these)
+  thigh: 0.213           # m, hip pitch joint to knee
+  calf: 0.213            # m, knee to the foot sphere's centre
+  foot_radius: 0.022
+  knee: -1               # the calf angle is negative when the knee is bent
+link_masses:             # kg, per leg, for the generated model
+  hip: 0.678
+  thigh: 1.152
+  calf: 0.154
+  foot: 0.04
+joint_defaults:          # chain order: abduction, hip pitch (thigh), knee (calf)
+  - {sign: 1, zero: 0.0, range: [-1.047, 1.047], torque: 23.7, kp: 100.0, kd: 2.0}
+  - {sign: 1, zero: 0.0, range: [-1.571, 3.491], torque: 23.7, kp: 100.0, kd: 2.0}
+  - {sign: 1, zero: 0.0, range: [-2.723, -0.838], torque: 45.43, kp: 100.0, kd: 2.0}
+legs:                    # cell order: pair 1 rearmost; in each pair the left leg first
+  - name: RL             # cell 1: left hind
+    hip: [-0.1934, 0.0465, 0.0]     # abduction joint on the body
+    lateral: 0.0955                  # hip pitch joint this far out (+ left)
+    joints:
+      - RL_hip_joint
+      - {name: RL_thigh_joint, range: [-0.524, 4.538]}
+      - RL_calf_joint
+  - name: RR             # cell 2: right hind
+    hip: [-0.1934, -0.0465, 0.0]
+    lateral: -0.0955
+    joints:
+      - RR_hip_joint
+      - {name: RR_thigh_joint, range: [-0.524, 4.538]}
+      - RR_calf_joint
+  - name: FL             # cell 3: left fore
+    hip: [0.1934, 0.0465, 0.0]
+    lateral: 0.0955
+    joints: [FL_hip_joint, FL_thigh_joint, FL_calf_joint]
+  - name: FR             # cell 4: right fore
+    hip: [0.1934, -0.0465, 0.0]
+    lateral: -0.0955
+    joints: [FR_hip_joint, FR_thigh_joint, FR_calf_joint]
+stance:
+  pose: [0.0, 0.9, -1.8]     # rad, the robot's standing joint angles (for reference)
+  body_height: 0.28          # m, trunk origin above the ground
+  foot_offset: [0.0, 0.0]    # m, feet (x, outward) from under the hip pitch joints
+fall_height: 0.12            # m, the trunk origin below this: fallen
+shaping:                     # defaults for every gait (a gait entry overrides)
+  step_length: 0.20          # m, body travel a stride when no velocity is commanded
+  swing_height: 0.08         # m, foot lift at mid-swing
+  duty: 0.5                  # stance share of the stride
+  reach: [0.14, 0.08]        # m, largest foot excursion from its stance point (x, y)
+  max_yaw_step: 0.5          # rad, largest body turn a stride
+gaits:
+  walk: {duty: 0.75}
+  trot: {duty: 0.5}
+  pace: {duty: 0.5}
+  bound: {duty: 0.5}
+  pronk: {duty: 0.5}
+  jump: {duty: 0.5}

@@ -1,0 +1,337 @@
+"""The output stage: leg phases -> foot paths -> joint targets of a robot profile.
+
+Each leg's phase psi (cycles; 0 = touch-down, from ``leg_phase``) is warped by the gait's
+duty factor D: the leg is in stance for psi mod 1 in [0, D) and in swing for [D, 1).
+
+Stance: the foot stays on the ground while the body moves by the stride vector S a stride
+(S = (Sx, Sy) metres and a turn Syaw radians): in the body frame it moves along the path of
+a ground point, p' = -(S + Syaw z x p) per stride, from its touch-down point to its
+lift-off point, centred on the leg's stance foot (straight back along the ground for a
+straight stride, an arc about the turning centre otherwise), at constant speed.
+
+Swing: a cubic Hermite curve in the body frame from lift-off to the next touch-down whose
+end velocities equal the stance's, i.e. zero velocity relative to the ground at lift-off
+and touch-down (for a straight stride it is the ground-frame cubic Bezier 0, 0, 1, 1 of
+the MIT Cheetah's swing, seen from the moving body), lifted by the swing height times a
+bump that is 0 with zero slope at both ends and 1 with zero slope at the apex.
+
+The whole path is in units of strides: the stride frequency only enters through a
+commanded velocity (S = v / f). Then inverse kinematics (``kinematics``), the robot's joint
+convention (sign, zero) and its limits (targets clamped, counted); joint velocities from the
+foot velocity dp/dpsi * dpsi/dt by the Jacobian (chain rule).
+
+Changes never jump: a gait switch blends every shaping number (duty factor, step, swing
+height, body height, stance width, ...) with a smoothstep over ``window`` strides, the
+window of the generator's steered switch; a command or stride frequency change ramps
+linearly over ``ramp_strides`` strides. ``stand`` is a shape with no step and no lift:
+every foot at its stance point. The stride vector is limited so that no foot leaves its
+``reach`` about the stance point.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .robot_profile import GaitShape
+
+STAND = 'stand'
+PARAMS = ('duty', 'swing_height', 'body_height', 'stance_width', 'foot_forward', 'reach_x',
+          'reach_y', 'max_yaw_step', 'step_length', 'moving', 'swing_apex', 'body_pitch')
+_I = {name: i for i, name in enumerate(PARAMS)}
+
+
+def smoothstep(s):
+    s = np.clip(s, 0.0, 1.0)
+    return s * s * (3.0 - 2.0 * s)
+
+
+def _smoothstep_slope(s):
+    inside = (s > 0.0) & (s < 1.0)
+    return np.where(inside, 6.0 * s * (1.0 - s), 0.0)
+
+
+@dataclass
+class Targets:
+    """One batch of joint targets, n samples."""
+
+    q: np.ndarray          # (n, legs, 3) joint positions, the robot's convention (rad)
+    qd: np.ndarray         # (n, legs, 3) joint velocities (rad/s)
+    foot: np.ndarray       # (n, legs, 3) foot targets in the body frame (m)
+    foot_velocity: np.ndarray   # (n, legs, 3) (m/s, body frame)
+    stance: np.ndarray     # (n, legs) bool: the leg is in stance
+    clamped: int           # joint values clamped to their limits in this batch
+    unreachable: int       # foot targets outside the workspace in this batch
+
+    def flat(self):
+        """Positions and velocities (n, legs * 3), joints in the profile's order."""
+        n = self.q.shape[0]
+        return self.q.reshape(n, -1), self.qd.reshape(n, -1)
+
+
+def _bump(s, apex):
+    """Swing lift profile: 0 at s = 0 and 1 with zero slope, 1 at s = apex with zero
+    slope. Returns the value and d/ds."""
+    a = np.clip(apex, 0.05, 0.95)
+    up = s < a
+    t = np.where(up, s / a, (1.0 - s) / (1.0 - a))
+    val = smoothstep(t)
+    slope = _smoothstep_slope(t) * np.where(up, 1.0 / a, -1.0 / (1.0 - a))
+    return val, slope
+
+
+def _rot(angle, x, y):
+    """Rotate (x, y) by ``angle`` (arrays broadcast)."""
+    c, s = np.cos(angle), np.sin(angle)
+    return c * x - s * y, s * x + c * y
+
+
+def _ground_point(px, py, sx, sy, syaw, sigma):
+    """Body-frame position (x, y), sigma strides after passing (px, py) at mid-stance, of
+    a ground point while the body moves by (sx, sy) and turns syaw a stride (the solution
+    of p' = -(S + syaw z x p)), and its derivative d/dsigma."""
+    a = -syaw * sigma
+    rx, ry = _rot(a, px, py)
+    # int_0^sigma R(-syaw u) du S, in closed form with sinc (smooth at syaw = 0)
+    si = sigma * np.sinc(a / np.pi)                          # sin(|a|) / syaw, signed
+    co = sigma * np.sin(0.5 * a) * np.sinc(0.5 * a / np.pi)  # (1 - cos a) / syaw, signed
+    ix = si * sx - co * sy
+    iy = co * sx + si * sy
+    x, y = rx - ix, ry - iy
+    return x, y, -(sx - syaw * y), -(sy + syaw * x)
+
+
+class LegOutput:
+    """Joint targets for ``profile`` from leg phases (see the module docstring).
+
+    ``gait``: the starting gait (or ``stand``); ``stride_frequency``: strides a second (for
+    a commanded velocity and the ramps); ``window``: strides of a gait switch's blend (the
+    generator's ``transition_strides``); ``ramp_strides``: strides of a command ramp.
+    """
+
+    def __init__(self, profile, gait=STAND, stride_frequency=1.0, window=1.0,
+                 ramp_strides=1.0):
+        self.profile = profile
+        self.kin = profile.kinematics()
+        self.legs = profile.n_legs
+        self.window, self.ramp_strides = float(window), float(ramp_strides)
+        base = GaitShape(body_height=profile.body_height, stance_width=0.0, foot_forward=0.0)
+        self._feet0 = profile.stance_feet(base)   # at the default height, no width, no shift
+        self._side = np.array([1.0 if leg.left else -1.0 for leg in profile.legs])
+        self._lower, self._upper = profile.lower, profile.upper
+        self._sign, self._zero = profile.sign, profile.zero
+        self.gait = gait
+        self._src = self._dst = self.shape_vector(gait)
+        self._progress = self.window                 # no switch in progress
+        self._f_from = self._f_to = float(stride_frequency)
+        self._f_progress = self.ramp_strides
+        self._cmd_from = self._cmd_to = None         # None: the gait's own step forward
+        self._cmd_progress = self.ramp_strides
+        self.clamped_total = 0
+        self.unreachable_total = 0
+
+    # -- shaping ---------------------------------------------------------------------
+
+    def shape_vector(self, gait, like=None):
+        """The shaping numbers of ``gait`` as a vector (``PARAMS``); ``stand`` keeps the
+        duty factor, heights and widths of ``like`` (a vector) but neither steps nor
+        lifts."""
+        if gait == STAND:
+            v = np.array(like if like is not None else self._vector(self.profile.shaping))
+            v[_I['swing_height']] = 0.0
+            v[_I['step_length']] = 0.0
+            v[_I['moving']] = 0.0
+            return v
+        return self._vector(self.profile.gait_shape(gait))
+
+    def _vector(self, s):
+        height = s.body_height if s.body_height is not None else self.profile.body_height
+        return np.array([s.duty, s.swing_height, height, s.stance_width, s.foot_forward,
+                         s.reach[0], s.reach[1], s.max_yaw_step, s.step_length, 1.0,
+                         s.swing_apex, s.body_pitch])
+
+    def _shapes(self, progress):
+        w = smoothstep(progress / self.window)[:, None]
+        return (1.0 - w) * self._src + w * self._dst
+
+    def current_shape(self):
+        return self._shapes(np.array([self._progress]))[0]
+
+    def switch(self, gait):
+        """Blend to ``gait``'s shaping over ``window`` strides (from wherever a blend in
+        progress is). Returns False if it is already the target."""
+        if gait == self.gait:
+            return False
+        now = self.current_shape()
+        self._src = now
+        self._dst = self.shape_vector(gait, like=now)
+        self._progress = 0.0
+        self.gait = gait
+        return True
+
+    @property
+    def switching(self):
+        return self._progress < self.window
+
+    def set_command(self, vx=None, vy=0.0, wz=0.0, ramp=True):
+        """Command a body velocity (m/s, m/s, rad/s); ``vx=None``: the gait's own step
+        length forward. Ramps from the present command over ``ramp_strides`` (at once
+        with ``ramp=False``: only for a start, it may jump)."""
+        cmd = None if vx is None else (float(vx), float(vy), float(wz))
+        if cmd is not None and not np.all(np.isfinite(cmd)):
+            raise ValueError(f'command velocity must be finite, got {cmd!r}')
+        self._cmd_from = self._command_now() if ramp else cmd
+        self._cmd_to = cmd
+        self._cmd_progress = 0.0 if ramp else self.ramp_strides
+
+    def _command_now(self):
+        """The command ramp's present value as a velocity triple or None."""
+        r = min(self._cmd_progress / self.ramp_strides, 1.0)
+        if r >= 1.0 or self._cmd_from == self._cmd_to:
+            return self._cmd_to
+        if self._cmd_from is None or self._cmd_to is None:
+            # mixing the gait's own step with a velocity: freeze the mix as a velocity
+            f = self.stride_frequency
+            step = self.current_shape()[_I['step_length']]
+            a = (step * f, 0.0, 0.0) if self._cmd_from is None else self._cmd_from
+            b = (step * f, 0.0, 0.0) if self._cmd_to is None else self._cmd_to
+        else:
+            a, b = self._cmd_from, self._cmd_to
+        return tuple((1.0 - r) * x + r * y for x, y in zip(a, b))
+
+    @property
+    def stride_frequency(self):
+        r = min(self._f_progress / self.ramp_strides, 1.0)
+        return (1.0 - r) * self._f_from + r * self._f_to
+
+    def set_stride_frequency(self, f):
+        if not (np.isfinite(f) and f > 0.0):
+            raise ValueError(f'stride frequency must be > 0, got {f!r}')
+        self._f_from = self.stride_frequency
+        self._f_to = float(f)
+        self._f_progress = 0.0
+
+    def _strides(self, shapes, f, cmd_r):
+        """Stride vectors (n, 3): (Sx, Sy, Syaw) a stride, limited by the reach."""
+        n = shapes.shape[0]
+        step = shapes[:, _I['step_length']]
+
+        def of(cmd):
+            if cmd is None:
+                return np.stack([step, np.zeros(n), np.zeros(n)], axis=1)
+            return np.asarray(cmd)[None, :] / f[:, None]
+
+        a, b = of(self._cmd_from), of(self._cmd_to)
+        s = (1.0 - cmd_r)[:, None] * a + cmd_r[:, None] * b
+        duty = shapes[:, _I['duty']]
+        s[:, 0] = np.clip(s[:, 0], -2.0 * shapes[:, _I['reach_x']] / duty,
+                          2.0 * shapes[:, _I['reach_x']] / duty)
+        s[:, 1] = np.clip(s[:, 1], -2.0 * shapes[:, _I['reach_y']] / duty,
+                          2.0 * shapes[:, _I['reach_y']] / duty)
+        lim = shapes[:, _I['max_yaw_step']]
+        s[:, 2] = np.clip(s[:, 2], -lim, lim)
+        s *= shapes[:, _I['moving'], None]
+        return s
+
+    # -- the batch ----------------------------------------------------------------------
+
+    def run(self, phase, phase_rate=None, dt=0.0):
+        """Targets for n samples, ``dt`` seconds apart, the first ``dt`` after the present
+        (the ramps advance by ``dt`` a sample first, like ``PatternGenerator.run``).
+        ``phase``: (n, legs) leg phases in cycles (any real: taken mod 1); ``phase_rate``:
+        (n, legs) in 1/s (None: no velocities). Never NaN: a non-finite phase is read
+        as 0."""
+        phase = np.atleast_2d(np.asarray(phase, dtype=float))
+        n = phase.shape[0]
+        phase = np.where(np.isfinite(phase), phase, 0.0)
+        rate = (np.zeros_like(phase) if phase_rate is None else
+                np.where(np.isfinite(phase_rate), np.asarray(phase_rate, dtype=float), 0.0))
+        # the ramps: stride frequency, then switch and command progress in strides
+        k = np.arange(1, n + 1)
+        f_prog = self._f_progress + k * dt * self._f_to
+        fr = np.minimum(f_prog / self.ramp_strides, 1.0)
+        f = (1.0 - fr) * self._f_from + fr * self._f_to
+        adv = np.cumsum(dt * f)
+        progress = self._progress + adv
+        cmd_r = np.minimum((self._cmd_progress + adv) / self.ramp_strides, 1.0)
+        shapes = self._shapes(progress)
+        strides = self._strides(shapes, f, cmd_r)
+        self._progress = min(float(progress[-1]), self.window)
+        self._cmd_progress = min(float(self._cmd_progress + adv[-1]), self.ramp_strides)
+        self._f_progress = min(float(f_prog[-1]), self.ramp_strides)
+        if self._cmd_progress >= self.ramp_strides:
+            self._cmd_from = self._cmd_to
+        return self.targets(phase, rate, shapes, strides)
+
+    def targets(self, phase, rate, shapes, strides):
+        """Targets for given shaping vectors (n, len(PARAMS)) and stride vectors (n, 3)
+        (``run`` computes them from the ramps)."""
+        n, legs = phase.shape
+        col = {name: shapes[:, i, None] for name, i in _I.items()}
+        sx, sy, syaw = (strides[:, i, None] for i in range(3))
+        duty = col['duty']
+        # stance points of this sample's shape
+        px = self._feet0[:, 0] + col['foot_forward']
+        py = self._feet0[:, 1] + self._side * col['stance_width']
+        # the ground seen from the body: at the body height, rising toward the front by
+        # the body pitch (nose down positive)
+        pz = (-col['body_height'] + self.profile.foot_radius
+              + np.tan(col['body_pitch']) * px)
+        psi = np.mod(phase, 1.0)
+        stance = psi < duty
+        # stance: sigma = psi - D / 2 strides from mid-stance
+        sigma = np.where(stance, psi - 0.5 * duty, 0.0)
+        x, y, dx, dy = _ground_point(px, py, sx, sy, syaw, sigma)
+        # swing: Hermite from lift-off (sigma = D/2) to touch-down (sigma = -D/2)
+        half = 0.5 * duty
+        x0, y0, dx0, dy0 = _ground_point(px, py, sx, sy, syaw, half)
+        x1, y1, dx1, dy1 = _ground_point(px, py, sx, sy, syaw, -half)
+        span = 1.0 - duty
+        s = np.where(stance, 0.0, (psi - duty) / span)
+        s2, s3 = s * s, s * s * s
+        h00, h10 = 2 * s3 - 3 * s2 + 1, s3 - 2 * s2 + s
+        h01, h11 = -2 * s3 + 3 * s2, s3 - s2
+        g00, g10 = 6 * s2 - 6 * s, 3 * s2 - 4 * s + 1
+        g01, g11 = -6 * s2 + 6 * s, 3 * s2 - 2 * s
+        wx = h00 * x0 + h10 * span * dx0 + h01 * x1 + h11 * span * dx1
+        wy = h00 * y0 + h10 * span * dy0 + h01 * y1 + h11 * span * dy1
+        wdx = (g00 * x0 + g10 * span * dx0 + g01 * x1 + g11 * span * dx1) / span
+        wdy = (g00 * y0 + g10 * span * dy0 + g01 * y1 + g11 * span * dy1) / span
+        lift, dlift = _bump(s, col['swing_apex'])
+        foot = np.empty((n, legs, 3))
+        dfoot = np.empty((n, legs, 3))         # d foot / d psi
+        foot[..., 0] = np.where(stance, x, wx)
+        foot[..., 1] = np.where(stance, y, wy)
+        foot[..., 2] = pz + np.where(stance, 0.0, col['swing_height'] * lift)
+        dfoot[..., 0] = np.where(stance, dx, wdx)
+        dfoot[..., 1] = np.where(stance, dy, wdy)
+        dfoot[..., 2] = np.where(stance, 0.0, col['swing_height'] * dlift / span)
+        vel = dfoot * rate[..., None]
+        q_kin, unreachable = self.kin.ik(foot)
+        qd_kin = self.kin.joint_velocity(q_kin, vel)
+        q = self._sign * q_kin + self._zero
+        qd = self._sign * qd_kin
+        lo, hi = self._lower, self._upper
+        out = (q < lo) | (q > hi)
+        q = np.clip(q, lo, hi)
+        qd = np.where(out, 0.0, qd)
+        clamped, unreach = int(np.count_nonzero(out)), int(np.count_nonzero(unreachable))
+        self.clamped_total += clamped
+        self.unreachable_total += unreach
+        return Targets(q, qd, foot, vel, stance, clamped, unreach)
+
+    def stance_pose(self):
+        """The joint targets (legs, 3) of the present shape with every foot at its stance
+        point (what ``stand`` converges to)."""
+        shapes = self.current_shape()[None, :]
+        zeros = np.zeros((1, self.legs))
+        return self.targets(zeros, zeros, shapes, np.zeros((1, 3))).q[0]
+
+    def save(self):
+        return (self._src.copy(), self._dst.copy(), self._progress, self.gait,
+                self._f_from, self._f_to, self._f_progress, self._cmd_from, self._cmd_to,
+                self._cmd_progress)
+
+    def restore(self, saved):
+        (src, dst, self._progress, self.gait, self._f_from, self._f_to, self._f_progress,
+         self._cmd_from, self._cmd_to, self._cmd_progress) = saved
+        self._src, self._dst = src.copy(), dst.copy()

@@ -1,0 +1,116 @@
+"""The whole chain for one robot, per batch: network -> leg phases -> joint targets.
+
+``Locomotion`` owns a ``PatternGenerator`` (the network, steered switches), a ``LegPhase``
+(each leg's phase from its cell) and a ``LegOutput`` (foot paths, IK, the robot's joints),
+and keeps the three in step: a gait switch starts the generator's steered switch, the
+phase map's blend and the shaping blend at the same instant over the same window, a
+stride frequency change reaches all three. ``run(dt, n)`` gives the joint targets of the
+next n samples, ``dt`` seconds apart: what a ROS node calls once per batch of ticks (or a
+simulator once per control period).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..gaits import STAND, load_library
+from ..limit_cycle import for_gait
+from ..pattern_generator import PatternGenerator
+from .leg_output import LegOutput
+from .leg_phase import LegPhase, maps_for
+
+
+@dataclass
+class Batch:
+    """What ``Locomotion.run`` gives for n samples."""
+
+    targets: object            # leg_output.Targets
+    phase: np.ndarray          # (n, legs) leg phases, cycles since the start
+    phase_rate: np.ndarray     # (n, legs) 1/s
+    gait: str                  # the gait (target of a switch in progress) at the end
+    switching: bool
+
+
+class Locomotion:
+    """Joint targets for ``profile`` from the CPG.
+
+    ``gait``: the starting gait; ``start``: ``'cycle'`` puts the network on the gait's limit
+    cycle and the shaping at the stand, then blends the shaping in over one window (a
+    standing start: no target jumps); ``'gait'`` starts both at the gait at once;
+    ``'stand'`` starts standing (use ``switch`` to go). ``library``: a ``GaitLibrary``
+    (default the package's); ``generator_options``: passed to ``PatternGenerator``.
+    """
+
+    def __init__(self, profile, gait='trot', stride_frequency=1.0, library=None,
+                 start='cycle', generator_options=None):
+        self.profile = profile
+        lib = library or load_library()
+        gaits = lib.gaits(profile.n_legs)
+        if not gaits:
+            raise ValueError(f'the gait library has no gaits for {profile.n_legs} legs')
+        self.cycles = {name: for_gait(g) for name, g in gaits.items()}
+        opts = dict(generator_options or {})
+        first = gait if gait != STAND else next(iter(self.cycles))
+        self.generator = PatternGenerator(gaits, self.cycles, first,
+                                          stride_frequency=stride_frequency, **opts)
+        window = self.generator.transition_strides
+        self.phases = LegPhase(maps_for(self.cycles), profile.n_legs, first)
+        out_gait = gait if start == 'gait' else STAND
+        self.output = LegOutput(profile, out_gait, stride_frequency, window=window)
+        if start == 'stand' or gait == STAND:
+            self.generator.start(STAND)
+            self.output = LegOutput(profile, STAND, stride_frequency, window=window)
+        elif start == 'cycle':
+            self.output.switch(gait)
+        elif start != 'gait':
+            raise ValueError(f"start must be 'cycle', 'gait' or 'stand', got {start!r}")
+
+    @property
+    def gait(self):
+        return self.generator.gait
+
+    @property
+    def switching(self):
+        return self.generator.switching or self.output.switching
+
+    @property
+    def stride_frequency(self):
+        return self.generator.stride_frequency
+
+    def switch(self, gait):
+        """A steered switch to ``gait`` (or ``stand``); False if it is already the gait."""
+        if not self.generator.switch(gait):
+            return False
+        self.phases.switch(gait)
+        self.output.switch(gait)
+        return True
+
+    def set_command(self, vx=None, vy=0.0, wz=0.0, ramp=True):
+        """Body velocity command (m/s, m/s, rad/s), ramped over a stride; ``vx=None``: the
+        gait's own step length forward."""
+        self.output.set_command(vx, vy, wz, ramp)
+
+    def set_stride_frequency(self, f):
+        self.generator.stride_frequency = float(f)
+        self.output.set_stride_frequency(f)
+
+    def run(self, dt, n):
+        """The next ``n`` samples, ``dt`` seconds apart: a ``Batch``."""
+        gen = self.generator
+        legs = self.profile.n_legs
+        if gen.transition is None and gen.gait != STAND:
+            s = gen.run(dt, n)
+            value, rate, weight = s.value[:, :2, :legs], s.rate[:, :2, :legs], None
+        else:
+            value = np.empty((n, 2, legs))
+            rate = np.empty((n, 2, legs))
+            weight = np.ones(n)
+            for i in range(n):
+                gen.advance(dt)
+                v, r = gen.output()
+                value[i], rate[i] = v[:2, :legs], r[:2, :legs]
+                tr = gen.transition
+                weight[i] = 1.0 if tr is None else tr.weight()
+        phase, prate = self.phases.update(value, rate, weight)
+        targets = self.output.run(phase, prate, dt)
+        return Batch(targets, phase, prate, gen.gait, self.switching)

@@ -1,0 +1,186 @@
+"""The MJCF of a legged robot generated from its profile (no downloaded models).
+
+A box trunk, and for every leg the chain of the profile's kinematics with the profile's
+joint names, axes (the kinematic axis times the joint's sign, ``ref`` = its zero, so the
+MuJoCo joint angle is the robot's), ranges and torque limits (one motor per joint), capsule
+links and a sphere foot, on a flat ground. Masses: the profile's ``link_masses`` per leg
+(defaults for a Go2-class leg), the trunk takes the rest of the profile's total ``mass``;
+inertias are those of plausible solids (the links' centres of mass near their motors, as
+on the real robot). Only the feet, links and trunk touching the ground collide (the robot
+does not collide with itself).
+
+Physics: a 2 ms step, the implicit-in-velocity integrator, elliptic friction cones with a
+high ``impratio`` (little creep of a loaded foot), ground friction 0.8; joint armature,
+damping and friction loss of a geared motor (``JOINT_DYNAMICS``).
+"""
+
+import math
+
+import numpy as np
+
+DEFAULT_LINKS = {'mammal': {'hip': 0.678, 'thigh': 1.152, 'calf': 0.154, 'foot': 0.04},
+                 'insect': {'coxa': 0.05, 'femur': 0.08, 'tibia': 0.04, 'foot': 0.01}}
+JOINT_DYNAMICS = {'armature': 0.01, 'damping': 0.1, 'frictionloss': 0.2}
+FRICTION = 0.8
+TIMESTEP = 0.002
+
+
+def _f(*values):
+    return ' '.join(f'{v:.6g}' for v in values)
+
+
+def _box_inertia(mass, size):
+    x, y, z = size
+    return (mass / 12.0 * (y * y + z * z), mass / 12.0 * (x * x + z * z),
+            mass / 12.0 * (x * x + y * y))
+
+
+def _rod_inertia(mass, length, radius, axis):
+    """Diagonal inertia of a solid cylinder along ``axis`` (0, 1 or 2) about its CoM."""
+    along = 0.5 * mass * radius * radius
+    across = mass / 12.0 * (3.0 * radius * radius + length * length)
+    out = [across, across, across]
+    out[axis] = along
+    return tuple(out)
+
+
+def link_masses(profile):
+    masses = dict(DEFAULT_LINKS[profile.leg_kind])
+    masses.update(profile.link_masses)
+    return masses
+
+
+def trunk_mass(profile):
+    """The trunk's mass: the profile's total less the legs (or the profile's trunk mass if
+    it gives no total)."""
+    legs = profile.n_legs * sum(link_masses(profile).values())
+    if profile.mass > legs:
+        return profile.mass - legs
+    return profile.trunk_mass
+
+
+def _joint(j, axis):
+    a = np.asarray(axis, dtype=float) * j.sign
+    dyn = ' '.join(f'{k}="{v:g}"' for k, v in JOINT_DYNAMICS.items())
+    return (f'<joint name="{j.name}" type="hinge" axis="{_f(*a)}" ref="{j.zero:.6g}" '
+            f'range="{_f(j.lower, j.upper)}" limited="true" {dyn}/>')
+
+
+def _mammal_leg(profile, leg, m, indent):
+    j0, j1, j2 = leg.joints
+    l1, l2 = leg.dims['thigh'], leg.dims['calf']
+    r = profile.foot_radius
+    side = 1.0 if leg.left else -1.0
+    hip_i = _rod_inertia(m['hip'], 0.04, 0.046, 1)
+    th_i = _rod_inertia(m['thigh'], l1 * 0.6, 0.03, 2)
+    ca_i = _rod_inertia(m['calf'], l2, 0.012, 2)
+    p = indent
+    return '\n'.join([
+        f'{p}<body name="{leg.name}_hip" pos="{_f(*leg.origin)}">',
+        f'{p}  <inertial pos="0 {0.3 * leg.lateral:.6g} 0" mass="{m["hip"]:.6g}" '
+        f'diaginertia="{_f(*hip_i)}"/>',
+        f'{p}  {_joint(j0, (1, 0, 0))}',
+        f'{p}  <geom name="{leg.name}_hip_geom" type="cylinder" size="0.046 0.02" '
+        f'pos="0 {side * 0.02:.6g} 0" zaxis="0 1 0" class="link"/>',
+        f'{p}  <body name="{leg.name}_thigh" pos="0 {leg.lateral:.6g} 0">',
+        f'{p}    <inertial pos="0 {-side * 0.02:.6g} {-0.15 * l1:.6g}" '
+        f'mass="{m["thigh"]:.6g}" diaginertia="{_f(*th_i)}"/>',
+        f'{p}    {_joint(j1, (0, 1, 0))}',
+        f'{p}    <geom name="{leg.name}_thigh_geom" type="capsule" '
+        f'fromto="0 0 0 0 0 {-l1:.6g}" size="0.022" class="link"/>',
+        f'{p}    <body name="{leg.name}_calf" pos="0 0 {-l1:.6g}">',
+        f'{p}      <inertial pos="0 0 {-0.55 * l2:.6g}" mass="{m["calf"] + m["foot"]:.6g}" '
+        f'diaginertia="{_f(*ca_i)}"/>',
+        f'{p}      {_joint(j2, (0, 1, 0))}',
+        f'{p}      <geom name="{leg.name}_calf_geom" type="capsule" '
+        f'fromto="0 0 -0.02 0 0 {-(l2 - r - 0.005):.6g}" size="0.012" class="link"/>',
+        f'{p}      <geom name="{leg.name}_foot" type="sphere" size="{r:.6g}" '
+        f'pos="0 0 {-l2:.6g}" class="foot"/>',
+        f'{p}    </body>',
+        f'{p}  </body>',
+        f'{p}</body>'])
+
+
+def _insect_leg(profile, leg, m, indent):
+    j0, j1, j2 = leg.joints
+    lc, lf, lt = leg.dims['coxa'], leg.dims['femur'], leg.dims['tibia']
+    r = max(profile.foot_radius, 0.005)
+    yaw = leg.mount_yaw
+    p = indent
+    # the leg's frame: x out along the mount direction, z up; pitch axes about -y' so that
+    # a positive angle raises the link (right-hand rule about the leg's -y axis)
+    quat = (math.cos(0.5 * yaw), 0.0, 0.0, math.sin(0.5 * yaw))
+    co_i = _rod_inertia(m['coxa'], max(lc, 0.01), 0.01, 0)
+    fe_i = _rod_inertia(m['femur'], lf, 0.01, 0)
+    ti_i = _rod_inertia(m['tibia'] + m['foot'], lt, 0.008, 0)
+    return '\n'.join([
+        f'{p}<body name="{leg.name}_coxa" pos="{_f(*leg.origin)}" quat="{_f(*quat)}">',
+        f'{p}  <inertial pos="{0.5 * lc:.6g} 0 0" mass="{m["coxa"]:.6g}" '
+        f'diaginertia="{_f(*co_i)}"/>',
+        f'{p}  {_joint(j0, (0, 0, 1))}',
+        f'{p}  <body name="{leg.name}_femur" pos="{lc:.6g} 0 0">',
+        f'{p}    <inertial pos="{0.5 * lf:.6g} 0 0" mass="{m["femur"]:.6g}" '
+        f'diaginertia="{_f(*fe_i)}"/>',
+        f'{p}    {_joint(j1, (0, -1, 0))}',
+        f'{p}    <geom name="{leg.name}_femur_geom" type="capsule" '
+        f'fromto="0 0 0 {lf:.6g} 0 0" size="0.01" class="link"/>',
+        f'{p}    <body name="{leg.name}_tibia" pos="{lf:.6g} 0 0">',
+        f'{p}      <inertial pos="{0.5 * lt:.6g} 0 0" mass="{m["tibia"] + m["foot"]:.6g}" '
+        f'diaginertia="{_f(*ti_i)}"/>',
+        f'{p}      {_joint(j2, (0, -1, 0))}',
+        f'{p}      <geom name="{leg.name}_tibia_geom" type="capsule" '
+        f'fromto="0 0 0 {lt - r:.6g} 0 0" size="0.008" class="link"/>',
+        f'{p}      <geom name="{leg.name}_foot" type="sphere" size="{r:.6g}" '
+        f'pos="{lt:.6g} 0 0" class="foot"/>',
+        f'{p}    </body>',
+        f'{p}  </body>',
+        f'{p}</body>'])
+
+
+def mjcf(profile, timestep=TIMESTEP, friction=FRICTION):
+    """The MJCF text of ``profile``'s robot on a flat ground. The trunk's free joint is
+    named ``root``, its body ``trunk``; the feet are geoms ``<leg>_foot``; actuator i drives
+    ``profile.joint_names()[i]``."""
+    masses = link_masses(profile)
+    tm = trunk_mass(profile)
+    size = profile.trunk_size
+    ti = _box_inertia(tm, size)
+    build = _mammal_leg if profile.leg_kind == 'mammal' else _insect_leg
+    legs = '\n'.join(build(profile, leg, masses, '      ') for leg in profile.legs)
+    motors = '\n'.join(
+        f'    <motor name="{j.name}_motor" joint="{j.name}" gear="1" ctrllimited="true" '
+        f'ctrlrange="{_f(-j.torque, j.torque)}"/>'
+        for leg in profile.legs for j in leg.joints)
+    half = tuple(0.5 * s for s in size)
+    return f'''<mujoco model="{profile.name}">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="{timestep:g}" integrator="implicitfast" cone="elliptic" impratio="100"/>
+  <default>
+    <geom contype="1" conaffinity="0" condim="3" friction="{friction:g} 0.02 0.01"/>
+    <default class="link"><geom density="0" rgba="0.3 0.3 0.35 1"/></default>
+    <default class="foot"><geom density="0" condim="6" priority="1"
+      friction="{friction:g} 0.02 0.01" rgba="0.1 0.1 0.1 1"/></default>
+  </default>
+  <worldbody>
+    <light pos="0 0 3" dir="0 0 -1"/>
+    <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="1"
+      friction="{friction:g} 0.02 0.01" rgba="0.8 0.8 0.8 1"/>
+    <body name="trunk" pos="0 0 {profile.body_height:.6g}">
+      <freejoint name="root"/>
+      <inertial pos="{_f(*profile.trunk_com)}" mass="{tm:.6g}" diaginertia="{_f(*ti)}"/>
+      <geom name="trunk_geom" type="box" size="{_f(*half)}" density="0"
+        rgba="0.2 0.4 0.8 1"/>
+{legs}
+    </body>
+  </worldbody>
+  <actuator>
+{motors}
+  </actuator>
+</mujoco>
+'''
+
+
+def build(profile, **kwargs):
+    """``mujoco.MjModel`` of ``profile`` (imports mujoco)."""
+    import mujoco
+    return mujoco.MjModel.from_xml_string(mjcf(profile, **kwargs))

@@ -1,0 +1,251 @@
+"""The offline physics loop: CPG engine -> output stage -> joint PD -> MuJoCo, and metrics.
+
+``simulate`` builds the robot from its profile (``model``), stands it on the ground in the
+stance pose, holds that for ``settle`` seconds, then runs ``Locomotion`` (the network on
+the gait's limit cycle, the shaping blended in from the stand over one stride: a standing
+start) and tracks its joint targets with a plain joint-space PD controller,
+
+    tau = kp (q* - q) + kd (qd* - qd),   clipped to each joint's torque limit,
+
+kp = 100 N m/rad, kd = 2 N m s/rad on every joint by default (not the profile's, so that
+profiles are compared under one controller), one physics step of 2 ms per control step.
+Targets are computed a batch at a time (``batch`` steps, as the node would). Gait switches
+and a velocity command can be given; metrics are measured over the run (see
+``simulate``).
+"""
+
+import functools
+import math
+import time
+
+import numpy as np
+
+from ..engine.locomotion import Locomotion
+from . import model as sim_model
+
+KP, KD = 100.0, 2.0
+FALL_TILT = 60.0                      # degrees: beyond this the robot has fallen
+ACCEPT_HEIGHT, ACCEPT_TILT = 0.16, 40.0   # the stricter acceptance limits
+
+
+@functools.lru_cache(maxsize=8)
+def _model_for(key, xml):
+    import mujoco
+    return mujoco.MjModel.from_xml_string(xml)
+
+
+def euler(quat):
+    """Roll, pitch, yaw (rad) of MuJoCo quaternions (w, x, y, z), (..., 4)."""
+    w, x, y, z = (quat[..., i] for i in range(4))
+    roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
+    pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
+    yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+    return roll, pitch, yaw
+
+
+class World:
+    """One robot on flat ground under PD control of its joints."""
+
+    def __init__(self, profile, kp=KP, kd=KD, timestep=sim_model.TIMESTEP):
+        import mujoco
+        self.mujoco = mujoco
+        self.profile = profile
+        xml = sim_model.mjcf(profile, timestep=timestep)
+        self.model = _model_for((profile.path, profile.name, timestep), xml)
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        names = profile.joint_names()
+        jid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n) for n in names]
+        self.qadr = np.array([m.jnt_qposadr[j] for j in jid])
+        self.vadr = np.array([m.jnt_dofadr[j] for j in jid])
+        self.foot_geoms = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM,
+                                                      f'{leg.name}_foot')
+                                    for leg in profile.legs])
+        self.floor = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, 'floor')
+        self.kp = np.broadcast_to(np.asarray(kp, dtype=float), (len(names),)).copy()
+        self.kd = np.broadcast_to(np.asarray(kd, dtype=float), (len(names),)).copy()
+        self.torque = profile.torque.reshape(-1)
+        self.dt = m.opt.timestep
+
+    def reset(self, pose):
+        """Stand the robot on the ground with joint angles ``pose`` (legs, 3)."""
+        mj, m, d = self.mujoco, self.model, self.data
+        mj.mj_resetData(m, d)
+        d.qpos[self.qadr] = np.asarray(pose).reshape(-1)
+        d.qpos[0:3] = (0.0, 0.0, 1.0)
+        d.qpos[3:7] = (1.0, 0.0, 0.0, 0.0)
+        mj.mj_kinematics(m, d)
+        lowest = np.min(d.geom_xpos[self.foot_geoms, 2]) - self.profile.foot_radius
+        d.qpos[2] = 1.0 - lowest + 1e-4
+        mj.mj_forward(m, d)
+
+    def step(self, q_target, qd_target):
+        """One physics step tracking the targets (flat, the profile's joint order)."""
+        d = self.data
+        q, qd = d.qpos[self.qadr], d.qvel[self.vadr]
+        tau = self.kp * (q_target - q) + self.kd * (qd_target - qd)
+        np.clip(tau, -self.torque, self.torque, out=tau)
+        d.ctrl[:] = tau
+        self.mujoco.mj_step(self.model, d)
+
+    def contacts(self):
+        """Per leg: its foot touches the floor."""
+        d = self.data
+        out = np.zeros(len(self.foot_geoms), dtype=bool)
+        n = d.ncon
+        if n:
+            g = d.contact.geom[:n]
+            for i, fg in enumerate(self.foot_geoms):
+                out[i] = bool(np.any(((g[:, 0] == fg) & (g[:, 1] == self.floor))
+                                     | ((g[:, 1] == fg) & (g[:, 0] == self.floor))))
+        return out
+
+    def base(self):
+        d = self.data
+        return d.qpos[0:3].copy(), d.qpos[3:7].copy()
+
+
+def _wrap(a):
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None,
+             settle=0.3, warmup=None, batch=12, kp=KP, kd=KD, library=None,
+             record=False, stop_on_fall=True):
+    """Run ``gait`` at ``stride_frequency`` strides/s for ``seconds`` (after ``settle``
+    seconds standing) and measure.
+
+    ``switches``: [(gait, t), ...] switch to ``gait`` at ``t`` seconds after the start;
+    ``cmd_vel``: (vx, vy, wz) body velocity command (m/s, m/s, rad/s; None: the gait's own
+    step length forward); ``warmup``: seconds at the start not measured (default: 2
+    strides, at least 1 s); ``batch``: control steps whose targets are computed together.
+
+    Returns a dict: ``speed`` (m/s along the initial heading), ``bl_per_stride`` (speed /
+    stride frequency / body length), ``lateral_speed`` (m/s, across the initial heading),
+    ``heading_drift`` (deg, yaw at the end less at the start; with a command turning,
+    ``yaw_rate`` rad/s tells the turn), ``max_roll``/``max_pitch`` (deg, after the
+    warm-up), ``duty`` (per leg, the share of measured time its foot touches the ground),
+    ``fell`` (base below the profile's fall height or tilt beyond 60 deg) and ``fell_at``
+    (s), ``accepted`` (base above 0.16 m and tilt within 40 deg all along), ``min_height``,
+    ``clamped`` (joint targets clamped to limits), ``unreachable`` (foot targets outside
+    the workspace), ``segments`` (per gait between switches: speed, BL/stride, heading
+    drift), ``wall`` (s). With ``record`` also the time series (``trace``).
+    """
+    wall0 = time.perf_counter()
+    world = World(profile, kp, kd)
+    switches = sorted(((g, float(t)) for g, t in switches), key=lambda s: s[1])
+    loco = Locomotion(profile, gait, stride_frequency, library=library, start='cycle')
+    if cmd_vel is not None:
+        loco.set_command(*cmd_vel, ramp=False)
+    pose = loco.output.stance_pose()
+    world.reset(pose)
+    q_stand = pose.reshape(-1)
+    zeros = np.zeros_like(q_stand)
+    for _ in range(int(round(settle / world.dt))):
+        world.step(q_stand, zeros)
+    dt = world.dt
+    steps = int(round(seconds / dt))
+    if warmup is None:
+        warmup = max(1.0, 2.0 / stride_frequency)
+    warm = min(int(round(warmup / dt)), steps - 1)
+    pos = np.empty((steps + 1, 3))
+    quat = np.empty((steps + 1, 4))
+    contact = np.zeros((steps + 1, profile.n_legs), dtype=bool)
+    stance_cmd = np.zeros((steps + 1, profile.n_legs), dtype=bool)
+    pos[0], quat[0] = world.base()
+    contact[0] = world.contacts()
+    events = [(int(round(t / dt)), g) for g, t in switches]
+    clamped = unreachable = 0
+    fell_at, done = None, steps
+    i = 0
+    while i < steps:
+        while events and events[0][0] <= i:
+            loco.switch(events.pop(0)[1])
+        n = min(batch, steps - i)
+        if events:
+            n = max(1, min(n, events[0][0] - i))
+        b = loco.run(dt, n)
+        q_t, qd_t = b.targets.flat()
+        clamped += b.targets.clamped
+        unreachable += b.targets.unreachable
+        for k in range(n):
+            world.step(q_t[k], qd_t[k])
+            j = i + k + 1
+            pos[j], quat[j] = world.base()
+            contact[j] = world.contacts()
+            stance_cmd[j] = b.targets.stance[k]
+        roll, pitch, _ = euler(quat[i + 1:i + n + 1])
+        bad = ((pos[i + 1:i + n + 1, 2] < profile.fall_height)
+               | (np.degrees(np.maximum(np.abs(roll), np.abs(pitch))) > FALL_TILT))
+        i += n
+        if fell_at is None and np.any(bad):
+            fell_at = (i - n + 1 + int(np.argmax(bad))) * dt
+            if stop_on_fall:
+                done = i
+                break
+    pos, quat, contact, stance_cmd = (a[:done + 1] for a in (pos, quat, contact, stance_cmd))
+    roll, pitch, yaw = euler(quat)
+    yaw_u = np.unwrap(yaw)
+    t = np.arange(done + 1) * dt
+    heading0 = yaw_u[0]
+
+    def window(a, b):
+        a, b = min(a, done), min(b, done)
+        if b - a < 2:
+            return None
+        dpos = pos[b, :2] - pos[a, :2]
+        c, s = math.cos(heading0), math.sin(heading0)
+        fwd = (c * dpos[0] + s * dpos[1]) / ((b - a) * dt)
+        lat = (-s * dpos[0] + c * dpos[1]) / ((b - a) * dt)
+        return fwd, lat, (yaw_u[b] - yaw_u[a]) / ((b - a) * dt)
+
+    meas = window(warm, done)
+    f = stride_frequency
+    bl = profile.body_length
+    out = {'robot': profile.name, 'gait': gait, 'stride_frequency': f, 'seconds': seconds,
+           'cmd_vel': cmd_vel, 'switches': switches}
+    if meas is not None:
+        fwd, lat, yaw_rate = meas
+        out.update(speed=fwd, bl_per_stride=fwd / f / bl, lateral_speed=lat,
+                   yaw_rate=yaw_rate)
+    else:
+        out.update(speed=float('nan'), bl_per_stride=float('nan'),
+                   lateral_speed=float('nan'), yaw_rate=float('nan'))
+    after = slice(min(warm, done), done + 1)
+    tilt = np.degrees(np.maximum(np.abs(roll), np.abs(pitch)))
+    out.update(
+        heading_drift=math.degrees(yaw_u[-1] - heading0),
+        max_heading_drift=math.degrees(float(np.max(np.abs(yaw_u - heading0)))),
+        max_roll=float(np.degrees(np.max(np.abs(roll[after])))),
+        max_pitch=float(np.degrees(np.max(np.abs(pitch[after])))),
+        duty={leg: float(np.mean(contact[after, k])) for k, leg in
+              enumerate(profile.leg_names())},
+        duty_commanded={leg: float(np.mean(stance_cmd[after, k])) for k, leg in
+                        enumerate(profile.leg_names())},
+        fell=fell_at is not None, fell_at=fell_at,
+        min_height=float(np.min(pos[:, 2])),
+        accepted=bool(fell_at is None and np.min(pos[:, 2]) > ACCEPT_HEIGHT
+                      and np.max(tilt) <= ACCEPT_TILT),
+        max_tilt=float(np.max(tilt)),
+        distance=float(np.hypot(*(pos[-1, :2] - pos[0, :2]))),
+        clamped=clamped, unreachable=unreachable)
+    # per segment between switches (the first stride of each not measured)
+    bounds = [0] + [int(round(ts / dt)) for _, ts in switches] + [steps]
+    names = [gait] + [g for g, _ in switches]
+    segs = []
+    for k, name in enumerate(names):
+        a = bounds[k] + (warm if k == 0 else int(round(1.25 / f / dt)))
+        w = window(a, bounds[k + 1])
+        if w is None:
+            segs.append({'gait': name, 'speed': float('nan'), 'bl_per_stride': float('nan'),
+                         'heading_drift': float('nan')})
+            continue
+        segs.append({'gait': name, 'speed': w[0], 'bl_per_stride': w[0] / f / bl,
+                     'heading_drift': math.degrees(yaw_u[min(bounds[k + 1], done)]
+                                                   - yaw_u[min(a, done)])})
+    out['segments'] = segs
+    out['wall'] = time.perf_counter() - wall0
+    if record:
+        out['trace'] = {'t': t, 'pos': pos, 'roll': roll, 'pitch': pitch, 'yaw': yaw_u,
+                        'contact': contact, 'stance': stance_cmd}
+    return out
