@@ -74,7 +74,7 @@ class LegKind:
 
     legs = 0
 
-    def joint_velocity(self, q, v, damping=1e-3):
+    def joint_velocity(self, q, v, damping=1e-4):
         """Joint velocities (..., legs, 3) giving foot velocities ``v`` at joint angles
         ``q``: damped least squares on ``jacobian(q)`` (exact away from singularities,
         bounded at a straight leg)."""

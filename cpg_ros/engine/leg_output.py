@@ -59,6 +59,7 @@ class Targets:
     foot: np.ndarray       # (n, legs, 3) foot targets in the body frame (m)
     foot_velocity: np.ndarray   # (n, legs, 3) (m/s, body frame)
     stance: np.ndarray     # (n, legs) bool: the leg is in stance
+    stride: np.ndarray     # (n, 3) the stride vector (Sx, Sy m, Syaw rad a stride)
     clamped: int           # joint values clamped to their limits in this batch
     unreachable: int       # foot targets outside the workspace in this batch
 
@@ -121,6 +122,7 @@ class LegOutput:
         self._sign, self._zero = profile.sign, profile.zero
         self.gait = gait
         self._src = self._dst = self.shape_vector(gait)
+        self._window = self.window
         self._progress = self.window                 # no switch in progress
         self._f_from = self._f_to = float(stride_frequency)
         self._f_progress = self.ramp_strides
@@ -150,27 +152,29 @@ class LegOutput:
                          s.swing_apex, s.body_pitch])
 
     def _shapes(self, progress):
-        w = smoothstep(progress / self.window)[:, None]
+        w = smoothstep(progress / self._window)[:, None]
         return (1.0 - w) * self._src + w * self._dst
 
     def current_shape(self):
         return self._shapes(np.array([self._progress]))[0]
 
-    def switch(self, gait):
-        """Blend to ``gait``'s shaping over ``window`` strides (from wherever a blend in
-        progress is). Returns False if it is already the target."""
+    def switch(self, gait, window=None):
+        """Blend to ``gait``'s shaping over ``window`` strides (default: the ``window``
+        given at construction), from wherever a blend in progress is. Returns False if it
+        is already the target."""
         if gait == self.gait:
             return False
         now = self.current_shape()
         self._src = now
         self._dst = self.shape_vector(gait, like=now)
         self._progress = 0.0
+        self._window = float(window) if window is not None else self.window
         self.gait = gait
         return True
 
     @property
     def switching(self):
-        return self._progress < self.window
+        return self._progress < self._window
 
     def set_command(self, vx=None, vy=0.0, wz=0.0, ramp=True):
         """Command a body velocity (m/s, m/s, rad/s); ``vx=None``: the gait's own step
@@ -255,7 +259,7 @@ class LegOutput:
         cmd_r = np.minimum((self._cmd_progress + adv) / self.ramp_strides, 1.0)
         shapes = self._shapes(progress)
         strides = self._strides(shapes, f, cmd_r)
-        self._progress = min(float(progress[-1]), self.window)
+        self._progress = min(float(progress[-1]), self._window)
         self._cmd_progress = min(float(self._cmd_progress + adv[-1]), self.ramp_strides)
         self._f_progress = min(float(f_prog[-1]), self.ramp_strides)
         if self._cmd_progress >= self.ramp_strides:
@@ -313,11 +317,11 @@ class LegOutput:
         lo, hi = self._lower, self._upper
         out = (q < lo) | (q > hi)
         q = np.clip(q, lo, hi)
-        qd = np.where(out, 0.0, qd)
+        qd = np.where(out | unreachable[..., None], 0.0, qd)   # not following: no speed
         clamped, unreach = int(np.count_nonzero(out)), int(np.count_nonzero(unreachable))
         self.clamped_total += clamped
         self.unreachable_total += unreach
-        return Targets(q, qd, foot, vel, stance, clamped, unreach)
+        return Targets(q, qd, foot, vel, stance, strides, clamped, unreach)
 
     def stance_pose(self):
         """The joint targets (legs, 3) of the present shape with every foot at its stance
@@ -327,11 +331,11 @@ class LegOutput:
         return self.targets(zeros, zeros, shapes, np.zeros((1, 3))).q[0]
 
     def save(self):
-        return (self._src.copy(), self._dst.copy(), self._progress, self.gait,
+        return (self._src.copy(), self._dst.copy(), self._progress, self._window, self.gait,
                 self._f_from, self._f_to, self._f_progress, self._cmd_from, self._cmd_to,
                 self._cmd_progress)
 
     def restore(self, saved):
-        (src, dst, self._progress, self.gait, self._f_from, self._f_to, self._f_progress,
-         self._cmd_from, self._cmd_to, self._cmd_progress) = saved
+        (src, dst, self._progress, self._window, self.gait, self._f_from, self._f_to,
+         self._f_progress, self._cmd_from, self._cmd_to, self._cmd_progress) = saved
         self._src, self._dst = src.copy(), dst.copy()

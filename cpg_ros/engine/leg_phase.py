@@ -203,8 +203,10 @@ class LegPhase:
                 last = np.where(valid[i], ph[i], last)
         raw = self.raw + np.cumsum(steps, axis=0)
         out = np.maximum.accumulate(np.concatenate([self.phase[None, :], raw], axis=0),
-                                    axis=0)[1:]
-        rates = np.where((raw < out) | ~valid, 0.0, np.maximum(dph, 0.0))
+                                    axis=0)
+        held = raw <= out[:-1]          # not ahead of the phase given before: held, rate 0
+        out = out[1:]
+        rates = np.where(held | ~valid, 0.0, np.maximum(dph, 0.0))
         self.raw = raw[-1].copy()
         self.phase = out[-1].copy()
         return out, rates

@@ -37,33 +37,34 @@ class Locomotion:
     ``gait``: the starting gait; ``start``: ``'cycle'`` puts the network on the gait's limit
     cycle and the shaping at the stand, then blends the shaping in over one window (a
     standing start: no target jumps); ``'gait'`` starts both at the gait at once;
-    ``'stand'`` starts standing (use ``switch`` to go). ``library``: a ``GaitLibrary``
+    ``'stand'`` starts standing (use ``switch`` to go); ``start_strides``: the standing
+    start's blend (default: one switch window). ``library``: a ``GaitLibrary``
     (default the package's); ``generator_options``: passed to ``PatternGenerator``.
     """
 
     def __init__(self, profile, gait='trot', stride_frequency=1.0, library=None,
-                 start='cycle', generator_options=None):
+                 start='cycle', start_strides=None, generator_options=None):
         self.profile = profile
         lib = library or load_library()
         gaits = lib.gaits(profile.n_legs)
         if not gaits:
             raise ValueError(f'the gait library has no gaits for {profile.n_legs} legs')
+        if start not in ('cycle', 'gait', 'stand'):
+            raise ValueError(f"start must be 'cycle', 'gait' or 'stand', got {start!r}")
         self.cycles = {name: for_gait(g) for name, g in gaits.items()}
         opts = dict(generator_options or {})
-        first = gait if gait != STAND else next(iter(self.cycles))
+        standing = start == 'stand' or gait == STAND
+        first = next(iter(self.cycles)) if gait == STAND else gait
         self.generator = PatternGenerator(gaits, self.cycles, first,
                                           stride_frequency=stride_frequency, **opts)
         window = self.generator.transition_strides
         self.phases = LegPhase(maps_for(self.cycles), profile.n_legs, first)
-        out_gait = gait if start == 'gait' else STAND
-        self.output = LegOutput(profile, out_gait, stride_frequency, window=window)
-        if start == 'stand' or gait == STAND:
+        self.output = LegOutput(profile, gait if start == 'gait' else STAND,
+                                stride_frequency, window=window)
+        if standing:
             self.generator.start(STAND)
-            self.output = LegOutput(profile, STAND, stride_frequency, window=window)
         elif start == 'cycle':
-            self.output.switch(gait)
-        elif start != 'gait':
-            raise ValueError(f"start must be 'cycle', 'gait' or 'stand', got {start!r}")
+            self.output.switch(gait, window=start_strides)
 
     @property
     def gait(self):

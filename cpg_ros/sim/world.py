@@ -111,14 +111,15 @@ def _wrap(a):
 
 def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None,
              settle=0.3, warmup=None, batch=12, kp=KP, kd=KD, library=None,
-             record=False, stop_on_fall=True):
+             start_strides=2.0, record=False, stop_on_fall=True):
     """Run ``gait`` at ``stride_frequency`` strides/s for ``seconds`` (after ``settle``
     seconds standing) and measure.
 
     ``switches``: [(gait, t), ...] switch to ``gait`` at ``t`` seconds after the start;
     ``cmd_vel``: (vx, vy, wz) body velocity command (m/s, m/s, rad/s; None: the gait's own
     step length forward); ``warmup``: seconds at the start not measured (default: 2
-    strides, at least 1 s); ``batch``: control steps whose targets are computed together.
+    strides, at least 1 s); ``batch``: control steps whose targets are computed together;
+    ``start_strides``: strides over which the gait's shaping grows from the stand.
 
     Returns a dict: ``speed`` (m/s along the initial heading), ``bl_per_stride`` (speed /
     stride frequency / body length), ``lateral_speed`` (m/s, across the initial heading),
@@ -134,7 +135,8 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     wall0 = time.perf_counter()
     world = World(profile, kp, kd)
     switches = sorted(((g, float(t)) for g, t in switches), key=lambda s: s[1])
-    loco = Locomotion(profile, gait, stride_frequency, library=library, start='cycle')
+    loco = Locomotion(profile, gait, stride_frequency, library=library, start='cycle',
+                      start_strides=start_strides)
     if cmd_vel is not None:
         loco.set_command(*cmd_vel, ramp=False)
     pose = loco.output.stance_pose()

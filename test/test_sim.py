@@ -1,0 +1,63 @@
+"""The generated MuJoCo model and one short physics run (a few simulated seconds)."""
+
+import numpy as np
+import pytest
+
+from cpg_ros.engine.robot_profile import load_profile
+
+mujoco = pytest.importorskip('mujoco')
+
+from cpg_ros.sim import model as sim_model  # noqa: E402
+from cpg_ros.sim.world import World, simulate  # noqa: E402
+
+GO2 = load_profile('unitree_go2')
+
+
+def test_model_from_the_profile():
+    m = sim_model.build(GO2)
+    assert m.opt.timestep == pytest.approx(0.002)
+    assert np.sum(m.body_mass) == pytest.approx(15.2, rel=0.01)
+    for i, leg in enumerate(GO2.legs):
+        for k, j in enumerate(leg.joints):
+            jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j.name)
+            assert jid >= 0
+            assert np.allclose(m.jnt_range[jid], [j.lower, j.upper])
+            axis = [(1, 0, 0), (0, 1, 0), (0, 1, 0)][k]
+            assert np.allclose(m.jnt_axis[jid], np.multiply(axis, j.sign))
+            act = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, j.name + '_motor')
+            assert m.actuator_trnid[act, 0] == jid
+            assert np.allclose(m.actuator_ctrlrange[act], [-j.torque, j.torque])
+        foot = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f'{leg.name}_foot')
+        assert m.geom_size[foot, 0] == pytest.approx(0.022)
+        assert m.geom_friction[foot, 0] == pytest.approx(0.8)
+
+
+def test_model_kinematics_match_the_profiles():
+    world = World(GO2)
+    rng = np.random.default_rng(0)
+    kin = GO2.kinematics()
+    for _ in range(5):
+        q = rng.uniform([-0.5, 0.0, -2.5], [0.5, 1.5, -1.0], size=(4, 3))
+        world.reset(q)
+        d = world.data
+        body = d.geom_xpos[world.foot_geoms] - d.qpos[:3]      # trunk level at reset
+        assert np.allclose(body, kin.fk(q), atol=1e-9)
+
+
+def test_stands_in_the_stance_pose():
+    world = World(GO2)
+    pose = GO2.stance_pose()
+    world.reset(pose)
+    for _ in range(500):
+        world.step(pose.reshape(-1), np.zeros(12))
+    pos, quat = world.base()
+    assert 0.22 < pos[2] < GO2.body_height + 0.01
+    assert world.contacts().all()
+
+
+def test_short_trot_moves_forward_without_falling():
+    r = simulate(GO2, 'trot', 2.0, 3.0)
+    assert not r['fell'] and r['accepted']
+    assert r['speed'] > 0.15                     # m/s, forward
+    assert abs(r['lateral_speed']) < 0.1
+    assert all(0.3 < d < 0.95 for d in r['duty'].values())
