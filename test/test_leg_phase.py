@@ -89,8 +89,8 @@ def test_stand_gives_no_nan_and_holds():
     for _ in range(400):                          # into the stand and sitting there
         gen.advance(0.01)
         v, r = gen.output()
-        p, rt = tracker.update(v[None, :2], r[None, :2], [gen.transition.weight()
-                                                           if gen.transition else 1.0])
+        w = gen.transition.weight() if gen.transition else 1.0
+        p, rt = tracker.update(v[None, :2], r[None, :2], [w])
         phases.append(p[0])
         assert np.all(np.isfinite(p)) and np.all(np.isfinite(rt))
     phases = np.array(phases)
