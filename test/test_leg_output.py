@@ -155,14 +155,32 @@ def test_negative_command_walks_backward_and_the_reach_limits_the_step():
 
 
 def test_stride_frequency_change_ramps_without_a_jump():
-    out = LegOutput(GO2, 'walk', 1.0)
+    out = LegOutput(GO2, 'walk', 1.0, rate_compensation=None)
     out.set_command(0.2, ramp=False)
     a = synthetic(out, 1.0, 0.001, 500)
     out.set_stride_frequency(2.0)
     b = synthetic(out, 1.0, 0.001, 2000, t0=0.5)
     assert np.isclose(a.stride[-1, 0], 0.2) and np.isclose(b.stride[-1, 0], 0.1)
     q = np.concatenate([a.q, b.q])
-    assert np.abs(np.diff(q, axis=0)).max() < 0.01
+    steady = np.abs(np.diff(a.q, axis=0)).max()
+    assert np.abs(np.diff(q, axis=0)).max() <= 1.01 * steady   # a shorter step: no jump
+
+
+def test_a_leg_running_slow_strides_longer_to_keep_the_ground_speed():
+    f, dt = 1.5, 0.001
+    out = LegOutput(GO2, 'trot', f)
+    out.set_command(0.3, ramp=False)
+    t = dt * np.arange(1, 2001)
+    rates = np.array([1.0, 0.8, 1.25, 1.0]) * f       # legs 2 and 3 off the beat
+    phase = t[:, None] * rates + OFFSETS
+    tg = out.run(phase, np.broadcast_to(rates, phase.shape), dt)
+    v = tg.foot_velocity[..., 0]
+    for j in range(4):
+        assert np.allclose(v[tg.stance[:, j], j], -0.3)   # every stance foot at -0.3 m/s
+    plain = LegOutput(GO2, 'trot', f, rate_compensation=None)
+    plain.set_command(0.3, ramp=False)
+    tg = plain.run(phase, np.broadcast_to(rates, phase.shape), dt)
+    assert np.allclose(tg.foot_velocity[tg.stance[:, 1], 1, 0], -0.3 * 0.8)
 
 
 @pytest.mark.parametrize('src, dst', list(itertools.permutations(NAMES, 2)))

@@ -57,15 +57,22 @@ stance:
   foot_offset: [0.0, 0.0]    # m, feet (x, outward) from under the hip pitch joints
 fall_height: 0.12            # m, the trunk origin below this: fallen
 shaping:                     # defaults for every gait (a gait entry overrides)
-  step_length: 0.20          # m, body travel a stride when no velocity is commanded
+  step_length: 0.25          # m, body travel a stride when no velocity is commanded
   swing_height: 0.08         # m, foot lift at mid-swing
-  duty: 0.5                  # stance share of the stride
+  swing_apex: 0.5            # share of the swing at which the foot is highest
+  duty: 0.7                  # stance share of the stride
+  body_pitch: 0.0            # rad, + nose down: hind stance feet lower, fore higher
   reach: [0.14, 0.08]        # m, largest foot excursion from its stance point (x, y)
   max_yaw_step: 0.5          # rad, largest body turn a stride
+# Tuned in MuJoCo (cpg_ros.sim, kp 100, kd 2, 2 ms; bench/locomotion.py): the duty factors
+# are above the classic values (trot and pace 0.5) because under this soft PD a stance
+# leg sags and the next pair must carry the body before the old one lifts; a slight
+# nose-down drawing (body_pitch) counters the nose-up pitch the thigh torques of the
+# stance push give the trunk, which otherwise lets the hind feet drag.
 gaits:
-  walk: {duty: 0.75}
-  trot: {duty: 0.5}
-  pace: {duty: 0.5}
-  bound: {duty: 0.5}
-  pronk: {duty: 0.5}
-  jump: {duty: 0.5}
+  walk: {duty: 0.8, step_length: 0.25, swing_height: 0.1, body_pitch: 0.08}
+  trot: {duty: 0.7, step_length: 0.3, swing_height: 0.1, body_pitch: 0.08}
+  pace: {duty: 0.55, step_length: 0.25, swing_height: 0.1, body_pitch: 0.0}
+  bound: {duty: 0.75, step_length: 0.2, swing_height: 0.05}
+  pronk: {duty: 0.75, step_length: 0.2, swing_height: 0.05}
+  jump: {duty: 0.75, step_length: 0.2, swing_height: 0.05}

@@ -110,8 +110,9 @@ class LegOutput:
     """
 
     def __init__(self, profile, gait=STAND, stride_frequency=1.0, window=1.0,
-                 ramp_strides=1.0):
+                 ramp_strides=1.0, rate_compensation=(0.5, 2.0)):
         self.profile = profile
+        self.rate_compensation = rate_compensation
         self.kin = profile.kinematics()
         self.legs = profile.n_legs
         self.window, self.ramp_strides = float(window), float(ramp_strides)
@@ -264,14 +265,22 @@ class LegOutput:
         self._f_progress = min(float(f_prog[-1]), self.ramp_strides)
         if self._cmd_progress >= self.ramp_strides:
             self._cmd_from = self._cmd_to
-        return self.targets(phase, rate, shapes, strides)
+        scale = None
+        if self.rate_compensation and phase_rate is not None:
+            # a leg whose phase runs slow (fast) during a switch strides longer (shorter),
+            # so that its stance foot still moves with the ground at the body's speed
+            lo, hi = self.rate_compensation
+            scale = np.clip(f[:, None] / np.maximum(rate, 1e-9), lo, hi)
+        return self.targets(phase, rate, shapes, strides, scale)
 
-    def targets(self, phase, rate, shapes, strides):
-        """Targets for given shaping vectors (n, len(PARAMS)) and stride vectors (n, 3)
-        (``run`` computes them from the ramps)."""
+    def targets(self, phase, rate, shapes, strides, scale=None):
+        """Targets for given shaping vectors (n, len(PARAMS)), stride vectors (n, 3) and
+        per-leg stride factors (n, legs) or None (``run`` computes them)."""
         n, legs = phase.shape
         col = {name: shapes[:, i, None] for name, i in _I.items()}
         sx, sy, syaw = (strides[:, i, None] for i in range(3))
+        if scale is not None:
+            sx, sy, syaw = sx * scale, sy * scale, syaw * scale
         duty = col['duty']
         # stance points of this sample's shape
         px = self._feet0[:, 0] + col['foot_forward']

@@ -19,6 +19,12 @@ from ..pattern_generator import PatternGenerator
 from .leg_output import LegOutput
 from .leg_phase import LegPhase, maps_for
 
+# A steered switch over two strides (the generator's default is one): on the soft-PD Go2 in
+# MuJoCo the 1-stride switches tilt the body up to 43 deg (pace -> trot at 1.5 strides/s)
+# and fell once in the trot-walk-pace sequence; over two strides every one of the 30
+# ordered switches stays within 23 deg (bench/locomotion.py).
+TRANSITION = {'transition_strides': 2.0}
+
 
 @dataclass
 class Batch:
@@ -52,7 +58,8 @@ class Locomotion:
         if start not in ('cycle', 'gait', 'stand'):
             raise ValueError(f"start must be 'cycle', 'gait' or 'stand', got {start!r}")
         self.cycles = {name: for_gait(g) for name, g in gaits.items()}
-        opts = dict(generator_options or {})
+        opts = dict(TRANSITION)
+        opts.update(generator_options or {})
         standing = start == 'stand' or gait == STAND
         first = next(iter(self.cycles)) if gait == STAND else gait
         self.generator = PatternGenerator(gaits, self.cycles, first,

@@ -111,15 +111,16 @@ def _wrap(a):
 
 def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None,
              settle=0.3, warmup=None, batch=12, kp=KP, kd=KD, library=None,
-             start_strides=2.0, record=False, stop_on_fall=True):
+             start_strides=3.0, generator_options=None, record=False, stop_on_fall=True):
     """Run ``gait`` at ``stride_frequency`` strides/s for ``seconds`` (after ``settle``
     seconds standing) and measure.
 
     ``switches``: [(gait, t), ...] switch to ``gait`` at ``t`` seconds after the start;
     ``cmd_vel``: (vx, vy, wz) body velocity command (m/s, m/s, rad/s; None: the gait's own
-    step length forward); ``warmup``: seconds at the start not measured (default: 2
-    strides, at least 1 s); ``batch``: control steps whose targets are computed together;
-    ``start_strides``: strides over which the gait's shaping grows from the stand.
+    step length forward); ``warmup``: seconds at the start not measured (default: the
+    standing start's blend and one stride more, at least 1 s); ``batch``: control steps whose targets are computed together;
+    ``start_strides``: strides over which the gait's shaping grows from the stand;
+    ``generator_options``: for the ``PatternGenerator`` (e.g. ``transition_strides``).
 
     Returns a dict: ``speed`` (m/s along the initial heading), ``bl_per_stride`` (speed /
     stride frequency / body length), ``lateral_speed`` (m/s, across the initial heading),
@@ -136,7 +137,7 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     world = World(profile, kp, kd)
     switches = sorted(((g, float(t)) for g, t in switches), key=lambda s: s[1])
     loco = Locomotion(profile, gait, stride_frequency, library=library, start='cycle',
-                      start_strides=start_strides)
+                      start_strides=start_strides, generator_options=generator_options)
     if cmd_vel is not None:
         loco.set_command(*cmd_vel, ramp=False)
     pose = loco.output.stance_pose()
@@ -148,7 +149,7 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     dt = world.dt
     steps = int(round(seconds / dt))
     if warmup is None:
-        warmup = max(1.0, 2.0 / stride_frequency)
+        warmup = max(1.0, (start_strides + 1.0) / stride_frequency)
     warm = min(int(round(warmup / dt)), steps - 1)
     pos = np.empty((steps + 1, 3))
     quat = np.empty((steps + 1, 4))
