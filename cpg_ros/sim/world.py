@@ -118,7 +118,8 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     ``switches``: [(gait, t), ...] switch to ``gait`` at ``t`` seconds after the start;
     ``cmd_vel``: (vx, vy, wz) body velocity command (m/s, m/s, rad/s; None: the gait's own
     step length forward); ``warmup``: seconds at the start not measured (default: the
-    standing start's blend and one stride more, at least 1 s); ``batch``: control steps whose targets are computed together;
+    standing start's blend and one stride more, at least 1 s); ``batch``: control steps
+    whose targets are computed together;
     ``start_strides``: strides over which the gait's shaping grows from the stand;
     ``generator_options``: for the ``PatternGenerator`` (e.g. ``transition_strides``).
 
