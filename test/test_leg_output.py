@@ -234,3 +234,17 @@ def test_a_batch_equals_one_sample_at_a_time():
                 loco.switch('trot')
         return np.concatenate(qs)
     assert np.allclose(run(25), run(1), atol=1e-6)
+
+
+def test_save_and_restore_replay_exactly():
+    loco = Locomotion(GO2, 'trot', 1.5, start='cycle')
+    loco.run(0.002, 60)
+    saved = loco.save()
+    a = [loco.run(0.002, 25).targets.q for _ in range(2)]
+    loco.switch('walk')
+    a.append(loco.run(0.002, 25).targets.q)
+    loco.restore(saved)
+    b = [loco.run(0.002, 25).targets.q for _ in range(2)]
+    loco.switch('walk')
+    b.append(loco.run(0.002, 25).targets.q)
+    assert all(np.array_equal(x, y) for x, y in zip(a, b))

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .robot_profile import GaitShape
+from cpg_ros.engine.robot_profile import GaitShape
 
 STAND = 'stand'
 PARAMS = ('duty', 'swing_height', 'body_height', 'stance_width', 'foot_forward', 'reach_x',

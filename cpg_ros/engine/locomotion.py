@@ -13,11 +13,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..gaits import STAND, load_library
-from ..limit_cycle import for_gait
-from ..pattern_generator import PatternGenerator
-from .leg_output import LegOutput
-from .leg_phase import LegPhase, maps_for
+from cpg_ros.gaits import STAND, load_library
+from cpg_ros.limit_cycle import for_gait
+from cpg_ros.pattern_generator import PatternGenerator
+from cpg_ros.engine.leg_output import LegOutput
+from cpg_ros.engine.leg_phase import LegPhase, maps_for
 
 # A steered switch over two strides (the generator's default is one): on the soft-PD Go2 in
 # MuJoCo the 1-stride switches tilt the body up to 43 deg (pace -> trot at 1.5 strides/s)
@@ -122,3 +122,21 @@ class Locomotion:
         phase, prate = self.phases.update(value, rate, weight)
         targets = self.output.run(phase, prate, dt)
         return Batch(targets, phase, prate, gen.gait, self.switching)
+
+    # -- rewinding (for a node that computes ahead, like ``Lookahead``) ----------------
+
+    def save(self):
+        """Everything ``run``, ``switch``, ``set_command`` and ``set_stride_frequency``
+        change, for ``restore``."""
+        return (self.generator.save(), self.generator.stride_frequency, self.phases.save(),
+                self.output.save())
+
+    def restore(self, saved):
+        """Back to a ``save()``: a node that computed a batch ahead and must act (a switch,
+        a command) at its k-th sample restores the state saved before the batch and runs
+        k samples again (the chain is deterministic)."""
+        gen, f, phases, output = saved
+        self.generator.restore(gen)
+        self.generator.stride_frequency = f
+        self.phases.restore(phases)
+        self.output.restore(output)

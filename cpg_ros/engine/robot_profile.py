@@ -46,7 +46,7 @@ from typing import Optional, Tuple
 import numpy as np
 import yaml
 
-from .kinematics import InsectLeg, MammalLeg
+from cpg_ros.engine.kinematics import InsectLeg, MammalLeg
 
 
 class ProfileError(ValueError):

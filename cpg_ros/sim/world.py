@@ -20,8 +20,8 @@ import time
 
 import numpy as np
 
-from ..engine.locomotion import Locomotion
-from . import model as sim_model
+from cpg_ros.engine.locomotion import Locomotion
+from cpg_ros.sim import model as sim_model
 
 KP, KD = 100.0, 2.0
 FALL_TILT = 60.0                      # degrees: beyond this the robot has fallen
