@@ -177,6 +177,12 @@ def test_a_leg_running_slow_strides_longer_to_keep_the_ground_speed():
     v = tg.foot_velocity[..., 0]
     for j in range(4):
         assert np.allclose(v[tg.stance[:, j], j], -0.3)   # every stance foot at -0.3 m/s
+    # all legs slowing down together (into the stand): no longer strides
+    slow = LegOutput(GO2, 'trot', f)
+    slow.set_command(0.3, ramp=False)
+    half = np.full(phase.shape, 0.5 * f)
+    tg = slow.run(t[:, None] * 0.5 * f + OFFSETS, half, dt)
+    assert np.allclose(tg.foot_velocity[..., 0][tg.stance], -0.15)
     plain = LegOutput(GO2, 'trot', f, rate_compensation=None)
     plain.set_command(0.3, ramp=False)
     tg = plain.run(phase, np.broadcast_to(rates, phase.shape), dt)

@@ -267,10 +267,14 @@ class LegOutput:
             self._cmd_from = self._cmd_to
         scale = None
         if self.rate_compensation and phase_rate is not None:
-            # a leg whose phase runs slow (fast) during a switch strides longer (shorter),
-            # so that its stance foot still moves with the ground at the body's speed
+            # a leg whose phase runs off the beat during a switch strides longer (slow) or
+            # shorter (fast), so that every stance foot moves with the ground at the speed
+            # of the stride frequency; legs slowing down together (into the stand) keep
+            # their strides: the reference is the fastest leg's rate if that is slower
             lo, hi = self.rate_compensation
-            scale = np.clip(f[:, None] / np.maximum(rate, 1e-9), lo, hi)
+            ref = np.minimum(f[:, None], np.max(rate, axis=1, keepdims=True))
+            moving = ref > 0.05 * f[:, None]
+            scale = np.where(moving, np.clip(ref / np.maximum(rate, 1e-9), lo, hi), 1.0)
         return self.targets(phase, rate, shapes, strides, scale)
 
     def targets(self, phase, rate, shapes, strides, scale=None):
