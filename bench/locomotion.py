@@ -82,7 +82,8 @@ def command_row(profile, label, gait, f, seconds, cmd, check):
     r = simulate(profile, gait, f, seconds, cmd_vel=cmd)
     ok, what = check(r)
     print(f"{profile.name:12} {label:22} {gait:6} {f:4.1f} cmd {str(cmd):16} "
-          f"speed {_f(r['speed']):>7} m/s  yaw rate {_f(r['yaw_rate']):>6} rad/s  "
+          f"fwd {_f(r['speed']):>6} side {_f(r['lateral_speed']):>6} path "
+          f"{_f(r['path_speed']):>5} m/s  yaw rate {_f(r['yaw_rate']):>6} rad/s  "
           f"heading {r['heading_drift']:+7.1f}  tilt {r['max_tilt']:4.1f}  fell {_fell(r):>9} "
           f"acc {str(r['accepted']):5} {'PASS' if ok else 'MISS'} ({what})", flush=True)
     return r

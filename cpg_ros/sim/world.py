@@ -105,6 +105,16 @@ class World:
         return d.qpos[0:3].copy(), d.qpos[3:7].copy()
 
 
+def _path_speed(pos, a, b, dt, every=0.1):
+    """Mean speed along the path (m/s) between steps a and b, from positions every 0.1 s
+    (the stride's sway averaged out)."""
+    k = max(1, int(round(every / dt)))
+    p = pos[a:b + 1:k, :2]
+    if len(p) < 2:
+        return float('nan')
+    return float(np.sum(np.hypot(*np.diff(p, axis=0).T)) / ((len(p) - 1) * k * dt))
+
+
 def _wrap(a):
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
@@ -126,8 +136,10 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     Returns a dict: ``speed`` (m/s along the initial heading), ``bl_per_stride`` (speed /
     stride frequency / body length), ``lateral_speed`` (m/s, across the initial heading),
     ``heading_drift`` (deg, yaw at the end less at the start; with a command turning,
-    ``yaw_rate`` rad/s tells the turn), ``max_roll``/``max_pitch`` (deg, after the
-    warm-up), ``duty`` (per leg, the share of measured time its foot touches the ground),
+    ``yaw_rate`` rad/s tells the turn), ``path_speed`` (m/s along the path, for turns),
+    ``max_roll``/``max_pitch`` (deg, after the warm-up), ``max_tilt`` (deg, all along),
+    ``duty`` (per leg, the share of measured time its foot touches the ground),
+    ``duty_commanded`` (the same from the output stage's stance flags),
     ``fell`` (base below the profile's fall height or tilt beyond 60 deg) and ``fell_at``
     (s), ``accepted`` (base above 0.16 m and tilt within 40 deg all along), ``min_height``,
     ``clamped`` (joint targets clamped to limits), ``unreachable`` (foot targets outside
@@ -232,6 +244,7 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
                       and np.max(tilt) <= ACCEPT_TILT),
         max_tilt=float(np.max(tilt)),
         distance=float(np.hypot(*(pos[-1, :2] - pos[0, :2]))),
+        path_speed=_path_speed(pos, warm, done, dt),
         clamped=clamped, unreachable=unreachable)
     # per segment between switches (the first stride of each not measured)
     bounds = [0] + [int(round(ts / dt)) for _, ts in switches] + [steps]
