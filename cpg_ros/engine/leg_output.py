@@ -89,7 +89,10 @@ def _rot(angle, x, y):
 def _ground_point(px, py, sx, sy, syaw, sigma):
     """Body-frame position (x, y), sigma strides after passing (px, py) at mid-stance, of
     a ground point while the body moves by (sx, sy) and turns syaw a stride (the solution
-    of p' = -(S + syaw z x p)), and its derivative d/dsigma."""
+    of p' = -(S + syaw z x p)), and its derivative d/dsigma. Arrays broadcast."""
+    if not np.any(syaw):                   # a straight stride: a straight line
+        x, y = px - sx * sigma, py - sy * sigma
+        return x, y, -sx + 0.0 * x, -sy + 0.0 * y
     a = -syaw * sigma
     rx, ry = _rot(a, px, py)
     # int_0^sigma R(-syaw u) du S, in closed form with sinc (smooth at syaw = 0)
@@ -295,32 +298,32 @@ class LegOutput:
               + np.tan(col['body_pitch']) * px)
         psi = np.mod(phase, 1.0)
         stance = psi < duty
-        # stance: sigma = psi - D / 2 strides from mid-stance
-        sigma = np.where(stance, psi - 0.5 * duty, 0.0)
-        x, y, dx, dy = _ground_point(px, py, sx, sy, syaw, sigma)
-        # swing: Hermite from lift-off (sigma = D/2) to touch-down (sigma = -D/2)
         half = 0.5 * duty
-        x0, y0, dx0, dy0 = _ground_point(px, py, sx, sy, syaw, half)
-        x1, y1, dx1, dy1 = _ground_point(px, py, sx, sy, syaw, -half)
+        # the ground path at three points at once: this sample's (sigma = psi - D/2
+        # strides from mid-stance), lift-off (D/2) and touch-down (-D/2)
+        sig = np.stack(np.broadcast_arrays(np.where(stance, psi - half, 0.0), half, -half))
+        x, y, dx, dy = _ground_point(px, py, sx, sy, syaw, sig)
+        # swing: Hermite from lift-off to touch-down with the ground's velocity at both
         span = 1.0 - duty
         s = np.where(stance, 0.0, (psi - duty) / span)
-        s2, s3 = s * s, s * s * s
-        h00, h10 = 2 * s3 - 3 * s2 + 1, s3 - 2 * s2 + s
-        h01, h11 = -2 * s3 + 3 * s2, s3 - s2
-        g00, g10 = 6 * s2 - 6 * s, 3 * s2 - 4 * s + 1
-        g01, g11 = -6 * s2 + 6 * s, 3 * s2 - 2 * s
-        wx = h00 * x0 + h10 * span * dx0 + h01 * x1 + h11 * span * dx1
-        wy = h00 * y0 + h10 * span * dy0 + h01 * y1 + h11 * span * dy1
-        wdx = (g00 * x0 + g10 * span * dx0 + g01 * x1 + g11 * span * dx1) / span
-        wdy = (g00 * y0 + g10 * span * dy0 + g01 * y1 + g11 * span * dy1) / span
+        s2 = s * s
+        s3 = s2 * s
+        h = (2 * s3 - 3 * s2 + 1, (s3 - 2 * s2 + s) * span, 3 * s2 - 2 * s3,
+             (s3 - s2) * span)
+        g = (6 * s2 - 6 * s, (3 * s2 - 4 * s + 1) * span, 6 * s - 6 * s2,
+             (3 * s2 - 2 * s) * span)
+        wx = h[0] * x[1] + h[1] * dx[1] + h[2] * x[2] + h[3] * dx[2]
+        wy = h[0] * y[1] + h[1] * dy[1] + h[2] * y[2] + h[3] * dy[2]
+        wdx = (g[0] * x[1] + g[1] * dx[1] + g[2] * x[2] + g[3] * dx[2]) / span
+        wdy = (g[0] * y[1] + g[1] * dy[1] + g[2] * y[2] + g[3] * dy[2]) / span
         lift, dlift = _bump(s, col['swing_apex'])
         foot = np.empty((n, legs, 3))
         dfoot = np.empty((n, legs, 3))         # d foot / d psi
-        foot[..., 0] = np.where(stance, x, wx)
-        foot[..., 1] = np.where(stance, y, wy)
+        foot[..., 0] = np.where(stance, x[0], wx)
+        foot[..., 1] = np.where(stance, y[0], wy)
         foot[..., 2] = pz + np.where(stance, 0.0, col['swing_height'] * lift)
-        dfoot[..., 0] = np.where(stance, dx, wdx)
-        dfoot[..., 1] = np.where(stance, dy, wdy)
+        dfoot[..., 0] = np.where(stance, dx[0], wdx)
+        dfoot[..., 1] = np.where(stance, dy[0], wdy)
         dfoot[..., 2] = np.where(stance, 0.0, col['swing_height'] * dlift / span)
         vel = dfoot * rate[..., None]
         q_kin, unreachable = self.kin.ik(foot)
