@@ -117,6 +117,16 @@ def test_never_runs_backward():
     assert np.allclose(again[:198], fwd[-1])
 
 
+def test_raw_states_give_the_same_phases():
+    gen = PatternGenerator(GAITS, CYCLES, 'pace', stride_frequency=2.0)
+    s = gen.run(0.002, 300)
+    states, fields = s.steady
+    lo, hi = gen.ranges()
+    a, ra = LegPhase(MAPS, 4, 'pace').update(s.value[:, :2], s.rate[:, :2])
+    b, rb = LegPhase(MAPS, 4, 'pace').update_states(states, fields * gen.model_rate(), lo, hi)
+    assert np.allclose(a, b, atol=1e-12) and np.allclose(ra, rb, atol=1e-9)
+
+
 def test_a_batch_equals_one_sample_at_a_time():
     cyc = CYCLES['walk']
     value, _ = normalise(cyc.states, cyc.lo, cyc.hi, 4)

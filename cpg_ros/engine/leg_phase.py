@@ -211,6 +211,13 @@ class LegPhase:
         self.phase = out[-1].copy()
         return out, rates
 
+    def update_states(self, states, derivatives=None, lo=None, hi=None, weight=None):
+        """``update`` from raw network states (n, size) (x_1..x_N then y_1..y_N) and their
+        time derivatives (per second) or None, normalised by the ranges ``lo``, ``hi``
+        (``LimitCycle.lo``/``hi``, or ``PatternGenerator.ranges()`` during a switch)."""
+        value, rate = normalise(states, lo, hi, self.legs, derivatives)
+        return self.update(value, rate, weight)
+
     def save(self):
         return (None if self.raw is None else self.raw.copy(),
                 None if self.phase is None else self.phase.copy(),
