@@ -58,6 +58,10 @@ def test_stands_in_the_stance_pose():
 def test_short_trot_moves_forward_without_falling():
     r = simulate(GO2, 'trot', 2.0, 3.0)
     assert not r['fell'] and r['accepted']
-    assert r['speed'] > 0.15                     # m/s, forward
-    assert abs(r['lateral_speed']) < 0.1
-    assert all(0.3 < d < 0.95 for d in r['duty'].values())
+    assert r['bl_per_stride'] > 0.4              # the acceptance figure (0.68 in 10 s)
+    assert abs(r['lateral_speed']) < 0.05 and abs(r['heading_drift']) < 10.0
+    assert max(r['max_roll'], r['max_pitch']) < 15.0
+    # every foot is down for about the profile's duty factor (0.7), diagonal pairs alike
+    duty = r['duty']
+    assert all(0.55 < d < 0.9 for d in duty.values())
+    assert abs(duty['RL'] - duty['RR']) < 0.05 and abs(duty['FL'] - duty['FR']) < 0.05
