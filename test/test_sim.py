@@ -65,3 +65,43 @@ def test_short_trot_moves_forward_without_falling():
     duty = r['duty']
     assert all(0.55 < d < 0.9 for d in duty.values())
     assert abs(duty['RL'] - duty['RR']) < 0.05 and abs(duty['FL'] - duty['FR']) < 0.05
+
+
+def hexapod_profile():
+    from cpg_ros.engine.robot_profile import parse_profile
+    legs = []
+    for k, x in enumerate((-0.12, 0.0, 0.12)):
+        for side, name in ((1, 'L'), (-1, 'R')):
+            tag = f'{name}{k + 1}'
+            legs.append({'name': tag, 'mount': [x, side * 0.06, 0.0],
+                         'mount_yaw': side * (np.pi / 2 - 0.3 * (k - 1)),
+                         'joints': [f'{tag}_coxa', f'{tag}_femur', f'{tag}_tibia']})
+    data = {'name': 'test_hexapod', 'body_length': 0.24, 'mass': 2.0, 'leg_kind': 'insect',
+            'trunk': {'size': [0.3, 0.12, 0.05]},
+            'kinematics': {'coxa': 0.04, 'femur': 0.08, 'tibia': 0.12, 'foot_radius': 0.01,
+                           'knee': -1},
+            'joint_defaults': [
+                {'sign': 1, 'zero': 0.0, 'range': [-0.8, 0.8], 'torque': 3, 'kp': 10, 'kd': 0.2},
+                {'sign': -1, 'zero': 0.1, 'range': [-1.5, 1.5], 'torque': 3, 'kp': 10, 'kd': 0.2},
+                {'sign': 1, 'zero': 0.0, 'range': [-2.8, -0.2], 'torque': 3, 'kp': 10,
+                 'kd': 0.2}],
+            'legs': legs, 'stance': {'body_height': 0.1, 'reach_out': 0.12},
+            'fall_height': 0.03}
+    return parse_profile(data, 'test_hexapod')
+
+
+def test_insect_model_kinematics_match_the_profiles():
+    prof = hexapod_profile()
+    world = World(prof)
+    kin = prof.kinematics()
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        q_kin = rng.uniform([-0.5, -0.8, -2.5], [0.5, 0.8, -0.3], size=(6, 3))
+        world.reset(prof.to_robot(q_kin))        # the robot's angles, sign and zero applied
+        d = world.data
+        body = d.geom_xpos[world.foot_geoms] - d.qpos[:3]
+        assert np.allclose(body, kin.fk(q_kin), atol=1e-9)
+    # and its stance pose stands
+    assert np.all(np.isfinite(prof.stance_pose()))
+    assert np.allclose(kin.fk(prof.to_kinematic(prof.stance_pose())), prof.stance_feet(),
+                       atol=1e-9)
