@@ -25,7 +25,15 @@ height, body height, stance width, ...) with a smoothstep over ``window`` stride
 window of the generator's steered switch; a command or stride frequency change ramps
 linearly over ``ramp_strides`` strides. ``stand`` is a shape with no step and no lift:
 every foot at its stance point. The stride vector is limited so that no foot leaves its
-``reach`` about the stance point.
+``reach`` about the stance point (a stance sweeps D times the stride).
+
+During a switch the legs' phases run off the beat (a leg shifting by half a cycle over the
+window runs at down to a quarter of the stride frequency): with ``rate_compensation`` a
+leg's stride is scaled by (reference rate / its rate), clipped to the given range, so that
+its stance foot still moves with the ground; the reference is the stride frequency, or
+the fastest leg's rate if that is slower (legs slowing together into the stand keep their
+strides). In a steady gait every factor is 1. The velocity targets leave out the (small)
+rate of change of this factor and of the blends and ramps.
 """
 
 from dataclasses import dataclass
@@ -109,7 +117,8 @@ class LegOutput:
 
     ``gait``: the starting gait (or ``stand``); ``stride_frequency``: strides a second (for
     a commanded velocity and the ramps); ``window``: strides of a gait switch's blend (the
-    generator's ``transition_strides``); ``ramp_strides``: strides of a command ramp.
+    generator's ``transition_strides``); ``ramp_strides``: strides of a command ramp;
+    ``rate_compensation``: (lowest, highest) stride factor for legs off the beat, or None.
     """
 
     def __init__(self, profile, gait=STAND, stride_frequency=1.0, window=1.0,
