@@ -143,8 +143,9 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     ``fell`` (base below the profile's fall height or tilt beyond 60 deg) and ``fell_at``
     (s), ``accepted`` (base above 0.16 m and tilt within 40 deg all along), ``min_height``,
     ``clamped`` (joint targets clamped to limits), ``unreachable`` (foot targets outside
-    the workspace), ``segments`` (per gait between switches: speed, BL/stride, heading
-    drift), ``wall`` (s). With ``record`` also the time series (``trace``).
+    the workspace), ``segments`` (per gait between switches, from the end of the
+    switch: speed, BL/stride, heading drift), ``wall`` (s). With ``record`` also the time
+    series (``trace``).
     """
     wall0 = time.perf_counter()
     world = World(profile, kp, kd)
@@ -246,12 +247,14 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
         distance=float(np.hypot(*(pos[-1, :2] - pos[0, :2]))),
         path_speed=_path_speed(pos, warm, done, dt),
         clamped=clamped, unreachable=unreachable)
-    # per segment between switches (the first stride of each not measured)
+    # per segment between switches (the switch itself, transition and release, not
+    # measured)
     bounds = [0] + [int(round(ts / dt)) for _, ts in switches] + [steps]
+    settle_strides = loco.generator.transition_strides + loco.generator.hold_strides
     names = [gait] + [g for g, _ in switches]
     segs = []
     for k, name in enumerate(names):
-        a = bounds[k] + (warm if k == 0 else int(round(1.25 / f / dt)))
+        a = bounds[k] + (warm if k == 0 else int(round(settle_strides / f / dt)))
         w = window(a, bounds[k + 1])
         if w is None:
             segs.append({'gait': name, 'speed': float('nan'), 'bl_per_stride': float('nan'),
