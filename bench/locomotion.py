@@ -37,9 +37,10 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
+from cpg_ros.engine import batching  # noqa: E402
 from cpg_ros.engine.locomotion import Locomotion  # noqa: E402
 from cpg_ros.engine.robot_profile import load_profile  # noqa: E402
-from cpg_ros.gaits import load_library  # noqa: E402
+from cpg_ros.model.gaits import load_library  # noqa: E402
 from cpg_ros.sim.world import simulate  # noqa: E402
 
 # (gait, stride frequency, least BL/stride for acceptance or None)
@@ -136,7 +137,7 @@ def cost(profile, repeats=400):
     parts = {'generator': [], 'leg phase': [], 'output stage': []}
     for _ in range(repeats):
         t0 = time.perf_counter()
-        s = gen.run(0.001, 25)
+        s = batching.run(gen, 0.001, 25)
         t1 = time.perf_counter()
         p, r = ph.update(s.value[:, :2, :4], s.rate[:, :2, :4])
         t2 = time.perf_counter()

@@ -9,7 +9,7 @@ import pytest
 from cpg_ros.engine.leg_output import LegOutput
 from cpg_ros.engine.locomotion import Locomotion
 from cpg_ros.engine.robot_profile import load_profile
-from cpg_ros.gaits import load_library
+from cpg_ros.model.gaits import load_library
 
 GO2 = load_profile('unitree_go2')
 NAMES = list(load_library().gaits(4))

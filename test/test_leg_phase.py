@@ -6,12 +6,13 @@ import itertools
 import numpy as np
 import pytest
 
+from cpg_ros.engine import batching
 from cpg_ros.engine.leg_phase import LegPhase, PhaseMap, maps_for, normalise
 from cpg_ros.engine.locomotion import Locomotion
 from cpg_ros.engine.robot_profile import load_profile
-from cpg_ros.gaits import load_library
-from cpg_ros.limit_cycle import for_gait
-from cpg_ros.pattern_generator import PatternGenerator
+from cpg_ros.model.gaits import load_library
+from cpg_ros.engine.limit_cycle import for_gait
+from cpg_ros.engine.pattern_generator import PatternGenerator
 
 LIB = load_library()
 GAITS = LIB.gaits(4)
@@ -53,7 +54,7 @@ def test_rate_from_the_chain_rule_matches_the_phase_derivative():
     gen = PatternGenerator(GAITS, CYCLES, 'walk', stride_frequency=1.3)
     tracker = LegPhase(MAPS, 4, 'walk')
     dt = 0.001
-    s = gen.run(dt, 1500)
+    s = batching.run(gen, dt, 1500)
     ph, rate = tracker.update(s.value[:, :2], s.rate[:, :2])
     num = (ph[2:] - ph[:-2]) / (2 * dt)
     assert np.max(np.abs(num - rate[1:-1])) < 0.01 * 1.3
@@ -81,7 +82,7 @@ def test_monotone_and_continuous_through_a_switch(src, dst):
 def test_stand_gives_no_nan_and_holds():
     gen = PatternGenerator(GAITS, CYCLES, 'trot', stride_frequency=1.0)
     tracker = LegPhase(MAPS, 4, 'trot')
-    s = gen.run(0.01, 50)
+    s = batching.run(gen, 0.01, 50)
     ph0, _ = tracker.update(s.value[:, :2], s.rate[:, :2])
     gen.switch('stand')
     tracker.switch('stand')
@@ -119,7 +120,7 @@ def test_never_runs_backward():
 
 def test_raw_states_give_the_same_phases():
     gen = PatternGenerator(GAITS, CYCLES, 'pace', stride_frequency=2.0)
-    s = gen.run(0.002, 300)
+    s = batching.run(gen, 0.002, 300)
     states, fields = s.steady
     lo, hi = gen.ranges()
     a, ra = LegPhase(MAPS, 4, 'pace').update(s.value[:, :2], s.rate[:, :2])

@@ -14,6 +14,8 @@ PACKAGE = REPO / 'cpg_ros'
 ROSDEP = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'yaml': 'python3-yaml',
           'matplotlib': 'python3-matplotlib', 'pytest': 'python3-pytest'}
 LOCAL_TEST_MODULES = {'rosharness', 'conftest'}
+# from pip on a ROS install too (no rosdep key): the README says how to install them
+PIP_ONLY = {'mujoco'}
 
 
 def imports(path):
@@ -39,7 +41,8 @@ def third_party(paths):
     for path in paths:
         for name in imports(path):
             top = name.split('.')[0]
-            if top in sys.stdlib_module_names or top == 'cpg_ros' or top in LOCAL_TEST_MODULES:
+            if (top in sys.stdlib_module_names or top == 'cpg_ros' or top in LOCAL_TEST_MODULES
+                    or top in PIP_ONLY):
                 continue
             out.setdefault(ROSDEP.get(top, top), set()).add(path.name)
     return out
@@ -58,7 +61,7 @@ def test_every_import_of_the_tests_is_a_dependency():
     assert not missing, f'add to package.xml as <test_depend>: {missing}'
 
 
-LAYERS = ('model', 'engine', 'analysis', 'ros')
+LAYERS = ('model', 'engine', 'analysis', 'sim', 'ros')
 
 
 def layer_imports(layer):
@@ -68,10 +71,10 @@ def layer_imports(layer):
             yield path.relative_to(REPO), name
 
 
-@pytest.mark.parametrize('layer', ['model', 'engine', 'analysis'])
+@pytest.mark.parametrize('layer', ['model', 'engine', 'analysis', 'sim'])
 def test_the_core_imports_no_ros(layer):
-    """The maths and the engine are plain Python: no rclpy, no ROS messages, nothing of
-    cpg_ros.ros."""
+    """The maths, the engine, the offline tools and the physics are plain Python: no
+    rclpy, no ROS messages, nothing of cpg_ros.ros."""
     ros = ('rclpy', 'cpg_ros.ros', 'sensor_msgs', 'std_msgs', 'std_srvs', 'diagnostic_msgs',
            'rcl_interfaces', 'lifecycle_msgs', 'builtin_interfaces', 'rosgraph_msgs')
     bad = [(str(p), n) for p, n in layer_imports(layer)
@@ -86,7 +89,19 @@ def test_the_paper_imports_nothing_from_the_engine_or_analysis():
     assert not bad
 
 
-def test_the_layout_has_the_four_layers():
+def test_the_engine_imports_no_physics():
+    bad = [(str(p), n) for p, n in layer_imports('engine')
+           if n.startswith(('cpg_ros.sim', 'mujoco'))]
+    assert not bad
+
+
+def test_pip_only_dependencies_are_pinned_in_requirements():
+    text = (REPO / 'requirements.txt').read_text()
+    for name in PIP_ONLY:
+        assert f'\n{name}==' in '\n' + text, name
+
+
+def test_the_layout_has_the_layers():
     for layer in LAYERS:
         assert (PACKAGE / layer / '__init__.py').is_file(), layer
     top = sorted(p.name for p in PACKAGE.glob('*.py'))

@@ -40,22 +40,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cpg_ros.engine.robot_profile import GaitShape
+from cpg_ros.model.gaits import STAND
 
-STAND = 'stand'
+from cpg_ros.engine.robot_profile import GaitShape
+from cpg_ros.engine.steering import smoothstep, smoothstep_slope
+
 PARAMS = ('duty', 'swing_height', 'body_height', 'stance_width', 'foot_forward', 'reach_x',
           'reach_y', 'max_yaw_step', 'step_length', 'moving', 'swing_apex', 'body_pitch')
 _I = {name: i for i, name in enumerate(PARAMS)}
-
-
-def smoothstep(s):
-    s = np.clip(s, 0.0, 1.0)
-    return s * s * (3.0 - 2.0 * s)
-
-
-def _smoothstep_slope(s):
-    inside = (s > 0.0) & (s < 1.0)
-    return np.where(inside, 6.0 * s * (1.0 - s), 0.0)
 
 
 @dataclass
@@ -84,7 +76,7 @@ def _bump(s, apex):
     up = s < a
     t = np.where(up, s / a, (1.0 - s) / (1.0 - a))
     val = smoothstep(t)
-    slope = _smoothstep_slope(t) * np.where(up, 1.0 / a, -1.0 / (1.0 - a))
+    slope = smoothstep_slope(t) * np.where(up, 1.0 / a, -1.0 / (1.0 - a))
     return val, slope
 
 

@@ -13,11 +13,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cpg_ros.gaits import STAND, load_library
-from cpg_ros.limit_cycle import for_gait
-from cpg_ros.pattern_generator import PatternGenerator
+from cpg_ros.engine import batching
 from cpg_ros.engine.leg_output import LegOutput
 from cpg_ros.engine.leg_phase import LegPhase, maps_for
+from cpg_ros.engine.limit_cycle import for_gait
+from cpg_ros.engine.pattern_generator import PatternGenerator
+from cpg_ros.model.gaits import STAND, load_library
 
 # A steered switch over two strides (the generator's default is one): on the soft-PD Go2 in
 # MuJoCo the 1-stride switches tilt the body up to 43 deg (pace -> trot at 1.5 strides/s)
@@ -107,7 +108,7 @@ class Locomotion:
         gen = self.generator
         legs = self.profile.n_legs
         if gen.transition is None and gen.gait != STAND:
-            s = gen.run(dt, n)
+            s = batching.run(gen, dt, n)
             value, rate, weight = s.value[:, :2, :legs], s.rate[:, :2, :legs], None
         else:
             value = np.empty((n, 2, legs))

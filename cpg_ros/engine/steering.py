@@ -29,6 +29,12 @@ def smoothstep(s):
     return s * s * (3.0 - 2.0 * s)
 
 
+def smoothstep_slope(s):
+    """d smoothstep / ds: 6 s (1 - s) inside [0, 1], 0 outside; for an array."""
+    s = np.asarray(s, dtype=float)
+    return np.where((s > 0.0) & (s < 1.0), 6.0 * s * (1.0 - s), 0.0)
+
+
 @dataclass
 class Shape:
     """What a steering reference is made of: cell 1's waveform over one cycle (samples, dim),
