@@ -65,12 +65,13 @@ def main(argv=None):
         from cpg_ros.engine.setpoints import SetpointMap
         gaits = load_library().gaits(args.legs)
         from cpg_ros.engine.lookahead import Lookahead
+        from cpg_ros.engine.sources import SignalSource
         gen = PatternGenerator(gaits, {'walk': for_gait(gaits['walk'])}, 'walk')
         sp = SetpointMap(args.legs)
         pos, vel = sp.position, sp.velocity
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         last = [steady.now().nanoseconds]
-        ahead = None if args.per_tick else Lookahead(gen, sp, round(1e9 / args.rate))
+        ahead = None if args.per_tick else Lookahead(SignalSource(gen, sp), round(1e9 / args.rate))
 
     work = np.zeros(16)
     ops = range(args.ops)

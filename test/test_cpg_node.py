@@ -219,9 +219,10 @@ def test_stamps_are_the_node_clock_on_a_grid_of_one_period(rig):
     assert rig.spin_until(lambda: len(got) > 100)
     stamps, arrived = np.array(got).T
     lag = (arrived - stamps) * 1e-9
-    # on the node clock: never in the future of their arrival (3 ms for the clock offset,
-    # measured every 25 ms), and of this run, not of another epoch
-    assert lag.min() > -0.003 and np.median(lag) < 60.0
+    # on the node clock, of this run (not of another epoch): a tick takes the next sample
+    # of the grid, never one served before, so a stamp is at most one period (5 ms) ahead
+    # of the tick that sends it (and 0.5 ms for the clock offset, read every 25 ms)
+    assert lag.min() > -0.0055 and np.median(lag) < 60.0
     steps = np.diff(stamps) / 5_000_000   # to 50 us: the offset from the steady clock
     whole = np.round(steps)               # is measured again every 25 ms
     assert np.all(whole >= 1) and np.allclose(steps, whole, rtol=0, atol=0.01)
@@ -277,7 +278,7 @@ def test_stall_lands_where_the_clock_says(rig):
     time.sleep(0.5)                  # the executor stalls
     assert rig.spin_until(lambda: la.stamp_ns > s0)
     elapsed = (la.stamp_ns - s0) * 1e-9
-    assert elapsed >= 0.5
+    assert elapsed >= 0.5 - 0.005        # the grid point nearest to the late tick
     assert la.theta - th0 == pytest.approx(elapsed, abs=1e-6)
 
 

@@ -11,6 +11,7 @@ from cpg_ros.engine.limit_cycle import compute
 from cpg_ros.engine.lookahead import Lookahead
 from cpg_ros.engine.pattern_generator import PatternGenerator
 from cpg_ros.engine.setpoints import SetpointMap
+from cpg_ros.engine.sources import SignalSource
 from cpg_ros.model.gaits import load_library
 
 LIB = load_library()
@@ -146,7 +147,7 @@ def test_setpoint_run_is_the_ramp_written_out():
 
 def test_samples_on_the_grid_equal_the_step_by_step_engine():
     ref = StepByStep()
-    la = Lookahead(engine(), SetpointMap(4), PERIOD_NS)
+    la = Lookahead(SignalSource(engine(), SetpointMap(4)), PERIOD_NS)
     t0 = 5_000_000_000
     for k in range(300):
         jitter = 0 if k == 0 else (137_000 if k % 3 else -211_000)  # the first anchors
@@ -161,7 +162,7 @@ def test_samples_on_the_grid_equal_the_step_by_step_engine():
 
 def test_late_tick_takes_the_sample_of_its_time():
     ref = StepByStep()
-    la = Lookahead(engine(), SetpointMap(4), PERIOD_NS)
+    la = Lookahead(SignalSource(engine(), SetpointMap(4)), PERIOD_NS)
     t0 = 10 ** 9
     served(la, t0)
     ref.tick()
@@ -182,7 +183,7 @@ def test_switch_and_parameter_take_effect_at_the_last_sample_served():
     samples computed ahead: the same numbers as switching the step-by-step engine then."""
     ref = StepByStep()
     gen, sp = engine(), SetpointMap(4)
-    la = Lookahead(gen, sp, PERIOD_NS)
+    la = Lookahead(SignalSource(gen, sp), PERIOD_NS)
     t0 = 0
     for k in range(1, 200):
         if k == 57:
@@ -206,7 +207,7 @@ def test_switch_and_parameter_take_effect_at_the_last_sample_served():
 
 def test_reanchor_and_new_period_restart_the_grid_from_the_last_sample():
     ref = StepByStep()
-    la = Lookahead(engine(), SetpointMap(4), PERIOD_NS)
+    la = Lookahead(SignalSource(engine(), SetpointMap(4)), PERIOD_NS)
     for k in range(1, 8):
         served(la, k * PERIOD_NS)
         ref.tick()

@@ -105,4 +105,4 @@ def test_the_layout_has_the_layers():
     for layer in LAYERS:
         assert (PACKAGE / layer / '__init__.py').is_file(), layer
     top = sorted(p.name for p in PACKAGE.glob('*.py'))
-    assert top == ['__init__.py', 'cli.py', 'errors.py', 'plot.py']
+    assert top == ['__init__.py', 'cli.py', 'errors.py', 'plot.py', 'share.py']

@@ -48,6 +48,7 @@ from cpg_ros.engine.steering import smoothstep, smoothstep_slope
 PARAMS = ('duty', 'swing_height', 'body_height', 'stance_width', 'foot_forward', 'reach_x',
           'reach_y', 'max_yaw_step', 'step_length', 'moving', 'swing_apex', 'body_pitch')
 _I = {name: i for i, name in enumerate(PARAMS)}
+OVERRIDES = ('step_length', 'swing_height', 'body_height')   # settable on the node
 
 
 @dataclass
@@ -62,6 +63,7 @@ class Targets:
     stride: np.ndarray     # (n, 3) the stride vector (Sx, Sy m, Syaw rad a stride)
     clamped: int           # joint values clamped to their limits in this batch
     unreachable: int       # foot targets outside the workspace in this batch
+    limited: np.ndarray = None   # (n,) bool: some target of the sample clamped or out of reach
 
     def flat(self):
         """Positions and velocities (n, legs * 3), joints in the profile's order."""
@@ -126,6 +128,7 @@ class LegOutput:
         self._lower, self._upper = profile.lower, profile.upper
         self._sign, self._zero = profile.sign, profile.zero
         self.gait = gait
+        self.overrides = {}                          # OVERRIDES name -> value (> 0)
         self._src = self._dst = self.shape_vector(gait)
         self._window = self.window
         self._progress = self.window                 # no switch in progress
@@ -139,16 +142,40 @@ class LegOutput:
     # -- shaping ---------------------------------------------------------------------
 
     def shape_vector(self, gait, like=None):
-        """The shaping numbers of ``gait`` as a vector (``PARAMS``); ``stand`` keeps the
-        duty factor, heights and widths of ``like`` (a vector) but neither steps nor
-        lifts."""
+        """The shaping numbers of ``gait`` as a vector (``PARAMS``), with the
+        ``overrides``; ``stand`` keeps the duty factor, heights and widths of ``like`` (a
+        vector) but neither steps nor lifts."""
         if gait == STAND:
             v = np.array(like if like is not None else self._vector(self.profile.shaping))
+            if 'body_height' in self.overrides:
+                v[_I['body_height']] = self.overrides['body_height']
             v[_I['swing_height']] = 0.0
             v[_I['step_length']] = 0.0
             v[_I['moving']] = 0.0
             return v
-        return self._vector(self.profile.gait_shape(gait))
+        v = self._vector(self.profile.gait_shape(gait))
+        for name, value in self.overrides.items():
+            v[_I[name]] = value
+        return v
+
+    def set_overrides(self, **values):
+        """Replace the profile's ``step_length``, ``swing_height`` or ``body_height`` (m) for
+        every gait (a value of 0 or None: the profile's own again), blending from the
+        present shape over ``ramp_strides`` strides (or what is left of a switch, if
+        longer)."""
+        for name, value in values.items():
+            if name not in OVERRIDES:
+                raise ValueError(f'{name!r} is not one of {", ".join(OVERRIDES)}')
+            if value and not (np.isfinite(value) and value > 0.0):
+                raise ValueError(f'{name} must be a positive number of metres, got {value!r}')
+            if value:
+                self.overrides[name] = float(value)
+            else:
+                self.overrides.pop(name, None)
+        now = self.current_shape()
+        left = max(self._window - self._progress, 0.0)
+        self._src, self._dst = now, self.shape_vector(self.gait, like=now)
+        self._progress, self._window = 0.0, max(left, self.ramp_strides)
 
     def _vector(self, s):
         height = s.body_height if s.body_height is not None else self.profile.body_height
@@ -338,7 +365,8 @@ class LegOutput:
         clamped, unreach = int(np.count_nonzero(out)), int(np.count_nonzero(unreachable))
         self.clamped_total += clamped
         self.unreachable_total += unreach
-        return Targets(q, qd, foot, vel, stance, strides, clamped, unreach)
+        limited = np.any(out, axis=(1, 2)) | np.any(unreachable, axis=1)
+        return Targets(q, qd, foot, vel, stance, strides, clamped, unreach, limited)
 
     def stance_pose(self):
         """The joint targets (legs, 3) of the present shape with every foot at its stance
@@ -350,9 +378,11 @@ class LegOutput:
     def save(self):
         return (self._src.copy(), self._dst.copy(), self._progress, self._window, self.gait,
                 self._f_from, self._f_to, self._f_progress, self._cmd_from, self._cmd_to,
-                self._cmd_progress)
+                self._cmd_progress, dict(self.overrides))
 
     def restore(self, saved):
         (src, dst, self._progress, self._window, self.gait, self._f_from, self._f_to,
-         self._f_progress, self._cmd_from, self._cmd_to, self._cmd_progress) = saved
+         self._f_progress, self._cmd_from, self._cmd_to, self._cmd_progress,
+         overrides) = saved
         self._src, self._dst = src.copy(), dst.copy()
+        self.overrides = dict(overrides)

@@ -36,6 +36,7 @@ class Batch:
     phase_rate: np.ndarray     # (n, legs) 1/s
     gait: str                  # the gait (target of a switch in progress) at the end
     switching: bool
+    theta: np.ndarray = None   # (n,) cell 1's reference phase after each sample, strides
 
 
 class Locomotion:
@@ -50,7 +51,7 @@ class Locomotion:
     """
 
     def __init__(self, profile, gait='trot', stride_frequency=1.0, library=None,
-                 start='cycle', start_strides=None, generator_options=None):
+                 start='cycle', start_strides=None, generator_options=None, cycles=None):
         self.profile = profile
         lib = library or load_library()
         gaits = lib.gaits(profile.n_legs)
@@ -58,7 +59,9 @@ class Locomotion:
             raise ValueError(f'the gait library has no gaits for {profile.n_legs} legs')
         if start not in ('cycle', 'gait', 'stand'):
             raise ValueError(f"start must be 'cycle', 'gait' or 'stand', got {start!r}")
-        self.cycles = {name: for_gait(g) for name, g in gaits.items()}
+        # the gaits' limit cycles: given (those that oscillate), or computed here
+        self.cycles = dict(cycles) if cycles is not None else {
+            name: for_gait(g) for name, g in gaits.items()}
         opts = dict(TRANSITION)
         opts.update(generator_options or {})
         standing = start == 'stand' or gait == STAND
@@ -87,8 +90,11 @@ class Locomotion:
         return self.generator.stride_frequency
 
     def switch(self, gait):
-        """A steered switch to ``gait`` (or ``stand``); False if it is already the gait."""
-        if not self.generator.switch(gait):
+        """A steered switch to ``gait`` (or ``stand``); False if it is already the gait.
+        (After the generator fell to the stand by itself, a divergence, the switch to
+        ``stand`` moves the phases and the shaping there too.)"""
+        moved = self.generator.switch(gait)
+        if not moved and self.output.gait == gait:
             return False
         self.phases.switch(gait)
         self.output.switch(gait)
@@ -103,6 +109,10 @@ class Locomotion:
         self.generator.stride_frequency = float(f)
         self.output.set_stride_frequency(f)
 
+    def set_overrides(self, **values):
+        """The shaping the node's parameters override (``LegOutput.set_overrides``)."""
+        self.output.set_overrides(**values)
+
     def run(self, dt, n):
         """The next ``n`` samples, ``dt`` seconds apart: a ``Batch``."""
         gen = self.generator
@@ -110,19 +120,22 @@ class Locomotion:
         if gen.transition is None and gen.gait != STAND:
             s = batching.run(gen, dt, n)
             value, rate, weight = s.value[:, :2, :legs], s.rate[:, :2, :legs], None
+            theta = s.theta
         else:
             value = np.empty((n, 2, legs))
             rate = np.empty((n, 2, legs))
             weight = np.ones(n)
+            theta = np.empty(n)
             for i in range(n):
                 gen.advance(dt)
                 v, r = gen.output()
                 value[i], rate[i] = v[:2, :legs], r[:2, :legs]
                 tr = gen.transition
                 weight[i] = 1.0 if tr is None else tr.weight()
+                theta[i] = gen.theta
         phase, prate = self.phases.update(value, rate, weight)
         targets = self.output.run(phase, prate, dt)
-        return Batch(targets, phase, prate, gen.gait, self.switching)
+        return Batch(targets, phase, prate, gen.gait, self.switching, theta)
 
     # -- rewinding (for a node that computes ahead, like ``Lookahead``) ----------------
 

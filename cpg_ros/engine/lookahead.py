@@ -3,44 +3,46 @@
 A 1 kHz process pays for every distinct piece of code it runs in a tick: between ticks it
 sleeps and its caches go cold, so a few microseconds of numpy in a tight loop cost several
 times that in the live node. ``Lookahead`` therefore computes the setpoints of the next
-``depth`` ticks in one go (``batching.run`` and ``SetpointMap.run``), right after a
-tick has published, and a tick only picks its sample.
+``depth`` ticks in one go (a source of ``cpg_ros.engine.sources``: the network's signals
+through the setpoint map, or a robot's joint targets), right after a tick has published,
+and a tick only picks its sample.
 
 The samples lie on a grid of times ``base + k period`` (the clock's nanoseconds); a tick at
 time ``now`` takes the next sample, or the one nearest to ``now`` if it is late, and the
 sample's time is the message's stamp. The values are those of the engine advanced by one
 period per tick (``batching.run``: a steady gait integrated over the batch in steps
 of up to ``h_max`` and sampled between them, a switch step by step). Nothing is delayed by
-computing ahead: before anything changes the engine (a gait switch, a parameter),
-``rewind()`` puts the generator and the setpoint map back at the last sample served
-(``batching.resume``) and drops the rest.
+computing ahead: before anything changes the engine (a gait switch, a parameter, a
+command), ``rewind()`` puts the source back at the last sample served (``resume``) and
+drops the rest.
 
 How many ticks go in a batch is a matter of cost (it moves the values only within the
 integration error): at most ``horizon`` seconds' worth (and ``max_depth``); a batch that
 took longer than 0.7 period (the next tick would wait) halves the next one, which then
-grows back by one a batch. During a switch, which is integrated step by step and costs
-more a step, each tick computes its own sample: computing more at once would only make one
-tick wait.
+grows back by one a batch. During a switch of the signal source, which is integrated step
+by step and costs more a step, each tick computes its own sample: computing more at once
+would only make one tick wait (the robot source, whose output stage costs per call, keeps
+batching).
 """
 
 import array
 import time
 
-from cpg_ros.engine import batching
+import numpy as np
 
 
 class Lookahead:
 
-    def __init__(self, generator, setpoints, period_ns, horizon=0.025, max_depth=64):
-        self.generator, self.setpoints = generator, setpoints
+    def __init__(self, source, period_ns, horizon=0.025, max_depth=64, theta=0.0):
+        self.source = source                 # engine.sources: SignalSource, RobotSource
         self.horizon, self.max_depth = float(horizon), int(max_depth)
         self.cursor, self.count = 0, 0
-        self._served_theta = generator.theta
+        self._served_theta = theta
         self._served_ns = None
         self.base = None                     # the grid's origin (ns); None: the next tick
-        self._saved = self._samples = None   # the batch: where it started, what run() gave
-        self._theta, self.width = [], 0
-        self._pos = self._vel = array.array('d')
+        self._saved = self._block = None     # the batch: where it started, what it gave
+        self._theta, self.width, self.extra_width = [], 0, 0
+        self._pos = self._vel = self._extra = array.array('d')
         self.period_ns, self.dt = 1, 1e-9            # set_period sets the tick grid
         self.depth_limit = self.depth = 1
         self.set_period(period_ns)
@@ -81,6 +83,12 @@ class Lookahead:
         w = self.width
         return self._pos[(j - 1) * w:j * w], self._vel[(j - 1) * w:j * w], t
 
+    def extra(self):
+        """The extra values of the last sample served (``array('d')``; empty if the
+        source has none)."""
+        w, j = self.extra_width, self.cursor
+        return self._extra[(j - 1) * w:j * w]
+
     @property
     def stamp_ns(self):
         """The time of the last sample served (None before the first)."""
@@ -100,7 +108,7 @@ class Lookahead:
         that the next tick only picks its sample. Not during a switch: its steps are
         computed when a tick needs them (one at a time, and a switch or parameter change
         in between, which switches make likely, wastes none)."""
-        if self.exhausted and not self.generator.switching:
+        if self.exhausted and not self.source.switching:
             self.base += self.count * self.period_ns
             self._fill()
 
@@ -113,11 +121,7 @@ class Lookahead:
         if self.cursor == self.count:  # the engine is at the last sample already
             self.cursor = self.count = 0
             return
-        k = self.cursor
-        batching.resume(self.generator, self._saved[0], self._samples, k)
-        sp = self.setpoints
-        sp.restore(self._saved[1])
-        sp.run(self._samples.value[:k], self._samples.rate[:k], self.dt)  # the ramps again
+        self.source.resume(self._saved, self._block, self.cursor)
         self.cursor = self.count = 0
 
     # -- computing -------------------------------------------------------------------
@@ -127,23 +131,24 @@ class Lookahead:
         period before it (bounded work, see ``PatternGenerator.advance``) and fill."""
         gap = j - 1 - self.count
         if gap > 0:
-            self.generator.advance(gap * self.dt)
-            self.setpoints.advance(gap * self.dt)
+            self.source.skip(gap * self.dt)
         self.base += (j - 1) * self.period_ns
         self._fill()
 
     def _fill(self):
-        gen, sp = self.generator, self.setpoints
-        switching = gen.switching   # step by step anyway: one sample at a time
+        src = self.source
+        switching = src.switching   # step by step anyway: one sample at a time
         depth = 1 if switching else self.depth
-        self._saved = (gen.save(), sp.save())
+        self._saved = src.save()
         t0 = time.perf_counter()
-        self._samples = samples = batching.run(gen, self.dt, depth)
-        self._theta = samples.theta.tolist()
-        pos, vel = sp.run(samples.value, samples.rate, self.dt)
-        self.width = pos.shape[1]
-        self._pos = array.array('d', pos.tobytes())    # a tick takes a slice
-        self._vel = array.array('d', vel.tobytes())
+        self._block = block = src.compute(self.dt, depth)
+        self._theta = np.asarray(block.theta).tolist()
+        self.width = block.pos.shape[1]
+        self._pos = array.array('d', np.ascontiguousarray(block.pos).tobytes())  # a tick
+        self._vel = array.array('d', np.ascontiguousarray(block.vel).tobytes())  # slices
+        if block.extra is not None:
+            self.extra_width = block.extra.shape[1]
+            self._extra = array.array('d', np.ascontiguousarray(block.extra).tobytes())
         self.cursor, self.count = 0, depth
         if switching:
             return

@@ -47,9 +47,11 @@ import numpy as np
 import yaml
 
 from cpg_ros.engine.kinematics import InsectLeg, MammalLeg
+from cpg_ros.errors import CpgError
+from cpg_ros.share import config_path
 
 
-class ProfileError(ValueError):
+class ProfileError(CpgError, ValueError):
     """A robot profile that cannot be used; the message names the file, field and value."""
 
 
@@ -180,6 +182,12 @@ class RobotProfile:
 
     def to_kinematic(self, q):
         return (q - self.zero) / self.sign
+
+    def leg_reach(self):
+        """The shortest leg's length from its hip pitch joint to the foot, fully straight
+        (m): the bound of a body height and of the node's shaping parameters."""
+        last = DIMENSIONS[self.leg_kind][-2:]          # thigh, calf or femur, tibia
+        return float(min(sum(leg.dims[k] for k in last) for leg in self.legs))
 
     def knee_range(self):
         """Per leg, the smallest and largest knee bend |q2| the last joint's limits allow
@@ -491,18 +499,10 @@ def parse_profile(data, path='<data>'):
 
 def profiles_dir():
     """``config/robots`` of this package: the source tree's, else the installed share."""
-    here = Path(__file__).resolve().parent.parent.parent / 'config' / 'robots'
-    if here.is_dir():
-        return here
     try:
-        from ament_index_python.packages import get_package_share_directory
-        share = Path(get_package_share_directory('cpg_ros')) / 'config' / 'robots'
-        if share.is_dir():
-            return share
-    except Exception:  # noqa: BLE001 - no ament index: fall through to the error below
-        pass
-    raise ProfileError(f'cannot find the robot profiles (looked at {here} and the ament '
-                       'index share directory of cpg_ros)')
+        return config_path('robots', kind='dir')
+    except CpgError as exc:
+        raise ProfileError(str(exc)) from None
 
 
 def available():

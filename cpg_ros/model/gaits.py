@@ -8,11 +8,11 @@ not stored in the file.
 import math
 import re
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import yaml
 
 from cpg_ros.errors import CpgError
+from cpg_ros.share import config_path
 from cpg_ros.model.cells import PAPER_CELL, FitzHughNagumo
 from cpg_ros.model.network import Coupling, Network, paper_couplings
 from cpg_ros.model.symmetry import Pattern, pattern_by_name
@@ -127,18 +127,10 @@ class GaitLibrary:
 
 def default_path():
     """``config/gaits.yaml`` of this package: the source tree's, else the installed share."""
-    here = Path(__file__).resolve().parents[2] / 'config' / 'gaits.yaml'
-    if here.is_file():
-        return str(here)
     try:
-        from ament_index_python.packages import get_package_share_directory
-        share = Path(get_package_share_directory('cpg_ros')) / 'config' / 'gaits.yaml'
-        if share.is_file():
-            return str(share)
-    except Exception:  # noqa: BLE001 - no ament index: fall through to the error below
-        pass
-    raise GaitFileError(f'cannot find the package gait library (looked at {here} and the '
-                        'ament index share directory of cpg_ros)')
+        return str(config_path('gaits.yaml'))
+    except CpgError as exc:
+        raise GaitFileError(str(exc)) from None
 
 
 def _number(path, where, key, value):

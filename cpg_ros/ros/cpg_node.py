@@ -18,74 +18,23 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from cpg_ros.engine.limit_cycle import NoLimitCycle, for_gait
+from cpg_ros.engine.locomotion import Locomotion
 from cpg_ros.engine.lookahead import Lookahead
 from cpg_ros.engine.pattern_generator import PatternGenerator
+from cpg_ros.engine.robot_profile import ProfileError, load_profile
 from cpg_ros.engine.setpoints import FIELDS, SetpointMap
+from cpg_ros.engine.sources import RobotSource, SignalSource
 from cpg_ros.model.gaits import STAND, GaitFileError, load_library
-from cpg_ros.model.legs import leg_names
 from cpg_ros.ros.executor import run_node
-from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
+from cpg_ros.ros.node_parameters import BASE, default_gait, legs_spec, node_specs
+from cpg_ros.ros.parameters import ConfigError, declare, refusal
 from cpg_ros.ros.qos import LATCHED
+from cpg_ros.ros.robot_io import OVERRIDE_PARAMS, CommandInput
 from cpg_ros.ros.setpoint_topics import SetpointTopics
 
-DEFAULT_GAIT = {4: 'walk', 6: 'tripod'}
 LATE_FACTOR = 1.5  # a tick later than this many periods after the previous one is late
 REFRESH_NS = 25_000_000  # subscribers and clock offset looked up at most this often
-
-
-def default_gait(library, legs):
-    names = library.names(legs)
-    preferred = DEFAULT_GAIT.get(legs)
-    return preferred if preferred in names else names[0]
-
-
-def _legs_check(value):
-    return '' if value % 2 == 0 else f'parameter legs={value} must be even'
-
-
-BASE = [
-    Spec('legs', 4, 'number of legs; the network has 2 x legs cells', 2, 200,
-         read_only=True, check=_legs_check, step=2),
-    Spec('gaits_file', '', 'gait library YAML; empty = the package\'s config/gaits.yaml',
-         read_only=True),
-]
-ANGLE = 3.14159
-
-
-def node_specs(legs, gait_names, default):
-    """The parameters that depend on the leg count and the library."""
-    def gait_check(value):
-        if value not in gait_names:
-            return (f'gait {value!r} is not available for {legs} legs '
-                    f'(available: {", ".join(gait_names)})')
-        return ''
-
-    def names_check(names):
-        if len(names) != legs:
-            return f'parameter leg_names has {len(names)} names {list(names)!r}, legs={legs} ' \
-                   f'needs {legs}'
-        if len(set(names)) != legs or not all(names):
-            return f'parameter leg_names={list(names)!r} must be {legs} distinct, non-empty ' \
-                   'names'
-        return ''
-    specs = [
-        Spec('gait', default, 'active gait; setting it switches like ~/set_gait/<gait>',
-             constraints='one of: ' + ', '.join(gait_names), check=gait_check),
-        Spec('rate_hz', 200.0, 'publishing rate, Hz', 1.0, 2000.0),
-        Spec('stride_frequency_hz', 1.0, 'strides per second, whatever the gait', 0.05, 10.0),
-        Spec('leg_names', leg_names(legs), 'leg names in leg order (pairs from the rear, '
-             'left then right)', read_only=True, check=names_check),
-    ]
-    for field, default_value in zip(FIELDS, (0.3, 0.0, 0.3, 0.0)):
-        lo = 0.0 if field.endswith('amplitude') else -ANGLE
-        specs.append(Spec(field, default_value, f'{field.replace("_", " ")} of the setpoints, '
-                          'rad', lo, ANGLE))
-    specs += [
-        Spec('per_leg_topics', True, 'also publish ~/legs/<leg> (one message per leg per '
-             'tick)', read_only=True),
-        Spec('autostart', True, 'configure and activate once spinning', read_only=True),
-    ]
-    return specs
+OFFSET_BRACKET_NS = 50_000  # a clock offset read over a longer span is not trusted
 
 
 class CpgNode(LifecycleNode):
@@ -93,7 +42,17 @@ class CpgNode(LifecycleNode):
     def __init__(self, node_name='cpg_node', **kwargs):
         super().__init__(node_name, **kwargs)
         base = declare(self, BASE)
-        self.legs = base['legs']
+        self.profile = None
+        if base['robot']:
+            try:
+                self.profile = load_profile(base['robot'])
+            except ProfileError as exc:
+                raise ConfigError(f'parameter robot={base["robot"]!r}: {exc}') from None
+        legs = legs_spec(self.profile.n_legs if self.profile else 4)
+        self.legs = declare(self, [legs])['legs']
+        if self.profile and self.legs != self.profile.n_legs:
+            raise ConfigError(f'parameter legs={self.legs}: robot {self.profile.name!r} has '
+                              f'{self.profile.n_legs} legs')
         try:
             self.library = load_library(base['gaits_file'] or None)
         except GaitFileError as exc:
@@ -104,37 +63,43 @@ class CpgNode(LifecycleNode):
                 f'gaits for {self.legs} legs (it has: '
                 f'{", ".join(map(str, self.library.leg_counts()))})')
         self.gait_names = self.library.names(self.legs)
-        self.specs = BASE + node_specs(self.legs, self.gait_names,
-                                       default_gait(self.library, self.legs))
-        values = declare(self, self.specs[len(BASE):])
+        self.specs = BASE + [legs] + node_specs(self.legs, self.gait_names,
+                                                default_gait(self.library, self.legs),
+                                                self.profile)
+        values = declare(self, self.specs[len(BASE) + 1:])
         self.leg_names = list(values['leg_names'])
         self.per_leg_topics = values['per_leg_topics']
-        self.joint_names = [f'{leg}_{j}' for leg in self.leg_names for j in ('hip', 'knee')]
+        self.joints = ([[j.name for j in leg.joints] for leg in self.profile.legs]
+                       if self.profile else [[f'{leg}_hip', f'{leg}_knee']
+                                             for leg in self.leg_names])
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._after_set_parameters)
 
         self.unavailable = {}  # gait -> why it cannot run (no limit cycle)
-        self.generator = self.setpoints = self.lookahead = None
+        self.generator = self.setpoints = self.source = self.lookahead = None
         self.timer = None
         self.active = False
         self.topics = None      # SetpointTopics, while configured
-        self._steady = Clock(clock_type=ClockType.STEADY_TIME)
-        self._clk = self._steady
+        self.steady_clock = Clock(clock_type=ClockType.STEADY_TIME)
+        self._clk = self.steady_clock
         self._period = 1.0 / float(values['rate_hz'])
         self._last_ns = self._refreshed = None
-        self.counters = {'ticks': 0, 'late': 0, 'late_total': 0, 'clock_resets': 0}
+        self.counters = {'ticks': 0, 'late': 0, 'late_total': 0, 'clock_resets': 0,
+                         'limited': 0}
         self._window_start = None
         self.last_error = None
         self.gait_pub = self.create_publisher(String, '~/gait', LATCHED)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.diag_timer = self.create_timer(1.0, self._publish_diagnostics,
-                                            clock=self._steady)
+                                            clock=self.steady_clock)
         self.gait_services = [
             self.create_service(Trigger, f'~/set_gait/{name}', self._gait_service(name))
             for name in self.gait_names]
+        self.commands = (CommandInput(self, self._command, values['cmd_vel_timeout'])
+                         if self.profile else None)
         self._autostart = None
         if values['autostart']:
-            self._autostart = self.create_timer(0.0, self._start, clock=self._steady)
+            self._autostart = self.create_timer(0.0, self._start, clock=self.steady_clock)
 
     def _start(self):
         """The one-shot autostart: configure, then activate, once the executor spins (the
@@ -162,12 +127,17 @@ class CpgNode(LifecycleNode):
                 self._apply_gait(p.value)
             elif p.name == 'rate_hz' and self.timer is not None:
                 self._make_timer()
-            elif p.name == 'stride_frequency_hz' and self.generator is not None:
+            elif p.name == 'stride_frequency_hz' and self.source is not None:
                 self._rewind()
-                self.generator.stride_frequency = float(p.value)
+                self.source.set_stride_frequency(float(p.value))
             elif p.name in FIELDS and self.setpoints is not None:
                 self._rewind()
                 self.setpoints.set(p.name, p.value, self.stride_frequency())
+            elif p.name in OVERRIDE_PARAMS and self.source is not None:
+                self._rewind()
+                self.source.set_overrides(**{p.name: float(p.value)})
+            elif p.name == 'cmd_vel_timeout':
+                self.commands.timeout = float(p.value)
             elif p.name == 'use_sim_time':
                 self._clk = self._tick_clock()
                 self._last_ns = self._refreshed = None
@@ -184,13 +154,19 @@ class CpgNode(LifecycleNode):
         return float(self.get_parameter('stride_frequency_hz').value)
 
     def _apply_gait(self, name):
-        if self.generator is None:
+        if self.source is None:
             return  # applied at configure
         before = self.generator.gait
         self._rewind()
-        if self.generator.switch(name):
+        if self.source.switch(name):
             self.get_logger().info(f'gait {before} -> {name}')
         self._publish_gait()
+
+    def _command(self, vx, vy, wz):
+        """A body velocity from ``~/cmd_vel`` (or its time-out): from the last sample."""
+        if self.source is not None:
+            self._rewind()
+            self.source.set_command(vx, vy, wz)
 
     def _gait_service(self, name):
         def callback(request, response):
@@ -232,14 +208,26 @@ class CpgNode(LifecycleNode):
             self.get_logger().warning(f'gait {gait!r} cannot run; starting {fallback!r}')
             gait = fallback
             self.set_parameters([Parameter('gait', Parameter.Type.STRING, gait)])
-        self.generator = PatternGenerator(gaits, cycles, gait,
-                                          stride_frequency=self.stride_frequency())
-        self.setpoints = SetpointMap(self.legs, *(self.get_parameter(f).value
-                                                  for f in FIELDS))
-        self.lookahead = Lookahead(self.generator, self.setpoints, self._period_ns())
-        self.topics = SetpointTopics(self, self.leg_names, per_leg=self.per_leg_topics)
+        self.source = self._make_source(gaits, cycles, gait)
+        self.lookahead = Lookahead(self.source, self._period_ns(), theta=self.generator.theta)
+        self.topics = SetpointTopics(self, self.leg_names, self.joints,
+                                     per_leg=self.per_leg_topics, phases=bool(self.profile))
         self._publish_gait()
         return TransitionCallbackReturn.SUCCESS
+
+    def _make_source(self, gaits, cycles, gait):
+        """The engine: the network's signals through the setpoint map, or (with a robot)
+        the whole chain to the robot's joints; ``generator`` is its pattern generator."""
+        f = self.stride_frequency()
+        if self.profile is None:
+            self.generator = PatternGenerator(gaits, cycles, gait, stride_frequency=f)
+            self.setpoints = SetpointMap(self.legs, *(self.get_parameter(p).value
+                                                      for p in FIELDS))
+            return SignalSource(self.generator, self.setpoints)
+        loco = Locomotion(self.profile, gait, f, library=self.library, cycles=cycles)
+        loco.set_overrides(**{p: self.get_parameter(p).value for p in OVERRIDE_PARAMS})
+        self.generator = loco.generator
+        return RobotSource(loco)
 
     def on_activate(self, state):
         self._last_ns = None
@@ -278,12 +266,12 @@ class CpgNode(LifecycleNode):
         if self.topics is not None:
             self.topics.destroy()
             self.topics = None
-        self.generator = self.setpoints = self.lookahead = None
+        self.generator = self.setpoints = self.source = self.lookahead = None
 
     def _tick_clock(self):
         if self.get_parameter('use_sim_time').value:
             return self.get_clock()
-        return self._steady
+        return self.steady_clock
 
     def _period_ns(self):
         return round(1e9 / float(self.get_parameter('rate_hz').value))
@@ -316,7 +304,13 @@ class CpgNode(LifecycleNode):
             if self._refreshed is None or not 0 <= now - self._refreshed < REFRESH_NS:
                 self._refresh()
                 self._refreshed = now
-        self.topics.publish(pos, vel, t_ns)
+        if self.profile is None:
+            self.topics.publish(pos, vel, t_ns)
+        else:
+            extra = la.extra()
+            self.topics.publish(pos, vel, t_ns, extra)
+            if extra[-1]:
+                count['limited'] += 1
         count['ticks'] += 1
         la.prefetch()               # the next ticks' samples, once this batch is out
 
@@ -327,7 +321,14 @@ class CpgNode(LifecycleNode):
         ros_clock = self.get_clock()
         offset = 0
         if self._clk is not ros_clock:
-            offset = ros_clock.now().nanoseconds - self._clk.now().nanoseconds
+            # the node clock between two reads of the tick clock: if the thread was held up
+            # in between (a loaded machine), the reading is poor and the last one is kept
+            a = self._clk.now().nanoseconds
+            r = ros_clock.now().nanoseconds
+            b = self._clk.now().nanoseconds
+            offset = r - (a + b) // 2
+            if b - a > OFFSET_BRACKET_NS and self.topics.offset_ns:
+                offset = self.topics.offset_ns
         self.topics.refresh(offset)
 
     def _check_divergence(self):
@@ -378,6 +379,10 @@ def generator_status(node, rate, late, measured, now):
         'skipped_periods': str(gen.skipped_periods if gen else 0),
         'unavailable_gaits': ', '.join(sorted(node.unavailable)) or 'none',
     }
+    if node.profile is not None:
+        values['robot'] = node.profile.name
+        values['limited_ticks_total'] = str(node.counters['limited'])
+        values.update(node.commands.status())
     status = DiagnosticStatus(name=f'{node.get_name()}: pattern generator',
                               hardware_id=node.get_fully_qualified_name(),
                               values=[KeyValue(key=k, value=v) for k, v in values.items()])

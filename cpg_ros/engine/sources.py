@@ -1,0 +1,117 @@
+"""What the node's lookahead computes ahead: the setpoints of a batch of ticks.
+
+A source turns the engine into rows of joint positions and velocities, ``n`` samples
+``dt`` apart, and can be put back to where it was after any one of them (``resume``), so
+that a change acting between two ticks acts from the sample last published. Two sources:
+
+* ``SignalSource``: the network's own signals (``PatternGenerator`` and ``SetpointMap``:
+  hip from x, knee from y), the node's output without a robot profile;
+* ``RobotSource``: the whole chain for a robot (``Locomotion``: leg phases, foot paths,
+  inverse kinematics), the node's output with a profile, with each leg's phase and
+  stance flag, and whether a target was clamped, as ``extra`` per sample.
+"""
+
+from typing import NamedTuple, Optional
+
+import numpy as np
+
+from cpg_ros.engine import batching
+
+
+class Block(NamedTuple):
+    """``n`` samples: positions and velocities (n, joints), the reference phase of cell 1
+    (strides) after each, per-sample extra values (n, k) or None, and what ``resume``
+    needs."""
+
+    pos: np.ndarray
+    vel: np.ndarray
+    theta: np.ndarray
+    extra: Optional[np.ndarray]
+    state: object
+
+
+class SignalSource:
+    """The normalised cell signals through the setpoint map (hip, knee per leg)."""
+
+    def __init__(self, generator, setpoints):
+        self.generator, self.setpoints = generator, setpoints
+
+    @property
+    def switching(self):
+        """A switch integrates step by step anyway: one sample a batch is as cheap."""
+        return self.generator.switching
+
+    def save(self):
+        return self.generator.save(), self.setpoints.save()
+
+    def compute(self, dt, n):
+        samples = batching.run(self.generator, dt, n)
+        pos, vel = self.setpoints.run(samples.value, samples.rate, dt)
+        return Block(pos, vel, samples.theta, None, (samples, dt))
+
+    def resume(self, saved, block, k):
+        samples, dt = block.state
+        batching.resume(self.generator, saved[0], samples, k)
+        sp = self.setpoints
+        sp.restore(saved[1])
+        sp.run(samples.value[:k], samples.rate[:k], dt)   # the ramps again
+
+    def skip(self, seconds):
+        """Bring the engine ``seconds`` on without samples (a stall; bounded work)."""
+        self.generator.advance(seconds)
+        self.setpoints.advance(seconds)
+
+    # -- what the node changes (after a rewind) ------------------------------------------
+
+    def switch(self, gait):
+        return self.generator.switch(gait)
+
+    def set_stride_frequency(self, f):
+        self.generator.stride_frequency = float(f)
+
+
+class RobotSource:
+    """A robot's joint targets from ``Locomotion``. ``extra`` per sample: every leg's phase
+    in [0, 1) (0 = touch-down) and stance flag (1.0 in stance), interleaved, then 1.0 if a
+    target of that sample was clamped to a joint limit or its foot was out of reach."""
+
+    switching = False      # batches during switches too: the output stage's cost is per call
+
+    def __init__(self, locomotion):
+        self.locomotion = locomotion
+        self.legs = locomotion.profile.n_legs
+
+    def save(self):
+        return self.locomotion.save()
+
+    def compute(self, dt, n):
+        b = self.locomotion.run(dt, n)
+        q, qd = b.targets.flat()
+        extra = np.empty((n, 2 * self.legs + 1))
+        extra[:, 0:2 * self.legs:2] = np.mod(b.phase, 1.0)
+        extra[:, 1:2 * self.legs:2] = b.targets.stance
+        extra[:, -1] = b.targets.limited
+        return Block(q, qd, b.theta, extra, (dt, n))
+
+    def resume(self, saved, block, k):
+        """The chain is deterministic: back to the batch's start, and ``k`` samples again."""
+        self.locomotion.restore(saved)
+        if k > 0:
+            self.locomotion.run(block.state[0], k)
+
+    def skip(self, seconds):
+        self.locomotion.run(seconds, 1)
+
+    # -- what the node changes (after a rewind) ------------------------------------------
+
+    def switch(self, gait):
+        return self.locomotion.switch(gait)
+
+    def set_stride_frequency(self, f):
+        self.locomotion.set_stride_frequency(f)
+
+    def set_command(self, vx, vy, wz):
+        self.locomotion.set_command(vx, vy, wz)
+
+    def set_overrides(self, **values):
+        self.locomotion.set_overrides(**values)

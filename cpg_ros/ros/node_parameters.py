@@ -1,0 +1,79 @@
+"""The parameters of ``cpg_node`` (README: the parameter table), as ``parameters.Spec``.
+
+``robot`` and ``gaits_file`` come first: the profile decides the leg count, the leg names
+and which parameters exist (with a robot: ``step_length``, ``swing_height``,
+``body_height``, ``cmd_vel_timeout``; without: the hip and knee amplitude and offset), and
+the library decides the gaits.
+"""
+
+from cpg_ros.engine.setpoints import FIELDS
+from cpg_ros.model.legs import leg_names as default_leg_names
+from cpg_ros.ros.parameters import Spec
+from cpg_ros.ros.robot_io import robot_specs
+
+DEFAULT_GAIT = {4: 'walk', 6: 'tripod'}
+ANGLE = 3.14159
+
+BASE = [
+    Spec('robot', '', 'robot profile: a name of the package\'s config/robots/ (e.g. '
+         'unitree_go2) or a path; empty = the network\'s own signals (<leg>_hip, '
+         '<leg>_knee)', read_only=True),
+    Spec('gaits_file', '', 'gait library YAML; empty = the package\'s config/gaits.yaml',
+         read_only=True),
+]
+
+
+def default_gait(library, legs):
+    names = library.names(legs)
+    preferred = DEFAULT_GAIT.get(legs)
+    return preferred if preferred in names else names[0]
+
+
+def legs_spec(default):
+    def check(value):
+        return '' if value % 2 == 0 else f'parameter legs={value} must be even'
+    return Spec('legs', default, 'number of legs; the network has 2 x legs cells (with a '
+                'robot: the profile\'s)', 2, 200, read_only=True, check=check, step=2)
+
+
+def node_specs(legs, gait_names, default, profile=None):
+    """The parameters that depend on the leg count, the library and the robot."""
+    def gait_check(value):
+        if value not in gait_names:
+            return (f'gait {value!r} is not available for {legs} legs '
+                    f'(available: {", ".join(gait_names)})')
+        return ''
+
+    def names_check(names):
+        if len(names) != legs:
+            return f'parameter leg_names has {len(names)} names {list(names)!r}, legs={legs} ' \
+                   f'needs {legs}'
+        if len(set(names)) != legs or not all(names):
+            return f'parameter leg_names={list(names)!r} must be {legs} distinct, non-empty ' \
+                   'names'
+        if profile is not None and list(names) != profile.leg_names():
+            return (f'parameter leg_names={list(names)!r}: with robot {profile.name!r} the '
+                    f'legs are the profile\'s, {profile.leg_names()!r}')
+        return ''
+    names = profile.leg_names() if profile is not None else default_leg_names(legs)
+    specs = [
+        Spec('gait', default, 'active gait; setting it switches like ~/set_gait/<gait>',
+             constraints='one of: ' + ', '.join(gait_names), check=gait_check),
+        Spec('rate_hz', 200.0, 'publishing rate, Hz', 1.0, 2000.0),
+        Spec('stride_frequency_hz', 1.0, 'strides per second, whatever the gait', 0.05, 10.0),
+        Spec('leg_names', names, 'leg names in leg order (pairs from the rear, left then '
+             'right)', read_only=True, check=names_check),
+    ]
+    if profile is not None:
+        specs += robot_specs(profile)
+    else:
+        for field, value in zip(FIELDS, (0.3, 0.0, 0.3, 0.0)):
+            lo = 0.0 if field.endswith('amplitude') else -ANGLE
+            specs.append(Spec(field, value, f'{field.replace("_", " ")} of the setpoints, rad',
+                              lo, ANGLE))
+    specs += [
+        Spec('per_leg_topics', True, 'also publish ~/legs/<leg> (one message per leg per '
+             'tick)', read_only=True),
+        Spec('autostart', True, 'configure and activate once spinning', read_only=True),
+    ]
+    return specs
