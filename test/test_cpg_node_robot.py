@@ -1,0 +1,231 @@
+"""cpg_node with a robot profile (unitree_go2): the robot's joints, ~/leg_phases, ~/cmd_vel,
+the shaping parameters, the stand, and the refusals (in-process, rclpy)."""
+
+import math
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Twist
+from rclpy.parameter import Parameter
+from std_msgs.msg import Float64MultiArray
+from std_srvs.srv import Trigger
+
+from cpg_ros.engine.robot_profile import load_profile
+from cpg_ros.ros.cpg_node import CpgNode
+from cpg_ros.ros.parameters import ConfigError
+from rosharness import JointState, started
+
+pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module
+
+GO2 = load_profile('unitree_go2')
+FREQ = 2.0
+_count = [0]
+
+
+def make(**params):
+    _count[0] += 1
+    params = {'robot': 'unitree_go2', 'stride_frequency_hz': FREQ, 'gait': 'trot', **params}
+    return CpgNode(node_name=f'cpg_robot_{_count[0]}',
+                   parameter_overrides=[Parameter(k, value=v) for k, v in params.items()])
+
+
+@pytest.fixture
+def rig(request):
+    node = make(**getattr(request, 'param', {}))
+    h = started(node)
+    h.node, h.ns = node, '/' + node.get_name()
+    yield h
+    h.close()
+
+
+def stamps(msgs):
+    return np.array([m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec for m in msgs])
+
+
+def phases(msgs):
+    """(phase (samples, legs), stance (samples, legs)) from ~/leg_phases."""
+    data = np.array([list(m.data) for m in msgs]).reshape(len(msgs), -1, 2)
+    return data[:, :, 0], data[:, :, 1]
+
+
+def thigh(msgs, leg=0):
+    """A leg's thigh (hip pitch) target over the messages."""
+    return np.array([m.position[3 * leg + 1] for m in msgs])
+
+
+def test_the_robots_joints_and_legs(rig):
+    sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 100)
+    fl = rig.collect(JointState, rig.ns + '/legs/FL', 100)
+    ph = rig.collect(Float64MultiArray, rig.ns + '/leg_phases', 100)
+    assert rig.spin_until(lambda: len(sp) > 50 and len(fl) > 10 and len(ph) > 50, 30.0)
+    assert list(sp[-1].name) == GO2.joint_names()
+    assert list(fl[-1].name) == ['FL_hip_joint', 'FL_thigh_joint', 'FL_calf_joint']
+    assert len(sp[-1].position) == len(sp[-1].velocity) == 12
+    lo, hi = GO2.lower.reshape(-1), GO2.upper.reshape(-1)
+    for m in sp:
+        q = np.array(m.position)
+        assert np.all(np.isfinite(q)) and np.all(q >= lo - 1e-12) and np.all(q <= hi + 1e-12)
+    dims = ph[-1].layout.dim
+    assert [(d.label, d.size) for d in dims] == [('legs', 4), ('phase_stance', 2)]
+    p, s = phases(ph)
+    assert np.all((p >= 0) & (p < 1)) and set(np.unique(s)) <= {0.0, 1.0}
+    assert rig.node.describe_parameter('robot').read_only
+    assert rig.node.get_parameter('legs').value == 4
+    assert rig.node.get_parameter('leg_names').value == ['RL', 'RR', 'FL', 'FR']
+
+
+def test_no_robot_no_robot_topics():
+    node = CpgNode(node_name='cpg_plain_robotless')
+    h = started(node)
+    try:
+        names = {n for n, _ in node.get_topic_names_and_types()}
+        assert '/cpg_plain_robotless/joint_setpoints' in names
+        assert not {n for n in names if n.endswith(('/leg_phases', '/cmd_vel'))}
+        assert not node.has_parameter('step_length') and node.has_parameter('hip_amplitude')
+    finally:
+        h.close()
+
+
+def unwrap(p):
+    return np.unwrap(2 * np.pi * p, axis=0) / (2 * np.pi)
+
+
+@pytest.mark.parametrize('rig', [{'rate_hz': 400.0}], indirect=True)
+def test_leg_phases_run_on_through_a_switch_and_give_the_profiles_duty_factors(rig):
+    """~/leg_phases: every leg's phase grows, never steps back and never jumps, through a
+    switch trot -> walk; and the share of each stride a leg is flagged in stance equals the
+    profile's duty factor of the gait (trot 0.7, walk 0.8) within 0.01."""
+    ph = rig.collect(Float64MultiArray, rig.ns + '/leg_phases', 1000)
+    sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+
+    def duty_over(strides):
+        """Per leg, the stance share of its strides, touch-down to touch-down, in samples
+        (one a tick, 400 Hz: 200 a stride); the mean over the whole strides of
+        ``strides`` strides of messages."""
+        del ph[:], sp[:]
+        assert rig.spin_until(lambda: len(ph) >= strides * 400 / FREQ, 60.0)
+        _, s = phases(ph)
+        t = np.arange(len(s), dtype=float)
+        out = []
+        for leg in range(4):
+            down = t[1:][np.diff(s[:, leg]) > 0]      # touch-downs
+            up = t[1:][np.diff(s[:, leg]) < 0]        # lift-offs
+            shares = [(up[(up > a) & (up < b)][0] - a) / (b - a)
+                      for a, b in zip(down[:-1], down[1:])]
+            assert len(shares) >= strides - 2
+            out.append(np.mean(shares))
+        return np.array(out)
+
+    rig.spin_for(1.5)                       # the standing start's blend
+    assert np.allclose(duty_over(5), GO2.gait_shape('trot').duty, atol=0.01)
+    assert rig.call(Trigger, f'{rig.ns}/set_gait/walk').success
+    del ph[:]
+    assert rig.spin_until(lambda: len(ph) >= 3 * 400 / FREQ, 60.0)   # through the switch
+    steps = np.diff(unwrap(phases(ph)[0]), axis=0)
+    assert np.all(steps >= -1e-9)                    # never backward
+    assert np.max(steps) < 0.05                      # continuous: no jump (0.005 a sample)
+    assert np.mean(steps) > 0.25 * FREQ / 400        # and it runs on
+    rig.spin_for(1.0)
+    assert np.allclose(duty_over(5), GO2.gait_shape('walk').duty, atol=0.01)
+
+
+def test_cmd_vel_steers_ramps_and_times_out(rig):
+    """With no command the Go2 walks at its step (the thigh sweeps); cmd_vel 0 steps in
+    place (it hardly sweeps); backward, the stance foot moves forward (on the Go2 a foot
+    moving back in stance makes the thigh angle grow, so backward it shrinks); silence for
+    cmd_vel_timeout steps in place again."""
+    sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    ph = rig.collect(Float64MultiArray, rig.ns + '/leg_phases', 1000)
+    pub = rig.probe.create_publisher(Twist, rig.ns + '/cmd_vel', 10)
+    rig.spin_for(2.0)
+
+    def stride(before=None):
+        del sp[:], ph[:]
+        for _ in range(int(2 * 200 / FREQ)):      # two strides, commanding all along
+            if before is not None:
+                pub.publish(before)
+            rig.spin_for(1.0 / 200)
+        assert rig.spin_until(lambda: len(sp) > 100 and len(ph) > 100, 30.0)
+        n = min(len(sp), len(ph))
+        q, s = thigh(sp[:n]), phases(ph[:n])[1][:, 0]
+        return np.ptp(q), float(np.mean(np.diff(q)[s[1:] > 0]))  # sweep, stance rate
+
+    walking, rate_fwd = stride()
+    assert rate_fwd > 0                            # forward: the thigh grows in stance
+    still = Twist()
+    stride(still)                                   # the ramp over a stride
+    in_place, _ = stride(still)
+    assert in_place < 0.5 * walking
+    back = Twist()
+    back.linear.x = -0.2
+    stride(back)
+    _, rate_back = stride(back)
+    assert rate_back < 0
+    diags = rig.collect(DiagnosticArray, '/diagnostics')
+    mine = rig.node.get_name()
+
+    def value(key):
+        for d in reversed(diags):
+            for st in d.status:
+                if mine in st.name:
+                    return {kv.key: kv.value for kv in st.values}.get(key)
+    assert rig.spin_until(lambda: (value('cmd_vel') or '').startswith('timed out'), 30.0)
+    timed_out, _ = stride()
+    assert timed_out < 0.5 * walking
+
+
+def test_bad_commands_are_dropped(rig):
+    pub = rig.probe.create_publisher(Twist, rig.ns + '/cmd_vel', 10)
+    rig.spin_for(0.5)
+    for vx, wz in ((math.nan, 0.0), (100.0, 0.0), (0.1, math.inf), (0.0, 50.0)):
+        m = Twist()
+        m.linear.x, m.angular.z = vx, wz
+        pub.publish(m)
+    assert rig.spin_until(lambda: rig.node.commands.dropped == 4, 30.0)
+    assert rig.node.commands.command is None      # none taken: still the step forward
+    sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 100)
+    assert rig.spin_until(lambda: len(sp) > 20, 30.0)
+    assert all(np.all(np.isfinite(m.position)) for m in sp)
+
+
+def test_shaping_parameters_ramp_and_are_bounded_by_the_profile(rig):
+    node = rig.node
+    d = node.describe_parameter('body_height').floating_point_range[0]
+    assert d.from_value == 0.0 and d.to_value == pytest.approx(GO2.leg_reach(), abs=1e-3)
+    bad = node.set_parameters([Parameter('body_height', value=2.0)])[0]
+    assert not bad.successful and 'body_height' in bad.reason and '2.0' in bad.reason
+    sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    rig.spin_for(2.0)
+    del sp[:]
+    rig.spin_for(1.0)
+    before = np.ptp(thigh(sp))
+    assert node.set_parameters([Parameter('step_length', value=0.1)])[0].successful
+    rig.spin_for(1.0)                     # the ramp: one stride
+    del sp[:]
+    rig.spin_for(1.0)
+    assert np.ptp(thigh(sp)) < 0.6 * before     # a third of the step: a smaller sweep
+
+
+@pytest.mark.parametrize('rig', [{'gait': 'walk'}], indirect=True)
+def test_stand_holds_the_stance_pose(rig):
+    sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    assert rig.call(Trigger, f'{rig.ns}/set_gait/stand').success
+    rig.spin_for(2.5)                     # the switch: two strides at 2 strides/s
+    del sp[:]
+    assert rig.spin_until(lambda: len(sp) > 50, 30.0)
+    q = np.array([m.position for m in sp])
+    assert np.ptp(q, axis=0).max() < 1e-6                  # it holds
+    pose = GO2.stance_pose(GO2.gait_shape('walk'))          # at the walk's height
+    assert np.allclose(q[-1], pose.reshape(-1), atol=2e-3)
+    assert np.allclose([m.velocity for m in sp], 0.0, atol=1e-9)
+
+
+@pytest.mark.parametrize('params,words', [
+    ({'robot': 'no_such_robot'}, "robot='no_such_robot'"),
+    ({'legs': 6}, 'legs=6'),
+    ({'leg_names': ['a', 'b', 'c', 'd']}, "with robot 'unitree_go2'"),
+])
+def test_bad_robot_configuration_names_the_value(params, words):
+    with pytest.raises(ConfigError, match=words):
+        make(**params)
