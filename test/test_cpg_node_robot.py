@@ -39,10 +39,6 @@ def rig(request):
     h.close()
 
 
-def stamps(msgs):
-    return np.array([m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec for m in msgs])
-
-
 def phases(msgs):
     """(phase (samples, legs), stance (samples, legs)) from ~/leg_phases."""
     data = np.array([list(m.data) for m in msgs]).reshape(len(msgs), -1, 2)
