@@ -25,6 +25,7 @@ setup(
             'cpg = cpg_ros.cli:main',
             'cpg_node = cpg_ros.ros.cpg_node:main',
             'cpg_monitor = cpg_ros.ros.cpg_monitor:main',
+            'cpg_sim = cpg_ros.ros.cpg_sim:main',
         ],
     },
 )

@@ -1,0 +1,253 @@
+"""cpg_sim: a MuJoCo world in which a robot's joints track the setpoints on a topic.
+
+It is a leg controller: it subscribes to the setpoints (``sensor_msgs/JointState``, by
+default ``cpg_node``'s), matches joints by name (``sim.targets``) and drives each joint
+with PD torque, tau = kp (q* - q) + kd (qd* - qd), clipped to the motor limits (``sim.world``).
+It publishes what a robot's drivers would: ``/joint_states``, ``~/odom``, ``~/contacts``,
+and ``/clock`` (so that ``cpg_node`` with ``use_sim_time`` follows simulated time). Physics
+runs at ``real_time_factor`` times the wall clock (0: as fast as the machine goes). The
+robot starts in its profile's stance, on the ground; ``~/reset`` puts it back.
+"""
+
+import math
+import sys
+import time
+
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock as ClockMsg
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray, MultiArrayDimension
+from std_srvs.srv import Trigger
+
+from cpg_ros.engine.robot_profile import ProfileError, load_profile
+from cpg_ros.ros.executor import run_node
+from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
+from cpg_ros.sim import sensors
+from cpg_ros.sim.targets import REASONS, JointTargets
+
+WALL_PERIOD = 0.005       # s of wall time between stepping callbacks
+MAX_STEPS = 100           # physics steps in one callback at most (then the sim falls behind)
+
+PARAMS = [
+    Spec('robot', 'unitree_go2', 'robot profile: a name of the package\'s config/robots/ or '
+         'a path', read_only=True),
+    Spec('physics_step', 0.002, 'physics time step, s', 0.0005, 0.01, read_only=True),
+    Spec('real_time_factor', 1.0, 'simulated seconds per wall second; 0 = as fast as '
+         'possible', 0.0, 100.0),
+    Spec('publish_clock', True, 'publish /clock (for nodes with use_sim_time)',
+         read_only=True),
+    Spec('setpoint_topic', 'cpg_node/joint_setpoints', 'the sensor_msgs/JointState '
+         'setpoints to track (relative: under the node\'s namespace)', read_only=True),
+    Spec('kp', 0.0, 'PD stiffness of every joint, N m/rad; 0 = the profile\'s', 0.0, 1e4),
+    Spec('kd', 0.0, 'PD damping of every joint, N m s/rad; 0 = the profile\'s', 0.0, 1e3),
+    Spec('setpoint_timeout', 0.5, 'simulated seconds without setpoints after which the '
+         'stance is held', 0.01, 60.0),
+    Spec('state_rate_hz', 200.0, 'rate of /joint_states, ~/odom and ~/contacts, Hz of '
+         'simulated time', 1.0, 1000.0),
+]
+
+
+def _stamp(t):
+    sec = math.floor(t)
+    return Time(sec=int(sec), nanosec=min(int(round((t - sec) * 1e9)), 999_999_999))
+
+
+class CpgSim(Node):
+
+    def __init__(self, node_name='cpg_sim', **kwargs):
+        super().__init__(node_name, **kwargs)
+        v = declare(self, PARAMS)
+        try:
+            self.profile = load_profile(v['robot'])
+        except ProfileError as exc:
+            raise ConfigError(f'parameter robot={v["robot"]!r}: {exc}') from None
+        from cpg_ros.sim.world import World        # imports mujoco
+        self.world = World(self.profile, timestep=v['physics_step'])
+        self._gains(v['kp'], v['kd'])
+        self.rtf = float(v['real_time_factor'])
+        self.targets = JointTargets(self.profile.joint_names(), self.profile.stance_pose(),
+                                    v['setpoint_timeout'], self.profile.lower,
+                                    self.profile.upper)
+        self.state_every = max(1, round(1.0 / (v['state_rate_hz'] * self.world.dt)))
+        self.add_on_set_parameters_callback(lambda ps: self._refuse(ps))
+        self.add_post_set_parameters_callback(self._after_set)
+        self.sim_time, self.steps = 0.0, 0
+        self.falls, self.fallen, self.resets = 0, False, 0
+        self._holding_warned = False
+        self._wall_anchor = self._sim_anchor = None
+        self._diag = (time.monotonic(), 0.0)        # wall and sim time at the last status
+        self.steady = Clock(clock_type=ClockType.STEADY_TIME)
+        best_effort = QoSProfile(depth=10, reliability=ReliabilityPolicy.BEST_EFFORT,
+                                 history=HistoryPolicy.KEEP_LAST)
+        self.sub = self.create_subscription(JointState, v['setpoint_topic'], self._setpoint,
+                                            best_effort)
+        self.clock_pub = (self.create_publisher(ClockMsg, '/clock', 10)
+                          if v['publish_clock'] else None)
+        self.state_pub = self.create_publisher(JointState, '/joint_states', 10)
+        self.odom_pub = self.create_publisher(Odometry, '~/odom', 10)
+        self.contact_pub = self.create_publisher(Float64MultiArray, '~/contacts', 10)
+        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.reset_srv = self.create_service(Trigger, '~/reset', self._reset)
+        self._messages()
+        self._put_back()
+        self.timer = self.create_timer(WALL_PERIOD, self._advance, clock=self.steady)
+        self.diag_timer = self.create_timer(1.0, self._diagnostics, clock=self.steady)
+        self.get_logger().info(
+            f'{self.profile.name}: {len(self.targets.names)} joints, tracking '
+            f'{self.sub.topic_name}, physics step {self.world.dt * 1e3:g} ms, real-time '
+            f'factor {self.rtf:g}')
+
+    # -- parameters ------------------------------------------------------------------
+
+    def _gains(self, kp, kd):
+        w = self.world
+        w.kp[:] = kp if kp > 0 else self.profile.kp.reshape(-1)
+        w.kd[:] = kd if kd > 0 else self.profile.kd.reshape(-1)
+
+    def _refuse(self, params):
+        reason = refusal(PARAMS, params)
+        return SetParametersResult(successful=not reason, reason=reason)
+
+    def _after_set(self, params):
+        for p in params:
+            if p.name == 'real_time_factor':
+                self.rtf = float(p.value)
+                self._wall_anchor = None
+            elif p.name in ('kp', 'kd'):
+                self._gains(self.get_parameter('kp').value, self.get_parameter('kd').value)
+            elif p.name == 'setpoint_timeout':
+                self.targets.timeout = float(p.value)
+            elif p.name == 'state_rate_hz':
+                self.state_every = max(1, round(1.0 / (p.value * self.world.dt)))
+
+    # -- input -----------------------------------------------------------------------
+
+    def _setpoint(self, msg):
+        self.targets.accept(msg.name, msg.position, msg.velocity, self.sim_time)
+
+    def _reset(self, request, response):
+        self._put_back()
+        self.resets += 1
+        response.success, response.message = True, f'{self.profile.name} back in its stance'
+        return response
+
+    def _put_back(self):
+        self.world.reset(self.profile.stance_pose())
+        self.targets.reset()
+        self.fallen = False
+
+    # -- the physics -----------------------------------------------------------------
+
+    def _advance(self):
+        """Step the physics to where the wall clock (times the real-time factor) says, at
+        most ``MAX_STEPS`` a callback (then the simulation falls behind and re-anchors)."""
+        wall = time.monotonic()
+        if self.rtf > 0:
+            if self._wall_anchor is None:
+                self._wall_anchor, self._sim_anchor = wall, self.sim_time
+            due = self._sim_anchor + (wall - self._wall_anchor) * self.rtf
+            steps = int((due - self.sim_time) / self.world.dt)
+            if steps > MAX_STEPS:
+                steps, self._wall_anchor = MAX_STEPS, None
+        else:
+            steps = MAX_STEPS
+        for _ in range(max(steps, 0)):
+            self._step()
+
+    def _step(self):
+        w, dt = self.world, self.world.dt
+        q, qd = self.targets.current(self.sim_time)
+        w.step(q, qd)
+        self.sim_time += dt
+        self.steps += 1
+        if self.clock_pub is not None:
+            self.clock_msg.clock = _stamp(self.sim_time)
+            self.clock_pub.publish(self.clock_msg)
+        if self.steps % self.state_every == 0:
+            self._publish_state()
+
+    def _messages(self):
+        self.clock_msg = ClockMsg()
+        self.state_msg = JointState(name=list(self.targets.names))
+        self.odom_msg = Odometry()
+        self.odom_msg.header.frame_id, self.odom_msg.child_frame_id = 'odom', 'base_link'
+        self.contact_msg = Float64MultiArray()
+        self.contact_msg.layout.dim = [MultiArrayDimension(
+            label='legs', size=self.profile.n_legs, stride=self.profile.n_legs)]
+
+    def _publish_state(self):
+        w, stamp = self.world, _stamp(self.sim_time)
+        q, qd, tau = sensors.joint_state(w)
+        m = self.state_msg
+        m.header.stamp = stamp
+        m.position, m.velocity, m.effort = q.tolist(), qd.tolist(), tau.tolist()
+        self.state_pub.publish(m)
+        pos, quat = sensors.base_pose(w)
+        lin, ang = sensors.base_twist(w)
+        o = self.odom_msg
+        o.header.stamp = stamp
+        p, r = o.pose.pose.position, o.pose.pose.orientation
+        p.x, p.y, p.z = (float(x) for x in pos)
+        r.w, r.x, r.y, r.z = (float(x) for x in quat)
+        t = o.twist.twist
+        t.linear.x, t.linear.y, t.linear.z = (float(x) for x in lin)
+        t.angular.x, t.angular.y, t.angular.z = (float(x) for x in ang)
+        self.odom_pub.publish(o)
+        self.contact_msg.data = sensors.foot_forces(w).tolist()
+        self.contact_pub.publish(self.contact_msg)
+        down = sensors.fallen(w, self.profile)
+        if down and not self.fallen:
+            self.falls += 1
+            self.get_logger().warning(f'{self.profile.name} fell at {self.sim_time:.2f} s '
+                                      '(call ~/reset to put it back)')
+        self.fallen = down
+
+    # -- status ----------------------------------------------------------------------
+
+    def _diagnostics(self):
+        wall, sim = time.monotonic(), self.sim_time
+        w0, s0 = self._diag
+        self._diag = (wall, sim)
+        rtf = (sim - s0) / (wall - w0) if wall > w0 else 0.0
+        holding = self.targets.holding(sim)
+        dropped = self.targets.dropped
+        values = {'robot': self.profile.name, 'simulated time (s)': f'{sim:.3f}',
+                  'real-time factor': f'{rtf:.3f}', 'real-time factor asked': f'{self.rtf:g}',
+                  'falls': str(self.falls), 'fallen': str(self.fallen).lower(),
+                  'resets': str(self.resets), 'setpoints accepted': str(self.targets.accepted),
+                  'holding stance': str(holding).lower()}
+        values.update({f'dropped {r}': str(dropped[r]) for r in REASONS})
+        st = DiagnosticStatus(name=f'{self.get_name()}: simulation',
+                              hardware_id=self.get_fully_qualified_name(),
+                              values=[KeyValue(key=k, value=v) for k, v in values.items()])
+        if self.fallen:
+            st.level, st.message = DiagnosticStatus.ERROR, 'fallen: call ~/reset'
+        elif holding and self.targets.accepted:
+            st.level, st.message = DiagnosticStatus.WARN, 'no setpoints: holding the stance'
+        elif self.rtf > 0 and rtf < 0.9 * self.rtf:
+            st.level = DiagnosticStatus.WARN
+            st.message = f'real-time factor {rtf:.2f} of {self.rtf:g}'
+        else:
+            st.level, st.message = DiagnosticStatus.OK, 'running'
+        lost = holding and self.targets.accepted > 0      # setpoints came, then stopped
+        if lost and not self._holding_warned:
+            self.get_logger().warning('no setpoints for the time-out: holding the stance')
+        self._holding_warned = lost
+        arr = DiagnosticArray(status=[st])
+        arr.header.stamp = _stamp(sim)
+        self.diag_pub.publish(arr)
+        return st
+
+
+def main(args=None):
+    return run_node(CpgSim, 'cpg_sim', args)
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,84 @@
+"""What a joint-space leg controller tracks: the latest setpoints, matched by joint name.
+
+``JointTargets`` keeps a target position and velocity for every joint of a robot profile.
+A setpoint message (names, positions, velocities) may carry all joints or some of them
+(a per-leg topic), in any order; it is taken only if every name is one of the robot's, the
+lengths agree and every value is finite; otherwise it is dropped and counted by reason
+(``REASONS``). Positions are clamped to the joints' limits and velocities to
+``max_velocity``, as a drive's own limits would. After ``timeout`` seconds without a
+setpoint the targets are the stance pose at rest (``holding``), until setpoints come again.
+"""
+
+from collections import Counter
+
+import numpy as np
+
+REASONS = ('unknown_names', 'length_mismatch', 'non_finite', 'duplicate_names', 'unusable')
+
+
+class JointTargets:
+    """Targets for the joints ``names`` (the profile's order); ``stance`` (joints,) the
+    pose held before the first setpoint and after a silence of ``timeout`` seconds."""
+
+    def __init__(self, names, stance, timeout=0.5, lower=None, upper=None,
+                 max_velocity=100.0):
+        self.names = list(names)
+        self.index = {n: i for i, n in enumerate(self.names)}
+        self.stance = np.asarray(stance, dtype=float).reshape(-1).copy()
+        n = len(self.names)
+        self.lower = np.full(n, -np.inf) if lower is None else np.asarray(lower, float).ravel()
+        self.upper = np.full(n, np.inf) if upper is None else np.asarray(upper, float).ravel()
+        self.max_velocity = float(max_velocity)
+        self.timeout = float(timeout)
+        self.q = self.stance.copy()
+        self.qd = np.zeros_like(self.q)
+        self.last = None            # time of the last accepted setpoint
+        self.accepted = 0
+        self.dropped = Counter()
+
+    def accept(self, names, positions, velocities, now):
+        """Take a setpoint at time ``now`` (seconds, any clock); True if taken."""
+        try:
+            return self._accept(names, positions, velocities, now)
+        except Exception:  # noqa: BLE001 - a malformed message must never stop the control
+            self.dropped['unusable'] += 1
+            return False
+
+    def _accept(self, names, positions, velocities, now):
+        n = len(names)
+        if len(positions) != n or len(velocities) not in (0, n) or n == 0:
+            self.dropped['length_mismatch'] += 1
+            return False
+        idx = [self.index.get(nm) for nm in names]
+        if any(i is None for i in idx):
+            self.dropped['unknown_names'] += 1
+            return False
+        if len(set(idx)) != n:
+            self.dropped['duplicate_names'] += 1
+            return False
+        q = np.asarray(positions, dtype=float)
+        qd = np.asarray(velocities, dtype=float) if len(velocities) else np.zeros(n)
+        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))):
+            self.dropped['non_finite'] += 1
+            return False
+        self.q[idx] = np.clip(q, self.lower[idx], self.upper[idx])
+        self.qd[idx] = np.clip(qd, -self.max_velocity, self.max_velocity)
+        self.last = now
+        self.accepted += 1
+        return True
+
+    def holding(self, now):
+        """No setpoint yet, or none for ``timeout`` seconds: the stance is held."""
+        return self.last is None or now - self.last > self.timeout
+
+    def current(self, now):
+        """(positions, velocities) to track at ``now``."""
+        if self.holding(now):
+            return self.stance, np.zeros_like(self.stance)
+        return self.q, self.qd
+
+    def reset(self):
+        """Back to the stance (after the robot was put back)."""
+        self.q[:] = self.stance
+        self.qd[:] = 0.0
+        self.last = None

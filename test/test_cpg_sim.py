@@ -1,0 +1,183 @@
+"""cpg_sim: the MuJoCo leg controller as a ROS 2 node.
+
+In process: its topics, the stance it starts in, bad setpoints (fuzzed names, lengths,
+NaN) counted and dropped with nothing non-finite reaching the physics, and ~/reset. As
+processes, in simulated time: cpg_node (robot unitree_go2, trot, use_sim_time) drives
+cpg_sim (publish_clock) and the quadruped walks (issue 12's end-to-end test).
+"""
+
+import math
+import os
+import signal
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from nav_msgs.msg import Odometry
+from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64MultiArray
+from std_srvs.srv import Trigger
+
+from cpg_ros.engine.robot_profile import load_profile
+from cpg_ros.ros.cpg_sim import CpgSim
+from rosharness import Harness
+
+pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module
+
+GO2 = load_profile('unitree_go2')
+
+
+@pytest.fixture
+def sim():
+    node = CpgSim(node_name='cpg_sim_test', parameter_overrides=[
+        Parameter('setpoint_topic', value='/fuzz/joint_setpoints'),
+        Parameter('real_time_factor', value=2.0)])
+    h = Harness(node)
+    h.node = node
+    yield h
+    h.close()
+
+
+def test_it_starts_in_the_stance_on_the_ground_and_publishes(sim):
+    js = sim.collect(JointState, '/joint_states', 100)
+    od = sim.collect(Odometry, '/cpg_sim_test/odom', 100)
+    ct = sim.collect(Float64MultiArray, '/cpg_sim_test/contacts', 100)
+    clock = sim.collect(Clock, '/clock', 100)
+    assert sim.spin_until(lambda: len(js) > 20 and len(od) > 20 and len(ct) > 20, 30.0)
+    assert sim.spin_until(lambda: sim.node.sim_time > 1.5, 60.0)    # settled on its feet
+    assert clock and list(js[-1].name) == GO2.joint_names()
+    # the stance, sagging under the robot's weight by what kp 100 allows (about 0.05 rad)
+    assert np.allclose(js[-1].position, GO2.stance_pose().reshape(-1), atol=0.1)
+    z = od[-1].pose.pose.position.z
+    assert abs(z - GO2.body_height) < 0.03              # standing at the profile's height
+    forces = np.array(ct[-1].data)
+    assert forces.shape == (4,) and np.all(forces > 0.1 * GO2.mass * 9.81 / 4)
+    assert forces.sum() == pytest.approx(GO2.mass * 9.81, rel=0.15)   # carrying its weight
+    assert not sim.node.fallen and sim.node.targets.holding(sim.node.sim_time)
+
+
+def test_bad_setpoints_are_dropped_and_the_physics_stays_finite(sim):
+    """Fuzzed setpoints on the wire: unknown and duplicate names, wrong lengths, NaN and
+    inf. Every one is counted and dropped, no joint state is non-finite, and the node goes
+    on stepping; then a good setpoint is taken."""
+    pub = sim.probe.create_publisher(JointState, '/fuzz/joint_setpoints', 10)
+    rng = np.random.default_rng(11)
+    names = GO2.joint_names()
+    sent = 0
+    for k in range(300):
+        m = JointState()
+        kind = k % 5
+        m.name = list(names)
+        m.position = list(GO2.stance_pose().reshape(-1))
+        if kind == 0:
+            m.name[int(rng.integers(12))] = 'tail_joint'
+        elif kind == 1:
+            m.position = m.position[:int(rng.integers(0, 12))]
+        elif kind == 2:
+            m.position[int(rng.integers(12))] = [math.nan, math.inf, -math.inf][k % 3]
+        elif kind == 3:
+            m.velocity = [0.0] * int(rng.integers(1, 12))
+        else:
+            m.name = m.name[:6] + m.name[:6]
+        pub.publish(m)
+        sent += 1
+        sim.spin_for(0.002)
+    node = sim.node
+    sim.spin_for(1.0)
+    # best effort, depth 10: the middleware may lose some of the burst; all that came
+    # were dropped
+    assert sum(node.targets.dropped.values()) > 0.5 * sent
+    assert node.targets.accepted == 0
+    for reason in ('unknown_names', 'length_mismatch', 'non_finite', 'duplicate_names'):
+        assert node.targets.dropped[reason] > 0
+    d = node.world.data
+    q, qd, tau = np.array(d.qpos), np.array(d.qvel), np.array(d.ctrl)
+    assert np.all(np.isfinite(q)) and np.all(np.isfinite(qd)) and np.all(np.isfinite(tau))
+    t0 = node.sim_time
+    assert sim.spin_until(lambda: node.sim_time > t0 + 0.2, 30.0)       # still stepping
+    good = JointState(name=names, position=list(GO2.stance_pose().reshape(-1)))
+    pub.publish(good)
+    assert sim.spin_until(lambda: node.targets.accepted == 1, 30.0)
+
+
+def test_reset_puts_it_back(sim):
+    node = sim.node
+    assert sim.spin_until(lambda: node.sim_time > 0.2, 30.0)
+    d = node.world.data
+    d.qpos[0] += 1.0                              # shove it a metre along
+    d.qpos[2] = 0.05                              # and onto its belly
+    assert sim.spin_until(lambda: node.fallen, 30.0) and node.falls == 1
+    res = sim.call(Trigger, '/cpg_sim_test/reset')
+    assert res.success and not node.fallen and node.resets == 1
+    pos, _ = node.world.base()
+    assert abs(pos[0]) < 1e-9 and pos[2] > GO2.fall_height
+
+
+def start(argv):
+    return subprocess.Popen([str(a) for a in argv], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True, env=os.environ.copy())
+
+
+def stop(proc):
+    proc.send_signal(signal.SIGINT)
+    try:
+        _, err = proc.communicate(timeout=20)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        _, err = proc.communicate()
+    return proc.returncode, err
+
+
+def test_cpg_node_walks_the_simulated_go2_in_simulated_time():
+    """cpg_node (robot unitree_go2, trot at 2 strides/s, use_sim_time) and cpg_sim
+    (publish_clock), each as its own process: over 10 simulated strides after the
+    standing start, ~/odom shows the body moved forward by more than one body length
+    (0.387 m) without a fall, and /joint_states tracks the setpoints within 0.15 rad RMS
+    on every joint (kp 100, kd 2: the profile's gains)."""
+    node = start([sys.executable, '-m', 'cpg_ros.ros.cpg_node', '--ros-args', '-p',
+                  'robot:=unitree_go2', '-p', 'gait:=trot', '-p', 'stride_frequency_hz:=2.0',
+                  '-p', 'use_sim_time:=true'])
+    sim = start([sys.executable, '-m', 'cpg_ros.ros.cpg_sim', '--ros-args', '-p',
+                 'robot:=unitree_go2'])
+    h = Harness()
+    try:
+        od = h.collect(Odometry, '/cpg_sim/odom', 1000)
+        js = h.collect(JointState, '/joint_states', 1000)
+        sp = h.collect(JointState, '/cpg_node/joint_setpoints', 1000)
+
+        def sim_time(msgs):
+            s = msgs[-1].header.stamp
+            return s.sec + 1e-9 * s.nanosec
+        # the setpoints flow (cpg_node configured and follows /clock), then the start
+        assert h.spin_until(lambda: len(sp) > 50 and len(od) > 50, 120.0), \
+            sim.stderr.read() if sim.poll() is not None else 'no setpoints or odometry'
+        h.spin_for(1.5 / 2.0 + 1.0)             # the standing start: over 2 strides
+        t0 = sim_time(od)
+        x0 = od[-1].pose.pose.position.x
+        del js[:], sp[:]
+        assert h.spin_until(lambda: sim_time(od) >= t0 + 10 / 2.0, 120.0)
+        x1 = od[-1].pose.pose.position.x
+        zs = [m.pose.pose.position.z for m in od if sim_time([m]) >= t0]
+    finally:
+        h.close()
+        codes = [stop(p) for p in (sim, node)]
+    assert x1 - x0 > GO2.body_length, (x0, x1)
+    assert min(zs) > GO2.fall_height
+    # tracking: each joint state against the setpoint in force at its stamp
+    ts = np.array([m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec for m in sp])
+    q_set = np.array([m.position for m in sp])
+    err = []
+    for m in js:
+        t = m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec
+        k = np.searchsorted(ts, t) - 1
+        if 0 <= k < len(ts) - 1:
+            err.append(np.array(m.position) - q_set[k])
+    err = np.array(err)
+    assert len(err) > 500
+    rms = np.sqrt(np.mean(err ** 2, axis=0))
+    assert np.all(rms < 0.15), rms
+    for code, err_text in codes:
+        assert code == 0, err_text[-2000:]
