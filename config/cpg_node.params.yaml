@@ -3,7 +3,8 @@
 # `/**` applies it to the node whatever its name and namespace. Ranges and meanings: README.
 /**:
   ros__parameters:
-    legs: 4                     # even, 2..200, read-only
+    robot: ''                   # a profile (unitree_go2) or a path; empty: the cells' signals
+    legs: 4                     # even, 2..200, read-only (with a robot: the profile's)
     gait: walk                  # a gait of the library for `legs`, or stand
     gaits_file: ''              # empty: the package's config/gaits.yaml; read-only
     rate_hz: 200.0              # 1..2000

@@ -96,13 +96,14 @@ def test_leg_phases_run_on_through_a_switch_and_give_the_profiles_duty_factors(r
     sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
 
     def duty_over(strides):
-        """Per leg, the stance share of its strides, touch-down to touch-down, in samples
-        (one a tick, 400 Hz: 200 a stride); the mean over the whole strides of
-        ``strides`` strides of messages."""
+        """Per leg, the stance share of its strides, touch-down to touch-down, the mean
+        over the whole strides of ``strides`` strides of messages. Timed by the legs'
+        mean unwrapped phase, which in a steady gait runs at the stride frequency (so a
+        tick skipped on a loaded machine does not count as time lost)."""
         del ph[:], sp[:]
         assert rig.spin_until(lambda: len(ph) >= strides * 400 / FREQ, 60.0)
-        _, s = phases(ph)
-        t = np.arange(len(s), dtype=float)
+        p, s = phases(ph)
+        t = unwrap(p).mean(axis=1)
         out = []
         for leg in range(4):
             down = t[1:][np.diff(s[:, leg]) > 0]      # touch-downs

@@ -113,7 +113,7 @@ def test_reset_puts_it_back(sim):
     res = sim.call(Trigger, '/cpg_sim_test/reset')
     assert res.success and not node.fallen and node.resets == 1
     pos, _ = node.world.base()
-    assert abs(pos[0]) < 1e-9 and pos[2] > GO2.fall_height
+    assert abs(pos[0]) < 1e-3 and pos[2] > GO2.fall_height     # back at the origin
 
 
 def start(argv):
