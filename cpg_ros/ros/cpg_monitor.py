@@ -3,9 +3,9 @@
 
 The rhythm joint of each leg is the joint whose name ends in ``joint_suffix``; legs are
 taken in the order of the first accepted message. Samples are timed by their header stamps.
-Input checking: ``cpg_ros.analysis.joint_stream``; estimation:
-``cpg_ros.analysis.phase_tracking``; naming: ``cpg_ros.analysis.gait_recognition``. The
-message callback only validates and stores (O(joints)); the estimate runs on a timer.
+The node wires ROS to ``cpg_ros.analysis.gait_monitor.GaitMonitor`` (input checking,
+estimate, naming; the same code ``cpg analyze-bag`` runs over a bag). The message callback
+only validates and stores (O(joints)); the estimate runs on a timer.
 """
 
 import math
@@ -23,15 +23,15 @@ from rclpy.validate_topic_name import validate_topic_name
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray, MultiArrayDimension, String
 
-from cpg_ros.analysis.gait_recognition import STAND, UNKNOWN, GaitRecognizer, waveform_difference
-from cpg_ros.analysis.joint_stream import HANDLED, REASONS, JointStream
+from cpg_ros.analysis.gait_monitor import GaitMonitor
+from cpg_ros.analysis.gait_recognition import UNKNOWN, waveform_difference
+from cpg_ros.analysis.joint_stream import HANDLED, REASONS
 from cpg_ros.model import gaits as gait_mod
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
 from cpg_ros.ros.qos import LATCHED
 
 NODE_NAME = 'cpg_monitor'
-STARTUP_S = 20.0          # longest stride (0.05 Hz) before 'unknown' is said without rhythm
 
 
 def _topic_check(value):
@@ -94,11 +94,9 @@ class CpgMonitor(Node):
         self.wall = time.monotonic    # arrival times and staleness (tests may replace it)
         self._warned = {}
         self._last_diag = (Counter(), 0, None)   # counts, received, wall time
-        self.recognizer = None
-        self.last_estimate = self.last_recognition = None
-        self.gait = None
-        self.stream = JointStream(self.suffix, self.window_strides, 0.5 * self.tolerance,
-                                  warn=self._warn, on_layout=self._on_layout)
+        self.core = GaitMonitor(self.suffix, self.window_strides, self.tolerance,
+                                self.stand_amplitude, self.library, warn=self._warn,
+                                on_layout=self._on_layout)
 
         self.pub_phases = self.create_publisher(Float64MultiArray, '~/phases', 10)
         self.pub_freq = self.create_publisher(Float64, '~/frequency', 10)
@@ -129,14 +127,12 @@ class CpgMonitor(Node):
                 self.stand_amplitude = float(p.value)
             elif p.name == 'tolerance':
                 self.tolerance = float(p.value)
-                if self.recognizer is not None:
-                    self.recognizer.tolerance = self.tolerance
             elif p.name == 'publish_rate_hz':
                 self.publish_rate = float(p.value)
                 self.timer.cancel()
                 self.destroy_timer(self.timer)
                 self.timer = self.create_timer(1.0 / self.publish_rate, self.on_timer)
-        self.stream.set_window(self.window_strides, 0.5 * self.tolerance)
+        self.core.configure(self.window_strides, self.tolerance, self.stand_amplitude)
 
     # ---------------------------------------------------------------- input
     def _warn(self, key, text):
@@ -150,21 +146,36 @@ class CpgMonitor(Node):
         self.get_logger().warning(f'{self.input_topic}: {text}')
 
     def _on_layout(self, legs):
-        n = len(legs)
-        self.recognizer = (GaitRecognizer(n, self.tolerance, self.library)
-                           if n >= 2 and n % 2 == 0 else None)
-        self.last_estimate = self.last_recognition = None
-        self.gait = None
-        self.get_logger().info(f'{n} legs: {", ".join(legs)}')
+        self.get_logger().info(f'{len(legs)} legs: {", ".join(legs)}')
 
     def on_joint_state(self, msg):
         """Validate and store one sample (``JointStream.add``). Never raises on content."""
-        self.stream.add(msg.name, msg.position, len(msg.velocity), len(msg.effort),
-                        stamp_seconds(msg.header.stamp), self.wall())
+        self.core.add(msg.name, msg.position, len(msg.velocity), len(msg.effort),
+                      stamp_seconds(msg.header.stamp), self.wall())
+
+    @property
+    def stream(self):
+        return self.core.stream
 
     @property
     def legs(self):
-        return self.stream.legs
+        return self.core.legs
+
+    @property
+    def recognizer(self):
+        return self.core.recognizer
+
+    @property
+    def gait(self):
+        return self.core.gait
+
+    @property
+    def last_estimate(self):
+        return self.core.last_estimate
+
+    @property
+    def last_recognition(self):
+        return self.core.last_recognition
 
     @property
     def tracker(self):
@@ -176,55 +187,20 @@ class CpgMonitor(Node):
 
     # ---------------------------------------------------------------- estimate
     def on_timer(self):
-        stream = self.stream
-        if stream.tracker is None:
+        """One tick of ``GaitMonitor.step`` on the arrival clock; publish what it says."""
+        tick = self.core.step(self.wall())
+        if tick is None:
             return
-        now = self.wall()
-        if stream.stale(now):
-            if self.gait is not None:
-                self._set_gait(UNKNOWN)
-            self.last_estimate = None
-            return
-        est = stream.tracker.estimate()
-        self.last_estimate = est
-        if est.samples >= 4 and np.all(est.swings < self.stand_amplitude):
-            self.last_recognition = self.recognizer.recognize(
-                est.phases, est.swings, self.stand_amplitude) if self.recognizer else None
-            stream.restarted = False
-            self._set_gait(STAND)
-            return
-        if not est.ok:
-            # at start and after a reset, give the rhythm time to show before 'unknown'
-            waited = now - (stream.first_arrival or now)
-            if est.reason != 'waiting for samples' and (not stream.restarted
-                                                        or waited > STARTUP_S):
-                self.last_recognition = None
-                self._set_gait(UNKNOWN)
-            return
-        stream.restarted = False
-        if not (np.all(np.isfinite(est.phases)) and math.isfinite(est.frequency)):
-            return
-        legs = len(self.legs)
-        msg = Float64MultiArray()
-        msg.layout.dim = [MultiArrayDimension(label='legs', size=legs, stride=legs)]
-        msg.data = [float(v) for v in est.phases]
-        self.pub_phases.publish(msg)
-        self.pub_freq.publish(Float64(data=float(est.frequency)))
-        if self.recognizer is None:
-            self._set_gait(UNKNOWN)
-            return
-        rec = self.recognizer.recognize(est.phases, est.swings, self.stand_amplitude)
-        self.last_recognition = rec
-        # hysteresis: keep a named gait while it stays within 1.2 x the tolerance
-        if (rec.name == UNKNOWN and self.gait not in (None, UNKNOWN, STAND)
-                and rec.nearest == self.gait and rec.nearest_distance <= 1.2 * self.tolerance):
-            return
-        self._set_gait(rec.name)
-
-    def _set_gait(self, name):
-        if name != self.gait:
-            self.gait = name
-            self.pub_gait.publish(String(data=name))
+        if tick.published:
+            est = tick.estimate
+            legs = len(self.legs)
+            msg = Float64MultiArray()
+            msg.layout.dim = [MultiArrayDimension(label='legs', size=legs, stride=legs)]
+            msg.data = [float(v) for v in est.phases]
+            self.pub_phases.publish(msg)
+            self.pub_freq.publish(Float64(data=float(est.frequency)))
+        if tick.changed:
+            self.pub_gait.publish(String(data=tick.gait))
 
     # ---------------------------------------------------------------- diagnostics
     def diagnostics(self):
