@@ -1,4 +1,5 @@
-"""``cpg plot``: pictures of a gait and of a gait switch, from the pattern generator.
+"""``cpg plot`` and ``cpg analyze-bag --png``: pictures of a gait and of a gait switch (from
+the pattern generator), and of the gait over time in a recorded stream.
 
 * ``gait_figure``: the classic gait diagram (per leg, stance and swing bars over the strides,
   legs laid out as in Tables 1-2 of the paper: front pair on top, left | right) above the
@@ -7,6 +8,8 @@
 * ``switch_figure``: the hip signals around a switch and every leg's phase relative to leg 1
   at each of leg 1's upward crossings (``switch_metrics.run_switch``), against the two
   gaits' patterns.
+* ``timeline_figure``: the phases, frequency and gait names over time found in a stream
+  (``gait_segments``), for ``cpg analyze-bag --png``.
 
 Stance is the part of the cycle where the hip signal is *decreasing* (the leg sweeps back;
 the sign of the published hip velocity), swing where it rises. The signals are the ones
@@ -221,3 +224,47 @@ def switch_figure(library, legs, src, dst, out, rate_hz=200.0, before=2.0, after
                  f'the steady {dst}\'s (grey: steering, then release)', fontsize=10)
     fig.savefig(out)
     return tr
+
+
+def timeline_figure(timeline, out, title=''):
+    """Write the gait over time of a stream (``gait_segments.analyze``) to ``out``: every
+    leg's phase relative to the first leg at each tick, the stride frequency below, and the
+    named segments shaded across both with their names; time in s from the first stamp."""
+    legs = timeline.legs
+    labels = [short_name(leg) for leg in legs]
+    colours = _colours(max(len(legs), 1))
+    t0 = timeline.first_stamp or 0.0
+    fig = _figure(11.0, 6.0)
+    ax_ph, ax_f = fig.subplots(2, 1, sharex=True, gridspec_kw={'height_ratios': [3, 1.4]})
+    fig.subplots_adjust(left=0.08, right=0.88, top=0.84, bottom=0.1, hspace=0.12)
+    shades = ('0.93', '0.84')
+    for i, seg in enumerate(timeline.segments):
+        a, b = seg.start - t0, seg.end - t0
+        for ax in (ax_ph, ax_f):
+            ax.axvspan(a, b, color=shades[i % 2], lw=0, zorder=0)
+        ax_ph.text(0.5 * (a + b), 1.02, seg.name, ha='center', va='bottom', fontsize=7,
+                   rotation=90 if b - a < 0.06 * max(timeline.last_stamp - t0, 1e-9) else 0,
+                   transform=ax_ph.get_xaxis_transform(), clip_on=False)
+    rows = [(r.t - t0, r.phases, r.frequency) for r in timeline.ticks if r.phases]
+    if rows:
+        t = np.array([r[0] for r in rows])
+        width = min(len(r[1]) for r in rows)
+        ph = np.array([r[1][:width] for r in rows])
+        for leg in range(1, width):
+            ax_ph.plot(t, _wrap_phase(ph[:, leg]), '.', ms=3, color=colours[leg],
+                       label=labels[leg] if leg < len(labels) else str(leg + 1))
+        ax_f.plot(t, [r[2] for r in rows], '.', ms=3, color='k')
+    ax_ph.set_ylim(-0.1, 1.0)
+    ax_ph.set_ylabel(f'phase rel. to {labels[0] if labels else "leg 1"} (cycles)',
+                     fontsize=9)
+    ax_ph.legend(loc='upper left', bbox_to_anchor=(1.0, 1.0), fontsize=8, frameon=False)
+    ax_f.set_ylabel('stride frequency (Hz)', fontsize=9)
+    ax_f.set_xlabel(f'time (s) from the first stamp, {t0:.3f}', fontsize=9)
+    for ax in (ax_ph, ax_f):
+        ax.grid(True, alpha=0.3)
+        ax.tick_params(labelsize=8)
+        ax.set_xlim(0.0, max((timeline.last_stamp or t0) - t0, 1e-9))
+    fig.suptitle(_wrap(f'{title};  the gait as cpg_monitor names it (shaded: segments)'
+                       if title else 'the gait as cpg_monitor names it (shaded: segments)'),
+                 fontsize=10, y=0.99)
+    fig.savefig(out)
