@@ -24,10 +24,13 @@
   <exec_depend>python3-yaml</exec_depend>
   <!-- for `cpg plot` only (imported there, lazily) -->
   <exec_depend>python3-matplotlib</exec_depend>
+  <!-- `cpg record` and `cpg analyze-bag` also need rosbags, from pip (no rosdep key is
+       listed here: see the README and requirements.txt) -->
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>builtin_interfaces</test_depend>
+  <test_depend>nav_msgs</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

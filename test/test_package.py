@@ -14,6 +14,9 @@ PACKAGE = REPO / 'cpg_ros'
 ROSDEP = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'yaml': 'python3-yaml',
           'matplotlib': 'python3-matplotlib', 'pytest': 'python3-pytest'}
 LOCAL_TEST_MODULES = {'rosharness', 'conftest'}
+# modules from pip only, with no rosdep key in package.xml (README: Bags): the distribution
+# pinned in requirements.txt; the package imports them lazily, inside the functions using them
+PIP_ONLY = {'rosbags': 'rosbags'}
 
 
 def imports(path):
@@ -39,7 +42,8 @@ def third_party(paths):
     for path in paths:
         for name in imports(path):
             top = name.split('.')[0]
-            if top in sys.stdlib_module_names or top == 'cpg_ros' or top in LOCAL_TEST_MODULES:
+            if (top in sys.stdlib_module_names or top == 'cpg_ros' or top in LOCAL_TEST_MODULES
+                    or top in PIP_ONLY):
                 continue
             out.setdefault(ROSDEP.get(top, top), set()).add(path.name)
     return out
@@ -56,6 +60,26 @@ def test_every_import_of_the_tests_is_a_dependency():
     have = depends(['exec_depend', 'test_depend'])
     missing = {k: sorted(v) for k, v in needed.items() if k not in have}
     assert not missing, f'add to package.xml as <test_depend>: {missing}'
+
+
+def test_pip_only_modules_are_pinned_and_imported_lazily():
+    """rosbags: pinned in requirements.txt (and the same pin in the error that names it),
+    never imported at a module's top level, so that nothing else needs it."""
+    from cpg_ros.analysis.bags import ROSBAGS
+    pins = [ln.strip() for ln in (REPO / 'requirements.txt').read_text().splitlines()]
+    for module, dist in PIP_ONLY.items():
+        pin = [ln for ln in pins if ln.startswith(f'{dist}==')]
+        assert len(pin) == 1, f'pin {dist} in requirements.txt'
+        if module == 'rosbags':
+            assert ROSBAGS == pin[0]
+    eager = []
+    for path in PACKAGE.rglob('*.py'):
+        tree = ast.parse(path.read_text(encoding='utf-8'))
+        for node in tree.body:
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import) else
+                     [node.module or ''] if isinstance(node, ast.ImportFrom) else [])
+            eager += [(path.name, n) for n in names if n.split('.')[0] in PIP_ONLY]
+    assert not eager
 
 
 LAYERS = ('model', 'engine', 'analysis', 'ros')

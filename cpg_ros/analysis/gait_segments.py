@@ -8,12 +8,11 @@ as a silent topic does live). A run of ticks giving the same name is a ``Segment
 
 * ``start``: the stamp of the tick that first gave the name (when the monitor would have
   said it); ``end``: the next segment's start (or the last sample's stamp);
-* ``onset``: how far back the first naming's evidence reaches: its estimate's newest
-  sample minus the whole strides the phases rested on (one stride for ``stand``); the
-  pattern held from about then;
-* ``phases``: the circular mean of the leg phases of its ticks (Table 4 convention,
-  relative to the first leg), ``spread`` the largest distance of a tick's phases from it;
-  ``frequency``: the median of its ticks' stride frequencies, Hz.
+* ``phases``: the circular mean of the leg phases of its settled ticks, those from one
+  stride after its start on (all, if it is shorter): their newest stride is the gait's
+  alone (Table 4 convention, relative to the first leg); ``spread``: the largest distance
+  of a settled tick's phases from it; ``frequency``: the median of their stride
+  frequencies, Hz.
 
 ``legs`` gives the leg order (cell order of the paper: left and right of the rearmost pair
 first); by default it is the order of the first message, as for the monitor.
@@ -41,7 +40,6 @@ class Segment:
     name: str
     kind: str                       # primary, secondary, stand, unknown
     legs: list
-    onset: float
     phases: Optional[list] = None
     frequency: Optional[float] = None
     spread: Optional[float] = None
@@ -54,7 +52,7 @@ class Segment:
         return (self.end - self.start) * self.frequency if self.frequency else 0.0
 
     def as_dict(self):
-        return {'start': self.start, 'end': self.end, 'onset': self.onset, 'name': self.name,
+        return {'start': self.start, 'end': self.end, 'name': self.name,
                 'kind': self.kind, 'legs': list(self.legs), 'phases': self.phases,
                 'frequency': self.frequency, 'strides': self.strides, 'spread': self.spread,
                 'ticks': self.ticks, 'library_gaits': list(self.library_gaits)}
@@ -102,14 +100,6 @@ def _reorder(names, positions, wanted):
     chosen = set(first)
     idx = first + [i for i in range(len(names)) if i not in chosen]
     return [names[i] for i in idx], [positions[i] for i in idx]
-
-
-def _onset(tick):
-    est = tick.estimate
-    if est is None or not est.ok or not est.frequency > 0:
-        return tick.t
-    strides = 1 if tick.gait == 'stand' else max(int(est.strides), 1)
-    return float(est.t - strides / est.frequency)
 
 
 def analyze(samples, suffix='_hip', rate_hz=10.0, window_strides=3.0, tolerance=0.05,
@@ -199,10 +189,13 @@ def _segments(ticks, last):
             kind = getattr(rec, 'kind', 'primary')
         nxt = runs[i + 1][0].t if i + 1 < len(runs) else max(last, run[-1].t)
         end = nxt if nxt >= head.t else run[-1].t
-        est_rows = [t.estimate for t in run if t.published and t.estimate is not None]
-        seg = Segment(head.t, end, head.gait, kind, legs, _onset(head), ticks=len(run),
+        timed = [(t.t, t.estimate) for t in run if t.published and t.estimate is not None]
+        seg = Segment(head.t, end, head.gait, kind, legs, ticks=len(run),
                       library_gaits=list(getattr(rec, 'library_gaits', []) or []))
-        if est_rows:
+        if timed:
+            # settled: from one stride after the start, the newest stride is the gait's alone
+            period = 1.0 / float(np.median([e.frequency for _, e in timed]))
+            est_rows = [e for t, e in timed if t >= head.t + period] or [e for _, e in timed]
             rows = np.array([e.phases for e in est_rows])
             mean = _circular_mean(rows)
             mean[0] = 0.0
@@ -217,13 +210,13 @@ def describe(timeline, t0=None):
     """Text lines: one per segment, times in s from ``t0`` (default the first stamp)."""
     t0 = timeline.first_stamp if t0 is None else t0
     labels = [short_name(leg) for leg in timeline.legs]
-    head = '   start      end   onset  strides  gait               frequency  phases'
+    head = '   start      end  strides  gait               frequency  phases'
     if labels:
         head += ' ' + ' '.join(f'{lb:>5}' for lb in labels)
     lines = [head]
     for s in timeline.segments:
         freq = f'{s.frequency:7.3f} Hz' if s.frequency else '         -'
         ph = ' '.join(f'{round(v, 3) % 1.0:5.3f}' for v in s.phases) if s.phases else '-'
-        lines.append(f'{s.start - t0:8.2f} {s.end - t0:8.2f} {s.onset - t0:7.2f} '
-                     f'{s.strides:8.1f}  {s.name:<18} {freq}  {ph}')
+        lines.append(f'{s.start - t0:8.2f} {s.end - t0:8.2f} {s.strides:8.1f}  '
+                     f'{s.name:<18} {freq}  {ph}')
     return lines

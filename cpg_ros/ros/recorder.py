@@ -109,15 +109,25 @@ class Definitions:
         if msgtype in self.installed.fielddefs or msgtype in seen:
             return
         seen.add(msgtype)
-        from ament_index_python.packages import get_package_share_directory
         pkg, kind, name = msgtype.split('/')
-        path = Path(get_package_share_directory(pkg)) / kind / f'{name}.msg'
-        typs = self.typesys.get_types_from_msg(path.read_text(encoding='utf-8'), msgtype)
+        text = _msg_file(pkg, kind, name).read_text(encoding='utf-8')
+        typs = self.typesys.get_types_from_msg(text, msgtype)
         for _, fields in typs.values():
             for _, desc in fields:
                 for ref in _references(desc):
                     self._register(ref, seen)
         self.installed.register(typs)
+
+
+def _msg_file(pkg, kind, name):
+    """``<share>/<pkg>/<kind>/<name>.msg`` of the installed package: from the ament index, else
+    beside this Python (a venv of ROS wheels, where AMENT_PREFIX_PATH may be unset)."""
+    from ament_index_python.packages import get_package_share_directory
+    try:
+        share = Path(get_package_share_directory(pkg))
+    except (OSError, LookupError, ValueError):
+        share = Path(sys.prefix) / 'share' / pkg
+    return share / kind / f'{name}.msg'
 
 
 def _references(desc):
@@ -310,7 +320,8 @@ def record(out, topics=None, duration=None, until=None, log=None, warn=None):
     for line in lines:
         (log or print)(line)
     if not rec.counts:
+        waited = time.monotonic() - rec.started
         what = ', '.join(p for p, _ in rec.patterns)
-        raise RecordError(f'no topic matching {what} had a publisher: is cpg_node running? '
-                          f'nothing written')
+        raise RecordError(f'no publisher on any topic to record within {waited:.1f} s (is '
+                          f'cpg_node running? topics: {what}): nothing written')
     return dict(rec.counts)
