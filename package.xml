@@ -31,6 +31,7 @@
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>builtin_interfaces</test_depend>
   <test_depend>nav_msgs</test_depend>
+  <test_depend>python3-setuptools</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

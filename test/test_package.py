@@ -12,7 +12,8 @@ REPO = Path(__file__).resolve().parent.parent
 PACKAGE = REPO / 'cpg_ros'
 # a top-level module and the rosdep key that provides it, where the two names differ
 ROSDEP = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'yaml': 'python3-yaml',
-          'matplotlib': 'python3-matplotlib', 'pytest': 'python3-pytest'}
+          'matplotlib': 'python3-matplotlib', 'pytest': 'python3-pytest',
+          'setuptools': 'python3-setuptools'}
 LOCAL_TEST_MODULES = {'rosharness', 'conftest'}
 # modules from pip only, with no rosdep key in package.xml (README: Bags): the distribution
 # pinned in requirements.txt; the package imports them lazily, inside the functions using them
