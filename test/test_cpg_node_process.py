@@ -157,6 +157,7 @@ def test_colcon_build_and_run_through_the_ament_index(tmp_path, monkeypatch):
     assert exe.is_file() and os.access(exe, os.X_OK)
     share = Path(get_package_share_directory('cpg_ros'))
     assert (share / 'config' / 'gaits.yaml').is_file() and (share / 'package.xml').is_file()
+    assert (share / 'config' / 'foxglove' / 'cpg.json').is_file()   # the Foxglove layout
     site = next(prefix.glob('lib/python3*/site-packages'))
     env = os.environ.copy()
     env['AMENT_PREFIX_PATH'] = str(prefix)
