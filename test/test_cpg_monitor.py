@@ -371,6 +371,48 @@ def test_bursts_counted_and_handled(node):
     assert cap.gait == ['trot']
 
 
+def test_analyze_bag_names_as_the_node_does(node):
+    """One stream (trot, bound, walk+, 4 s each, and a 3 s gap) through the node's callbacks
+    with its timer at 10 Hz of the stamps, and through ``gait_segments.analyze`` (what
+    ``cpg analyze-bag`` runs): the same names at the same ticks, since both run
+    ``GaitMonitor``."""
+    from types import SimpleNamespace
+    from cpg_ros.analysis import gait_segments
+    clock = [0.0]
+    node.wall = lambda: clock[0]
+    told = []
+    node.pub_gait.publish = lambda m: told.append((clock[0], m.data))
+    chain = [[0, 0.5, 0.5, 0], [0, 0, 0.5, 0.5], [0, 0.5, 0.25, 0.75]]
+    samples = []
+    for k in range(1200):
+        t = 500.0 + k / 100 + (3.0 if k >= 800 else 0.0)
+        ph = chain[min(k // 400, 2)]
+        hips = [0.3 * np.sin(2 * np.pi * (2.0 * (t - 500.0) + p)) for p in ph]
+        names = [n for leg in LEGS4 for n in (f'{leg}_hip', f'{leg}_knee')]
+        samples.append(SimpleNamespace(names=names,
+                                       positions=[v for h in hips for v in (h, -h)],
+                                       n_velocity=0, n_effort=0, stamp=t, received=t))
+    tl = gait_segments.analyze(samples, rate_hz=10.0)
+    next_t, last = None, None
+    for smp in samples:
+        while next_t is not None and next_t <= smp.stamp:
+            clock[0] = next_t
+            node.on_timer()
+            next_t += 0.1
+        clock[0] = smp.stamp
+        m = joint_state(smp.stamp, LEGS4, smp.positions[::2], smp.positions[1::2])
+        node.on_joint_state(m)
+        last = smp.stamp
+        next_t = smp.stamp + 0.1 if next_t is None else next_t
+    clock[0] = last
+    node.on_timer()
+    assert [s.name for s in tl.segments] == [n for _, n in told]
+    assert [s.start for s in tl.segments] == pytest.approx([t for t, _ in told], abs=1e-9)
+    names = [n for _, n in told]
+    assert names[0] == 'trot' and 'bound' in names and names[-1] == 'walk+'
+    assert 'unknown' in names[names.index('bound'):]         # the gap: stale input
+
+
 def test_stale_input_becomes_unknown(node):
     """No input for max(2 s, 2 strides) of arrival time: unknown, and the input WARNs."""
     cap = Capture(node)
