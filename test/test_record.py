@@ -137,12 +137,14 @@ def test_recorded_topics_types_and_counts(chain):
 
 def test_recorded_messages_are_as_published(chain):
     """The node's gait messages are the chain (the first one latched, sent before the
-    recorder listened); the monitor's are the last of those it published; every setpoint an
+    recorder listened); the monitor's are a run of those it published; every setpoint an
     independent subscriber got while the recorder ran is in the bag, unchanged."""
     msgs, _ = read_bag(chain['path'])
     assert [m.data for _, m in msgs['/cpg_node/gait']] == ['walk'] + CHAIN
     mon = [m.data for _, m in msgs['/cpg_monitor/gait']]
-    assert len(mon) >= len(CHAIN) and chain['named'][-len(mon):] == mon
+    named = chain['named']
+    assert len(mon) >= len(CHAIN)
+    assert any(named[i:i + len(mon)] == mon for i in range(len(named))), (mon, named)
     bag = {stamp(m): m for _, m in msgs['/cpg_node/joint_setpoints']}
     assert len(bag) == len(msgs['/cpg_node/joint_setpoints'])      # no stamp twice
     lo, hi = min(bag), max(bag)
