@@ -184,9 +184,9 @@ def test_analyze_bag_gives_the_switch_times_and_names(chain, capsys):
         assert 0.0 < lag <= 3.0, (g, lag)
         assert err_ph < 0.005, (g, seg['phases'])
         assert seg['frequency'] == pytest.approx(FREQ, rel=0.01)
-    live = [n for i, n in enumerate(chain['named']) if i == 0 or chain['named'][i - 1] != n]
-    steady_live = [n for n in live if n in {p.name for p in want}]
-    assert [s['name'] for s in steady] == steady_live[-len(steady):]
+    live = [n for n in chain['named'] if n in {p.name for p in want}]
+    live = [n for i, n in enumerate(live) if i == 0 or live[i - 1] != n]
+    assert [s['name'] for s in steady] == live[-len(steady):]
 
 
 def _path_value(msg, path):
