@@ -98,9 +98,11 @@ def chain(tmp_path_factory, ros):
                             and rec.counts['/cpg_monitor/phases'] > 0), (rec.counts, warns)
             h.spin_for(DWELL)                                   # the default walk
             for g in CHAIN:
+                called = node.get_clock().now().nanoseconds * 1e-9
                 res = h.call(Trigger, f'/cpg_node/set_gait/{g}')
+                answered = node.get_clock().now().nanoseconds * 1e-9
                 assert res.success, res.message
-                switches.append(g)
+                switches.append((g, called, answered))   # the switch is in between
                 h.spin_for(DWELL)
             stop.set()
             th.join(30)
@@ -161,9 +163,10 @@ def test_recorded_messages_are_as_published(chain):
 
 def test_analyze_bag_gives_the_switch_times_and_names(chain, capsys):
     """Offline over the recorded setpoints (timed by their stamps): the steady segments are
-    the chain's Table 1 patterns; each is named within 3 strides after its switch (the
-    node's ~/gait message in the same bag), with the phases of Table 1 within 0.005 cycle;
-    the same names the live monitor gave."""
+    the chain's Table 1 patterns; each is named after its switch and within 3 strides of
+    it (the switch: between the service call and its answer, on the node clock; the node's
+    ~/gait message in the same bag was received after the call), with the phases of
+    Table 1 within 0.005 cycle; the same names the live monitor gave."""
     rc = cli.main(['analyze-bag', str(chain['path']), '--json'])
     out, err = capsys.readouterr()
     assert rc == 0, err
@@ -175,13 +178,17 @@ def test_analyze_bag_gives_the_switch_times_and_names(chain, capsys):
     want = [lib.get(4, g).pattern for g in gaits]
     assert [s['name'] for s in steady] == [p.name for p in want], res['segments']
     msgs, _ = read_bag(chain['path'])
-    switch_t = [t * 1e-9 for t, _ in msgs['/cpg_node/gait']]
-    for seg, pattern, t_sw, g in zip(steady[1:], want[1:], switch_t[1:], gaits[1:]):
-        lag = (seg['start'] - t_sw) * FREQ
+    in_bag = [t * 1e-9 for t, _ in msgs['/cpg_node/gait']][1:]
+    for seg, pattern, (g, called, answered), t_bag in zip(steady[1:], want[1:],
+                                                          chain['switches'], in_bag):
+        lag = (seg['start'] - answered) * FREQ
         err_ph = float(np.max(circular_distance(seg['phases'], pattern.leg_phases)))
-        print(f'{g:>6} -> {seg["name"]:<6} named {lag:.2f} strides after the switch, phase '
-              f'error {err_ph:.5f} cycle, {seg["frequency"]:.4f} Hz')
-        assert 0.0 < lag <= 3.0, (g, lag)
+        print(f'{g:>6} -> {seg["name"]:<6} named {lag:.2f} strides after the switch was '
+              f'answered ({(answered - called) * FREQ:.2f} strides after the call; in the '
+              f'bag {(t_bag - called) * FREQ:.2f}), phase error {err_ph:.5f} cycle, '
+              f'{seg["frequency"]:.4f} Hz')
+        assert t_bag > called and seg['start'] > called, g
+        assert lag <= 3.0, (g, lag)
         assert err_ph < 0.005, (g, seg['phases'])
         assert seg['frequency'] == pytest.approx(FREQ, rel=0.01)
     live = [n for n in chain['named'] if n in {p.name for p in want}]
