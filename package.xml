@@ -28,8 +28,12 @@
   <exec_depend>python3-yaml</exec_depend>
   <!-- for `cpg plot` only (imported there, lazily) -->
   <exec_depend>python3-matplotlib</exec_depend>
+  <!-- `cpg_sim` and `cpg sim` also need mujoco, `cpg record` and `cpg analyze-bag`
+       rosbags, both from pip (no rosdep key is listed here: see the README and
+       requirements.txt) -->
 
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-setuptools</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

@@ -12,10 +12,13 @@ REPO = Path(__file__).resolve().parent.parent
 PACKAGE = REPO / 'cpg_ros'
 # a top-level module and the rosdep key that provides it, where the two names differ
 ROSDEP = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'yaml': 'python3-yaml',
-          'matplotlib': 'python3-matplotlib', 'pytest': 'python3-pytest'}
+          'matplotlib': 'python3-matplotlib', 'pytest': 'python3-pytest',
+          'setuptools': 'python3-setuptools'}
 LOCAL_TEST_MODULES = {'rosharness', 'conftest'}
-# from pip on a ROS install too (no rosdep key): the README says how to install them
-PIP_ONLY = {'mujoco'}
+# modules from pip only, with no rosdep key in package.xml (README: cpg_sim, Bags): module
+# -> the distribution pinned in requirements.txt; the package imports them lazily, inside
+# the functions using them
+PIP_ONLY = {'mujoco': 'mujoco', 'rosbags': 'rosbags'}
 
 
 def imports(path):
@@ -61,6 +64,26 @@ def test_every_import_of_the_tests_is_a_dependency():
     assert not missing, f'add to package.xml as <test_depend>: {missing}'
 
 
+def test_pip_only_modules_are_pinned_and_imported_lazily():
+    """rosbags: pinned in requirements.txt (and the same pin in the error that names it),
+    never imported at a module's top level, so that nothing else needs it."""
+    from cpg_ros.analysis.bags import ROSBAGS
+    pins = [ln.strip() for ln in (REPO / 'requirements.txt').read_text().splitlines()]
+    for module, dist in PIP_ONLY.items():
+        pin = [ln for ln in pins if ln.startswith(f'{dist}==')]
+        assert len(pin) == 1, f'pin {dist} in requirements.txt'
+        if module == 'rosbags':
+            assert ROSBAGS == pin[0]
+    eager = []
+    for path in PACKAGE.rglob('*.py'):
+        tree = ast.parse(path.read_text(encoding='utf-8'))
+        for node in tree.body:
+            names = ([a.name for a in node.names] if isinstance(node, ast.Import) else
+                     [node.module or ''] if isinstance(node, ast.ImportFrom) else [])
+            eager += [(path.name, n) for n in names if n.split('.')[0] in PIP_ONLY]
+    assert not eager
+
+
 LAYERS = ('model', 'engine', 'analysis', 'sim', 'ros')
 
 
@@ -93,12 +116,6 @@ def test_the_engine_imports_no_physics():
     bad = [(str(p), n) for p, n in layer_imports('engine')
            if n.startswith(('cpg_ros.sim', 'mujoco'))]
     assert not bad
-
-
-def test_pip_only_dependencies_are_pinned_in_requirements():
-    text = (REPO / 'requirements.txt').read_text()
-    for name in PIP_ONLY:
-        assert f'\n{name}==' in '\n' + text, name
 
 
 def test_the_layout_has_the_layers():
