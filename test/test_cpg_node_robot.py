@@ -90,28 +90,25 @@ def unwrap(p):
 @pytest.mark.parametrize('rig', [{'rate_hz': 400.0}], indirect=True)
 def test_leg_phases_run_on_through_a_switch_and_give_the_profiles_duty_factors(rig):
     """~/leg_phases: every leg's phase grows, never steps back and never jumps, through a
-    switch trot -> walk; and the share of each stride a leg is flagged in stance equals the
+    switch trot -> walk; and the share of the cycle a leg is flagged in stance equals the
     profile's duty factor of the gait (trot 0.7, walk 0.8) within 0.01."""
     ph = rig.collect(Float64MultiArray, rig.ns + '/leg_phases', 1000)
     sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
 
     def duty_over(strides):
-        """Per leg, the stance share of its strides, touch-down to touch-down, the mean
-        over the whole strides of ``strides`` strides of messages. Timed by the legs'
-        mean unwrapped phase, which in a steady gait runs at the stride frequency (so a
-        tick skipped on a loaded machine does not count as time lost)."""
+        """Per leg, the share of the cycle it spends in stance: the phase at which its
+        flag turns from stance (phase 0 = touch-down) to swing, midway between the
+        latest stance sample and the earliest swing sample of ``strides`` strides of
+        messages (each sample stands alone, so a tick skipped on a loaded machine costs
+        resolution, not bias)."""
         del ph[:], sp[:]
         assert rig.spin_until(lambda: len(ph) >= strides * 400 / FREQ, 60.0)
         p, s = phases(ph)
-        t = unwrap(p).mean(axis=1)
         out = []
         for leg in range(4):
-            down = t[1:][np.diff(s[:, leg]) > 0]      # touch-downs
-            up = t[1:][np.diff(s[:, leg]) < 0]        # lift-offs
-            shares = [(up[(up > a) & (up < b)][0] - a) / (b - a)
-                      for a, b in zip(down[:-1], down[1:])]
-            assert len(shares) >= strides - 2
-            out.append(np.mean(shares))
+            stance, swing = p[s[:, leg] > 0, leg], p[s[:, leg] == 0, leg]
+            assert stance.size and swing.size and stance.max() < swing.min()
+            out.append(0.5 * (stance.max() + swing.min()))
         return np.array(out)
 
     rig.spin_for(1.5)                       # the standing start's blend
