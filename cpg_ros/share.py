@@ -1,9 +1,27 @@
-"""Where the package's data files are: ``config/`` of the source tree, else the installed
-share directory (``share/cpg_ros/config``, found through the ament index)."""
+"""The package's data files: where ``config/`` is (the source tree's, else the installed
+share directory ``share/cpg_ros/config``, found through the ament index), and reading a
+YAML data file with errors that name the file and the place."""
 
 from pathlib import Path
 
+import yaml
+
 from cpg_ros.errors import CpgError
+
+
+def read_yaml(path, error=CpgError):
+    """The document of the YAML file ``path``; ``error`` (a ``CpgError`` type) naming the
+    file, and the line and column of a syntax error, if it cannot be read."""
+    try:
+        with open(path, encoding='utf-8') as fh:
+            return yaml.safe_load(fh)
+    except OSError as exc:
+        raise error(f'{path}: cannot read: {exc.strerror or exc}') from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, 'problem_mark', None)
+        at = f' at line {mark.line + 1}, column {mark.column + 1}' if mark else ''
+        raise error(f'{path}: malformed YAML{at}: '
+                    f'{getattr(exc, "problem", None) or exc}') from None
 
 
 def config_path(*parts, kind='file'):

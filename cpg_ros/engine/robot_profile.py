@@ -44,11 +44,10 @@ from pathlib import Path
 from typing import Optional, Tuple
 
 import numpy as np
-import yaml
 
 from cpg_ros.engine.kinematics import InsectLeg, MammalLeg
 from cpg_ros.errors import CpgError
-from cpg_ros.share import config_path
+from cpg_ros.share import config_path, read_yaml
 
 
 class ProfileError(CpgError, ValueError):
@@ -521,14 +520,5 @@ def load_profile(name_or_path):
         if not Path(path).is_file():
             raise ProfileError(f'{path}: no robot profile {text!r} (available: '
                                f'{", ".join(available())})')
-    try:
-        with open(path, encoding='utf-8') as fh:
-            data = yaml.safe_load(fh)
-    except OSError as exc:
-        raise ProfileError(f'{path}: cannot read: {exc.strerror or exc}') from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, 'problem_mark', None)
-        at = f' at line {mark.line + 1}, column {mark.column + 1}' if mark else ''
-        raise ProfileError(f'{path}: malformed YAML{at}: '
-                           f'{getattr(exc, "problem", None) or exc}') from None
+    data = read_yaml(path, ProfileError)
     return parse_profile(data, path)

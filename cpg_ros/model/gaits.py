@@ -9,10 +9,9 @@ import math
 import re
 from dataclasses import dataclass, field
 
-import yaml
 
 from cpg_ros.errors import CpgError
-from cpg_ros.share import config_path
+from cpg_ros.share import config_path, read_yaml
 from cpg_ros.model.cells import PAPER_CELL, FitzHughNagumo
 from cpg_ros.model.network import Coupling, Network, paper_couplings
 from cpg_ros.model.symmetry import Pattern, pattern_by_name
@@ -237,14 +236,5 @@ def parse_library(data, path='<data>'):
 def load_library(path=None):
     """Load and validate a gaits file (default: the package's ``config/gaits.yaml``)."""
     path = str(path) if path else default_path()
-    try:
-        with open(path, encoding='utf-8') as fh:
-            data = yaml.safe_load(fh)
-    except OSError as exc:
-        raise GaitFileError(f'{path}: cannot read: {exc.strerror or exc}') from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, 'problem_mark', None)
-        at = f' at line {mark.line + 1}, column {mark.column + 1}' if mark else ''
-        raise GaitFileError(f'{path}: malformed YAML{at}: '
-                            f'{getattr(exc, "problem", None) or exc}') from None
+    data = read_yaml(path, GaitFileError)
     return parse_library(data, path)
