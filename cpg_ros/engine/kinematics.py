@@ -22,6 +22,14 @@ axis at the mount, the leg then points along the horizontal direction ``mount_ya
 axis normal to the leg's vertical plane, positive raising the link (with q1 = q2 = 0 the leg
 is straight and horizontal); ``knee`` is the sign of q2 when bent (-1: the tibia points down
 from a raised femur).
+
+Yaw-pitch leg (two joints, Gymnasium's Ant): coxa yaw ``q0`` about z at the mount as for the
+insect leg, ``coxa`` metres out a horizontal link, then one pitch joint ``q1`` (positive
+raising the link) and a ``tibia`` to the foot. Two joints cannot reach every point: ``ik``
+keeps the target's direction (yaw) and height (pitch, sin q1 = height / tibia), and lets the
+horizontal reach follow; only a height beyond the tibia is clamped (and flagged). Its
+``joint_velocity`` is the chain rule on that map (yaw rate from the horizontal velocity
+across the leg, pitch rate from the vertical one), so that it agrees with ``ik``.
 """
 
 import numpy as np
@@ -70,9 +78,10 @@ def _wrap(a):
 
 
 class LegKind:
-    """What both leg kinds share: the velocity map."""
+    """What the leg kinds share: the velocity map."""
 
     legs = 0
+    joints = 3
 
     def joint_velocity(self, q, v, damping=1e-4):
         """Joint velocities (..., legs, 3) giving foot velocities ``v`` at joint angles
@@ -257,4 +266,78 @@ class InsectLeg(LegKind):
         return jac
 
 
-LEG_KINDS = {'mammal': MammalLeg, 'insect': InsectLeg}
+class YawPitchLeg(LegKind):
+    """Coxa yaw about z, then one pitch joint (see the module docstring): joint arrays are
+    (..., legs, 2).
+
+    ``mount``: (legs, 3) coxa joint positions; ``mount_yaw``: (legs,) the leg's direction at
+    q0 = 0; ``coxa``: the horizontal link from the yaw to the pitch joint; ``tibia``: pitch
+    joint to the foot."""
+
+    kind = 'yaw_pitch'
+    joints = 2
+
+    def __init__(self, mount, mount_yaw, coxa, tibia):
+        self.mount = np.asarray(mount, dtype=float)
+        if self.mount.ndim != 2 or self.mount.shape[1] != 3:
+            raise ValueError(f'mount: expected (legs, 3) positions, got shape '
+                             f'{self.mount.shape}')
+        self.legs = legs = self.mount.shape[0]
+        self.mount_yaw = _legs(mount_yaw, legs, 'mount_yaw')
+        self.coxa = _legs(coxa, legs, 'coxa')
+        self.tibia = _legs(tibia, legs, 'tibia')
+
+    def fk(self, q):
+        q = np.asarray(q, dtype=float)
+        a = self.mount_yaw + q[..., 0]
+        r = self.coxa + self.tibia * np.cos(q[..., 1])
+        out = np.empty(np.broadcast_shapes(q.shape[:-1] + (3,), self.mount.shape))
+        out[..., 0] = r * np.cos(a)
+        out[..., 1] = r * np.sin(a)
+        out[..., 2] = self.tibia * np.sin(q[..., 1])
+        out += self.mount
+        return out
+
+    def ik(self, p):
+        """Joint angles (..., legs, 2) with the target's direction and height, and a bool
+        (..., legs): the height was beyond the tibia's reach and clamped."""
+        rel = np.asarray(p, dtype=float) - self.mount
+        rho = np.hypot(rel[..., 0], rel[..., 1])
+        a = np.where(rho < _EPS, self.mount_yaw, np.arctan2(rel[..., 1], rel[..., 0]))
+        q0 = _wrap(a - self.mount_yaw)
+        s = rel[..., 2] / self.tibia
+        out = np.abs(s) > 1.0
+        q1 = np.arcsin(np.clip(s, -1.0, 1.0))
+        return np.stack(np.broadcast_arrays(q0, q1), axis=-1), out
+
+    def jacobian(self, q):
+        """d foot / d q, (..., legs, 3, 2)."""
+        q = np.asarray(q, dtype=float)
+        a = self.mount_yaw + q[..., 0]
+        s1, c1 = np.sin(q[..., 1]), np.cos(q[..., 1])
+        r = self.coxa + self.tibia * c1
+        ca, sa = np.cos(a), np.sin(a)
+        jac = np.zeros(np.broadcast_shapes(q.shape[:-1] + (3,), self.mount.shape) + (2,))
+        jac[..., 0, 0] = -r * sa
+        jac[..., 1, 0] = r * ca
+        jac[..., 0, 1] = -self.tibia * s1 * ca
+        jac[..., 1, 1] = -self.tibia * s1 * sa
+        jac[..., 2, 1] = self.tibia * c1
+        return jac
+
+    def joint_velocity(self, q, v, damping=1e-4):
+        """Joint velocities (..., legs, 2) of ``ik`` for foot velocities ``v``: the yaw
+        follows the velocity across the leg, the pitch the vertical velocity."""
+        q = np.asarray(q, dtype=float)
+        v = np.asarray(v, dtype=float)
+        a = self.mount_yaw + q[..., 0]
+        c1 = np.cos(q[..., 1])
+        r = self.coxa + self.tibia * c1
+        across = -np.sin(a) * v[..., 0] + np.cos(a) * v[..., 1]
+        dq0 = across * r / (r * r + damping * damping)
+        ct = self.tibia * c1
+        dq1 = v[..., 2] * ct / (ct * ct + damping * damping)
+        return np.stack(np.broadcast_arrays(dq0, dq1), axis=-1)
+
+
+LEG_KINDS = {'mammal': MammalLeg, 'insect': InsectLeg, 'yaw_pitch': YawPitchLeg}

@@ -11,20 +11,26 @@ File format (see ``config/robots/unitree_go2.yaml``)::
 
     name: <text>                      mass: <kg>          body_length: <m, hip to hip>
     trunk: {size: [x, y, z], mass: <kg>, com: [x, y, z]}  (for the generated model)
-    leg_kind: mammal | insect
+    leg_kind: mammal | insect | yaw_pitch
     kinematics: {<dimension>: <m>, ..., foot_radius: <m>, knee: 1 | -1}
-        mammal: thigh, calf;  insect: coxa, femur, tibia
+        mammal: thigh, calf;  insect: coxa, femur, tibia;  yaw_pitch: coxa, tibia
     link_masses: {<link>: <kg>, ...}  (optional, for the generated model)
-    joint_defaults: [<joint>, <joint>, <joint>]           (chain order)
+    joint_defaults: [<joint>, ...]    (chain order: 3 joints, 2 for yaw_pitch)
         <joint>: {sign: 1 | -1, zero: <rad>, range: [lo, hi], torque: <N m>,
                   kp: <N m/rad>, kd: <N m s/rad>}
-    legs: [<leg>, ...]                (cell order)
-        <leg>: {name: <text>, joints: [<name> | {name: <text>, <joint field>: ...}] x 3,
+    legs: [<leg>, ...]                (cell order; or generated from ``segments``)
+        <leg>: {name: <text>, joints: [<name> | {name: <text>, <joint field>: ...}] x 3 (2),
                 mammal: hip: [x, y, z], lateral: <m, + left>;
-                insect: mount: [x, y, z], mount_yaw: <rad>;
-                optional: any kinematics dimension, foot: [x, y] (stance foot, body frame)}
+                insect, yaw_pitch: mount: [x, y, z], mount_yaw: <rad>;
+                optional: any kinematics dimension, foot: [x, y] (stance foot, body frame),
+                foot_geom: <the foot's geom in an external ``mjcf`` model>}
+    segments: {...}                   (a many-legged body: see ``engine/segments.py``)
+    mjcf: {package: <Python package>, file: <path inside it>} | {path: <file>}
+          (optional: the robot's own MJCF instead of the generated model; ``path``
+           relative to the profile's folder), plus optional ``trunk: <body name>``
     stance: {body_height: <m>, foot_offset: [<m forward>, <m outward>], pose: [...]}
-        insect legs also: reach_out: <m, mount to stance foot, horizontal>
+        insect, yaw_pitch legs also: reach_out: <m, mount to stance foot, horizontal>
+        (default: coxa + femur; for yaw_pitch the reach at the body height)
     fall_height: <m>
     shaping: <gait shape>             (defaults for every gait)
     gaits: {<gait name>: <gait shape>, ...}   (overrides per gait of the library)
@@ -46,20 +52,24 @@ from typing import Optional, Tuple
 import numpy as np
 import yaml
 
-from cpg_ros.engine.kinematics import InsectLeg, MammalLeg
+from cpg_ros.engine import segments as segments_mod
+from cpg_ros.engine.kinematics import InsectLeg, MammalLeg, YawPitchLeg
 
 
 class ProfileError(ValueError):
     """A robot profile that cannot be used; the message names the file, field and value."""
 
 
-DIMENSIONS = {'mammal': ('thigh', 'calf'), 'insect': ('coxa', 'femur', 'tibia')}
+DIMENSIONS = {'mammal': ('thigh', 'calf'), 'insect': ('coxa', 'femur', 'tibia'),
+              'yaw_pitch': ('coxa', 'tibia')}
+JOINTS = {'mammal': 3, 'insect': 3, 'yaw_pitch': 2}     # joints a leg of each kind has
 JOINT_FIELDS = ('sign', 'zero', 'range', 'torque', 'kp', 'kd')
 SHAPE_FIELDS = ('duty', 'step_length', 'swing_height', 'swing_apex', 'reach', 'max_yaw_step',
                 'body_height', 'body_pitch', 'stance_width', 'foot_forward')
 TOP_FIELDS = ('name', 'description', 'mass', 'body_length', 'trunk', 'leg_kind', 'kinematics',
               'link_masses', 'joint_defaults', 'legs', 'stance', 'fall_height', 'shaping',
-              'gaits')
+              'gaits', 'segments', 'mjcf')
+MJCF_FIELDS = ('package', 'file', 'path', 'trunk')
 NAME_RE = re.compile(r'^[A-Za-z_][A-Za-z0-9_]*$')
 
 
@@ -82,9 +92,10 @@ class LegSpec:
     joints: Tuple[JointSpec, ...]
     origin: Tuple[float, float, float]    # hip (mammal) or mount (insect), body frame
     lateral: float = 0.0          # mammal: hip pitch joint offset along y
-    mount_yaw: float = 0.0        # insect
+    mount_yaw: float = 0.0        # insect, yaw_pitch
     dims: dict = field(default_factory=dict)
     foot: Optional[Tuple[float, float]] = None   # stance foot (x, y), if given
+    foot_geom: Optional[str] = None     # the foot's geom in an external MJCF model
 
     @property
     def left(self):
@@ -129,12 +140,19 @@ class RobotProfile:
     trunk_com: Tuple[float, float, float] = (0.0, 0.0, 0.0)
     link_masses: dict = field(default_factory=dict)
     pose: Optional[tuple] = None
+    segments: Optional[object] = None    # segments.Segments of a generated many-legged body
+    mjcf: Optional[dict] = None          # an external model: {package, file} or {path}
 
     # -- derived, for the engine --------------------------------------------------------
 
     @property
     def n_legs(self):
         return len(self.legs)
+
+    @property
+    def n_joints(self):
+        """Joints a leg has (3; 2 for the yaw-pitch leg)."""
+        return JOINTS[self.leg_kind]
 
     def leg_names(self):
         return [leg.name for leg in self.legs]
@@ -194,10 +212,13 @@ class RobotProfile:
         return bend_lo, np.minimum(bend_hi, math.pi)
 
     def kinematics(self):
-        """The legs' ``MammalLeg`` or ``InsectLeg``."""
+        """The legs' ``MammalLeg``, ``InsectLeg`` or ``YawPitchLeg``."""
         origin = np.array([leg.origin for leg in self.legs])
         dims = {k: np.array([leg.dims[k] for leg in self.legs])
                 for k in DIMENSIONS[self.leg_kind]}
+        if self.leg_kind == 'yaw_pitch':
+            return YawPitchLeg(origin, [leg.mount_yaw for leg in self.legs], dims['coxa'],
+                               dims['tibia'])
         knee_range = self.knee_range()
         if self.leg_kind == 'mammal':
             return MammalLeg(origin, [leg.lateral for leg in self.legs], dims['thigh'],
@@ -213,8 +234,8 @@ class RobotProfile:
         """Stance foot centres (legs, 3) in the body frame for a gait shape (default: the
         profile's defaults): at the body height below the body, ``foot_offset`` (plus the
         shape's ``stance_width`` outward and ``foot_forward``) from under the hip pitch
-        joint (mammal) or ``reach_out`` out along the mount direction (insect), unless a
-        leg gives its ``foot``; at the foot radius above the ground."""
+        joint (mammal) or ``reach_out`` out along the mount direction (insect, yaw-pitch),
+        unless a leg gives its ``foot``; at the foot radius above the ground."""
         shape = shape or self.shaping
         height = shape.body_height if shape.body_height is not None else self.body_height
         out = np.empty((self.n_legs, 3))
@@ -235,7 +256,7 @@ class RobotProfile:
         return out
 
     def stance_pose(self, shape=None):
-        """The robot's joint angles (legs, 3) holding ``stance_feet``."""
+        """The robot's joint angles (legs, joints) holding ``stance_feet``."""
         q, _ = self.kinematics().ik(self.stance_feet(shape))
         return np.clip(self.to_robot(q), self.lower, self.upper)
 
@@ -321,10 +342,16 @@ def _shape(path, where, entry, base):
     return replace(base, **values)
 
 
-def parse_profile(data, path='<data>'):
-    """Validate the parsed YAML document ``data`` and build a ``RobotProfile``."""
+def parse_profile(data, path='<data>', pairs=None):
+    """Validate the parsed YAML document ``data`` and build a ``RobotProfile``. A
+    many-legged body (``segments``) gets its legs generated, ``pairs`` of them if given."""
     path = str(path)
     _mapping(path, 'top level', data, TOP_FIELDS)
+    seg = None
+    if 'segments' in data:
+        data, seg = segments_mod.expand(data, path, pairs)
+    elif pairs is not None:
+        _fail(path, 'top level', f'has no \'segments\' to generate {2 * pairs} legs from')
     for key in ('name', 'leg_kind', 'kinematics', 'joint_defaults', 'legs', 'stance',
                 'fall_height', 'body_length'):
         if key not in data:
@@ -336,6 +363,7 @@ def parse_profile(data, path='<data>'):
     if kind not in DIMENSIONS:
         _fail(path, "field 'leg_kind'", f'must be one of {", ".join(DIMENSIONS)}, got {kind!r}')
     dims = DIMENSIONS[kind]
+    n_joints = JOINTS[kind]
     kin = _mapping(path, "field 'kinematics'", data['kinematics'],
                    dims + ('foot_radius', 'knee'))
     common = {}
@@ -351,9 +379,9 @@ def parse_profile(data, path='<data>'):
         _fail(path, "kinematics: field 'knee'", f'must be 1 or -1, got {knee!r}')
 
     defaults = data['joint_defaults']
-    if not isinstance(defaults, list) or len(defaults) != 3:
-        _fail(path, "field 'joint_defaults'", f'must list 3 joints (chain order), got '
-              f'{defaults!r}')
+    if not isinstance(defaults, list) or len(defaults) != n_joints:
+        _fail(path, "field 'joint_defaults'", f'must list {n_joints} joints (chain order), '
+              f'got {defaults!r}')
     base_joints = []
     for i, entry in enumerate(defaults):
         where = f'joint_defaults[{i}]'
@@ -368,7 +396,7 @@ def parse_profile(data, path='<data>'):
         _fail(path, "field 'legs'", f'must list an even number (>= 2) of legs, got '
               f'{legs_data!r}')
     origin_key = 'hip' if kind == 'mammal' else 'mount'
-    leg_fields = ('name', 'joints', 'foot', origin_key) + dims + (
+    leg_fields = ('name', 'joints', 'foot', 'foot_geom', origin_key) + dims + (
         ('lateral',) if kind == 'mammal' else ('mount_yaw',))
     legs, seen_legs, seen_joints = [], set(), set()
     for i, entry in enumerate(legs_data):
@@ -385,9 +413,9 @@ def parse_profile(data, path='<data>'):
         seen_legs.add(lname)
         where = f'legs[{i}] ({lname})'
         joints = entry['joints']
-        if not isinstance(joints, list) or len(joints) != 3:
-            _fail(path, f"{where}: field 'joints'", f'must list 3 joints in chain order, '
-                  f'got {joints!r}')
+        if not isinstance(joints, list) or len(joints) != n_joints:
+            _fail(path, f"{where}: field 'joints'", f'must list {n_joints} joints in chain '
+                  f'order, got {joints!r}')
         specs = []
         for k, j in enumerate(joints):
             jwhere = f'{where}: joints[{k}]'
@@ -415,6 +443,10 @@ def parse_profile(data, path='<data>'):
         foot = None
         if 'foot' in entry:
             foot = _vec(path, f"{where}: field 'foot'", entry['foot'], 2)
+        foot_geom = entry.get('foot_geom')
+        if foot_geom is not None and (not isinstance(foot_geom, str) or not foot_geom):
+            _fail(path, f"{where}: field 'foot_geom'", f'must be a geom name, got '
+                  f'{foot_geom!r}')
         extra = {}
         if kind == 'mammal':
             extra['lateral'] = _num(path, f"{where}: field 'lateral'", entry.get('lateral', 0))
@@ -422,7 +454,7 @@ def parse_profile(data, path='<data>'):
             extra['mount_yaw'] = _num(path, f"{where}: field 'mount_yaw'",
                                       entry.get('mount_yaw', 0))
         legs.append(LegSpec(name=lname, cell=i + 1, joints=tuple(specs), origin=origin,
-                            dims=leg_dims, foot=foot, **extra))
+                            dims=leg_dims, foot=foot, foot_geom=foot_geom, **extra))
     # cell order: in a pair the left (odd cell) is left of the right; pairs rear to front
     for k in range(0, len(legs), 2):
         left, right = legs[k], legs[k + 1]
@@ -446,10 +478,20 @@ def parse_profile(data, path='<data>'):
     foot_offset = _vec(path, "stance: field 'foot_offset'", st.get('foot_offset', [0, 0]), 2)
     pose = None
     if 'pose' in st:
-        pose = _vec(path, "stance: field 'pose'", st['pose'], 3)
+        pose = _vec(path, "stance: field 'pose'", st['pose'], n_joints)
     reach_out = 0.0
     if kind == 'insect':
         default_out = legs[0].dims['coxa'] + legs[0].dims['femur']
+        reach_out = _num(path, "stance: field 'reach_out'", st.get('reach_out', default_out),
+                         positive=True)
+    elif kind == 'yaw_pitch':
+        # the foot at the body height: the tibia's horizontal reach there, past the coxa
+        leg0 = legs[0]
+        drop = body_height - foot_radius + leg0.origin[2]
+        if drop >= leg0.dims['tibia']:
+            _fail(path, "stance: field 'body_height'", f'{body_height!r} is beyond the '
+                  f'reach of the tibia ({leg0.dims["tibia"]} m)')
+        default_out = leg0.dims['coxa'] + math.sqrt(leg0.dims['tibia'] ** 2 - drop ** 2)
         reach_out = _num(path, "stance: field 'reach_out'", st.get('reach_out', default_out),
                          positive=True)
     fall = _num(path, "field 'fall_height'", data['fall_height'], lo=0.0)
@@ -479,7 +521,8 @@ def parse_profile(data, path='<data>'):
         mass=float(data.get('mass', 0.0)), body_length=float(data['body_length']),
         leg_kind=kind, legs=legs, foot_radius=foot_radius, knee=float(knee),
         body_height=body_height, foot_offset=foot_offset, reach_out=reach_out,
-        fall_height=fall, shaping=shaping, gaits=gaits, link_masses=link_masses, pose=pose)
+        fall_height=fall, shaping=shaping, gaits=gaits, link_masses=link_masses, pose=pose,
+        segments=seg, mjcf=_mjcf(path, data.get('mjcf')))
     if 'size' in trunk:
         prof.trunk_size = _vec(path, "trunk: field 'size'", trunk['size'], 3, positive=True)
     if 'mass' in trunk:
@@ -487,6 +530,23 @@ def parse_profile(data, path='<data>'):
     if 'com' in trunk:
         prof.trunk_com = _vec(path, "trunk: field 'com'", trunk['com'], 3)
     return prof
+
+
+def _mjcf(path, entry):
+    """The ``mjcf`` field: where the robot's own model is (checked for form only; the sim
+    layer finds the file)."""
+    if entry is None:
+        return None
+    _mapping(path, "field 'mjcf'", entry, MJCF_FIELDS)
+    if ('path' in entry) == ('file' in entry) or ('package' in entry) != ('file' in entry):
+        _fail(path, "field 'mjcf'", f'needs either path, or package and file, got {entry!r}')
+    for key, value in entry.items():
+        if not isinstance(value, str) or not value:
+            _fail(path, f'mjcf: field {key!r}', f'must be a non-empty text, got {value!r}')
+    out = dict(entry)
+    if 'path' in out and not Path(out['path']).is_absolute():
+        out['path'] = str(Path(path).parent / out['path'])
+    return out
 
 
 def profiles_dir():
@@ -510,17 +570,31 @@ def available():
     return sorted(p.stem for p in profiles_dir().glob('*.yaml'))
 
 
-def load_profile(name_or_path):
+def load_profile(name_or_path, legs=None):
     """A profile by name (``unitree_go2``: the package's ``config/robots/unitree_go2.yaml``)
-    or by file path, validated."""
+    or by file path, validated. A many-legged body (a profile with ``segments``) is
+    generated for ``legs`` legs, or for the count its name ends in: ``millipede_40`` is
+    ``millipede.yaml`` with 40 legs (20 pairs)."""
     text = str(name_or_path)
     if text.endswith(('.yaml', '.yml')) or '/' in text:
         path = text
     else:
         path = str(profiles_dir() / f'{text}.yaml')
+        base, count = segments_mod.split_name(text)
+        if not Path(path).is_file() and count is not None and legs is None:
+            based = profiles_dir() / f'{base}.yaml'
+            if based.is_file():
+                path, legs = str(based), count
         if not Path(path).is_file():
             raise ProfileError(f'{path}: no robot profile {text!r} (available: '
-                               f'{", ".join(available())})')
+                               f'{", ".join(available())}; a body with segments as '
+                               '<name>_<legs>)')
+    pairs = None
+    if legs is not None:
+        if isinstance(legs, bool) or not isinstance(legs, int) or legs < 2 or legs % 2:
+            raise ProfileError(f'{path}: legs: must be an even whole number >= 2, got '
+                               f'{legs!r}')
+        pairs = legs // 2
     try:
         with open(path, encoding='utf-8') as fh:
             data = yaml.safe_load(fh)
@@ -531,4 +605,4 @@ def load_profile(name_or_path):
         at = f' at line {mark.line + 1}, column {mark.column + 1}' if mark else ''
         raise ProfileError(f'{path}: malformed YAML{at}: '
                            f'{getattr(exc, "problem", None) or exc}') from None
-    return parse_profile(data, path)
+    return parse_profile(data, path, pairs)

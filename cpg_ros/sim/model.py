@@ -12,17 +12,54 @@ does not collide with itself).
 Physics: a 2 ms step, the implicit-in-velocity integrator, elliptic friction cones with a
 high ``impratio`` (little creep of a loaded foot), ground friction 0.8; joint armature,
 damping and friction loss of a geared motor (``JOINT_DYNAMICS``).
+
+A many-legged body (a profile with ``segments``) gets a rigid trunk drawn as one box per
+segment. The yaw-pitch leg (two joints) is built like the insect leg without the femur.
+
+A profile with an ``mjcf`` field names the robot's own model instead (Gymnasium's Ant:
+``{package: gymnasium, file: envs/mujoco/assets/ant.xml}``, found without importing the
+package); ``build`` loads it as it is and only sets the physics step. ``ModelError`` (a
+``CpgError``, one line) says when the file or its package is missing.
 """
 
+import importlib.util
 import math
+from pathlib import Path
 
 import numpy as np
 
+from cpg_ros.errors import CpgError
+
 DEFAULT_LINKS = {'mammal': {'hip': 0.678, 'thigh': 1.152, 'calf': 0.154, 'foot': 0.04},
-                 'insect': {'coxa': 0.05, 'femur': 0.08, 'tibia': 0.04, 'foot': 0.01}}
+                 'insect': {'coxa': 0.05, 'femur': 0.08, 'tibia': 0.04, 'foot': 0.01},
+                 'yaw_pitch': {'coxa': 0.05, 'tibia': 0.05, 'foot': 0.01}}
 JOINT_DYNAMICS = {'armature': 0.01, 'damping': 0.1, 'frictionloss': 0.2}
 FRICTION = 0.8
 TIMESTEP = 0.002
+
+
+class ModelError(CpgError):
+    """A robot model that cannot be built (a missing file or package)."""
+
+
+def external_path(profile):
+    """The file of ``profile``'s own MJCF model (its ``mjcf`` field), or None if the
+    model is generated. Raises ``ModelError`` if it cannot be found."""
+    spec = profile.mjcf
+    if not spec:
+        return None
+    if 'path' in spec:
+        path = Path(spec['path'])
+    else:
+        found = importlib.util.find_spec(spec['package'])     # locates, does not import
+        if found is None or not found.submodule_search_locations:
+            raise ModelError(f'{profile.name}: its model is {spec["file"]} of the Python '
+                             f'package {spec["package"]!r}, which is not installed (pip '
+                             f'install --no-deps {spec["package"]})')
+        path = Path(list(found.submodule_search_locations)[0]) / spec['file']
+    if not path.is_file():
+        raise ModelError(f'{profile.name}: no model file {path}')
+    return path
 
 
 def _f(*values):
@@ -137,21 +174,71 @@ def _insect_leg(profile, leg, m, indent):
         f'{p}</body>'])
 
 
+def _yaw_pitch_leg(profile, leg, m, indent):
+    j0, j1 = leg.joints
+    lc, lt = leg.dims['coxa'], leg.dims['tibia']
+    r = max(profile.foot_radius, 0.005)
+    yaw = leg.mount_yaw
+    p = indent
+    quat = (math.cos(0.5 * yaw), 0.0, 0.0, math.sin(0.5 * yaw))
+    co_i = _rod_inertia(m['coxa'], max(lc, 0.01), 0.01, 0)
+    ti_i = _rod_inertia(m['tibia'] + m['foot'], lt, 0.01, 0)
+    return '\n'.join([
+        f'{p}<body name="{leg.name}_coxa" pos="{_f(*leg.origin)}" quat="{_f(*quat)}">',
+        f'{p}  <inertial pos="{0.5 * lc:.6g} 0 0" mass="{m["coxa"]:.6g}" '
+        f'diaginertia="{_f(*co_i)}"/>',
+        f'{p}  {_joint(j0, (0, 0, 1))}',
+        f'{p}  <geom name="{leg.name}_coxa_geom" type="capsule" '
+        f'fromto="0 0 0 {max(lc, 1e-3):.6g} 0 0" size="0.01" class="link"/>',
+        f'{p}  <body name="{leg.name}_tibia" pos="{lc:.6g} 0 0">',
+        f'{p}    <inertial pos="{0.5 * lt:.6g} 0 0" mass="{m["tibia"] + m["foot"]:.6g}" '
+        f'diaginertia="{_f(*ti_i)}"/>',
+        f'{p}    {_joint(j1, (0, -1, 0))}',
+        f'{p}    <geom name="{leg.name}_tibia_geom" type="capsule" '
+        f'fromto="0 0 0 {lt - r:.6g} 0 0" size="0.01" class="link"/>',
+        f'{p}    <geom name="{leg.name}_foot" type="sphere" size="{r:.6g}" '
+        f'pos="{lt:.6g} 0 0" class="foot"/>',
+        f'{p}  </body>',
+        f'{p}</body>'])
+
+
+LEG_BUILDERS = {'mammal': _mammal_leg, 'insect': _insect_leg, 'yaw_pitch': _yaw_pitch_leg}
+
+
+def _trunk_geoms(profile, size):
+    """The trunk's box, or one box per segment of a many-legged body."""
+    seg = profile.segments
+    if seg is None:
+        half = tuple(0.5 * s for s in size)
+        return (f'      <geom name="trunk_geom" type="box" size="{_f(*half)}" density="0"\n'
+                f'        rgba="0.2 0.4 0.8 1"/>')
+    half = tuple(0.5 * s for s in seg.size)
+    rows = []
+    for k, x in enumerate(seg.centres()):
+        shade = '0.2 0.4 0.8 1' if k % 2 == 0 else '0.25 0.5 0.9 1'
+        rows.append(f'      <geom name="trunk_geom_{k + 1}" type="box" size="{_f(*half)}" '
+                    f'pos="{x:.6g} 0 0" density="0" rgba="{shade}"/>')
+    return '\n'.join(rows)
+
+
 def mjcf(profile, timestep=TIMESTEP, friction=FRICTION):
     """The MJCF text of ``profile``'s robot on a flat ground. The trunk's free joint is
     named ``root``, its body ``trunk``; the feet are geoms ``<leg>_foot``; actuator i drives
-    ``profile.joint_names()[i]``."""
+    ``profile.joint_names()[i]``. For a profile with its own model (``mjcf``): that file's
+    text, as it is."""
+    path = external_path(profile)
+    if path is not None:
+        return path.read_text(encoding='utf-8')
     masses = link_masses(profile)
     tm = trunk_mass(profile)
     size = profile.trunk_size
     ti = _box_inertia(tm, size)
-    build = _mammal_leg if profile.leg_kind == 'mammal' else _insect_leg
+    build = LEG_BUILDERS[profile.leg_kind]
     legs = '\n'.join(build(profile, leg, masses, '      ') for leg in profile.legs)
     motors = '\n'.join(
         f'    <motor name="{j.name}_motor" joint="{j.name}" gear="1" ctrllimited="true" '
         f'ctrlrange="{_f(-j.torque, j.torque)}"/>'
         for leg in profile.legs for j in leg.joints)
-    half = tuple(0.5 * s for s in size)
     return f'''<mujoco model="{profile.name}">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="{timestep:g}" integrator="implicitfast" cone="elliptic" impratio="100"/>
@@ -168,8 +255,7 @@ def mjcf(profile, timestep=TIMESTEP, friction=FRICTION):
     <body name="trunk" pos="0 0 {profile.body_height:.6g}">
       <freejoint name="root"/>
       <inertial pos="{_f(*profile.trunk_com)}" mass="{tm:.6g}" diaginertia="{_f(*ti)}"/>
-      <geom name="trunk_geom" type="box" size="{_f(*half)}" density="0"
-        rgba="0.2 0.4 0.8 1"/>
+{_trunk_geoms(profile, size)}
 {legs}
     </body>
   </worldbody>
@@ -180,7 +266,13 @@ def mjcf(profile, timestep=TIMESTEP, friction=FRICTION):
 '''
 
 
-def build(profile, **kwargs):
-    """``mujoco.MjModel`` of ``profile`` (imports mujoco)."""
+def build(profile, timestep=TIMESTEP, **kwargs):
+    """``mujoco.MjModel`` of ``profile`` (imports mujoco); an external model with its physics
+    step set to ``timestep``."""
     import mujoco
-    return mujoco.MjModel.from_xml_string(mjcf(profile, **kwargs))
+    path = external_path(profile)
+    if path is None:
+        return mujoco.MjModel.from_xml_string(mjcf(profile, timestep=timestep, **kwargs))
+    m = mujoco.MjModel.from_xml_path(str(path))
+    m.opt.timestep = timestep
+    return m

@@ -11,7 +11,23 @@ kp = 100 N m/rad, kd = 2 N m s/rad on every joint by default (not the profile's,
 profiles are compared under one controller), one physics step of 2 ms per control step.
 Targets are computed a batch at a time (``batch`` steps, as the node would). Gait switches
 and a velocity command can be given; metrics are measured over the run (see
-``simulate``).
+``simulate``). ``kp='profile'`` / ``kd='profile'`` take the profile's recommended gains
+instead (for bodies the Go2's gains do not suit, e.g. Gymnasium's Ant).
+
+``World`` is the step-by-step API (what a ROS node simulating the robot uses)::
+
+    world = World(profile, kp='profile', kd='profile')   # gains: numbers or the profile's
+    pose = world.reset_stance()          # on the ground in the stance pose (legs, joints)
+    world.step(q_target, qd_target)      # one physics step of PD tracking (flat arrays,
+                                         # the profile's joint order; ValueError if not
+                                         # finite or of the wrong length)
+    world.time                           # simulated seconds since the reset
+    q, qd, effort = world.joint_states() # measured, flat, the profile's joint order
+    pos, quat = world.base()             # trunk position (m), quaternion (w, x, y, z)
+    lin, ang = world.base_twist()        # m/s, rad/s: world frame (frame='body': trunk's)
+    world.contacts()                     # per leg in cell order: the foot touches
+    world.foot_forces()                  # per leg in cell order: normal force (N)
+    world.fallen()                       # below the fall height, or tilt beyond 60 deg
 """
 
 import functools
@@ -34,6 +50,29 @@ def _model_for(key, xml):
     return mujoco.MjModel.from_xml_string(xml)
 
 
+@functools.lru_cache(maxsize=4)
+def _external_model(path, timestep):
+    import mujoco
+    m = mujoco.MjModel.from_xml_path(path)
+    m.opt.timestep = timestep
+    return m
+
+
+def gains(profile, kp=KP, kd=KD):
+    """PD gains per joint (flat, the profile's order): numbers, or ``'profile'`` for the
+    profile's recommended ones."""
+    n = profile.n_legs * profile.n_joints
+    out = []
+    for value, attr in ((kp, 'kp'), (kd, 'kd')):
+        if isinstance(value, str):
+            if value != 'profile':
+                raise ValueError(f"gains: a number or 'profile', got {value!r}")
+            out.append(getattr(profile, attr).reshape(-1).astype(float))
+        else:
+            out.append(np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy())
+    return out[0], out[1]
+
+
 def euler(quat):
     """Roll, pitch, yaw (rad) of MuJoCo quaternions (w, x, y, z), (..., 4)."""
     w, x, y, z = (quat[..., i] for i in range(4))
@@ -44,49 +83,153 @@ def euler(quat):
 
 
 class World:
-    """One robot on flat ground under PD control of its joints."""
+    """One robot on flat ground under PD control of its joints (see the module docstring).
+
+    ``kp``, ``kd``: numbers (every joint), arrays (per joint, flat) or ``'profile'``."""
 
     def __init__(self, profile, kp=KP, kd=KD, timestep=sim_model.TIMESTEP):
         import mujoco
         self.mujoco = mujoco
         self.profile = profile
-        xml = sim_model.mjcf(profile, timestep=timestep)
-        self.model = _model_for((profile.path, profile.name, timestep), xml)
+        path = sim_model.external_path(profile)
+        self.external = path is not None
+        if self.external:
+            self.model = _external_model(str(path), timestep)
+        else:
+            xml = sim_model.mjcf(profile, timestep=timestep)
+            self.model = _model_for((profile.path, profile.name, timestep), xml)
         self.data = mujoco.MjData(self.model)
         m = self.model
+        obj = mujoco.mjtObj
         names = profile.joint_names()
-        jid = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n) for n in names]
+        jid = [self._id(obj.mjOBJ_JOINT, n, 'joint') for n in names]
         self.qadr = np.array([m.jnt_qposadr[j] for j in jid])
         self.vadr = np.array([m.jnt_dofadr[j] for j in jid])
-        self.foot_geoms = np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM,
-                                                      f'{leg.name}_foot')
+        self.foot_geoms = np.array([self._id(obj.mjOBJ_GEOM, leg.foot_geom or
+                                             f'{leg.name}_foot', 'foot geom')
                                     for leg in profile.legs])
-        self.floor = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, 'floor')
-        self.kp = np.broadcast_to(np.asarray(kp, dtype=float), (len(names),)).copy()
-        self.kd = np.broadcast_to(np.asarray(kd, dtype=float), (len(names),)).copy()
+        self.floor = self._id(obj.mjOBJ_GEOM, 'floor', 'geom')
+        free = [j for j in range(m.njnt) if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
+        if not free:
+            raise sim_model.ModelError(f'{profile.name}: the model has no free joint')
+        self.root_q = int(m.jnt_qposadr[free[0]])
+        self.root_v = int(m.jnt_dofadr[free[0]])
+        # the actuator of every joint (a motor on it) and its gear: ctrl = torque / gear
+        act = np.full(len(names), -1)
+        for a in range(m.nu):
+            if m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_JOINT:
+                hit = np.flatnonzero(np.asarray(jid) == m.actuator_trnid[a, 0])
+                act[hit] = a
+        if np.any(act < 0):
+            missing = [names[i] for i in np.flatnonzero(act < 0)]
+            raise sim_model.ModelError(f'{profile.name}: no motor on joint(s) '
+                                       f'{", ".join(missing)}')
+        self.actuators = act
+        self.gear = m.actuator_gear[act, 0].copy()
+        self.kp, self.kd = gains(profile, kp, kd)
         self.torque = profile.torque.reshape(-1)
         self.dt = m.opt.timestep
+        self._force = np.zeros(6)
+
+    def _id(self, kind, name, what):
+        i = self.mujoco.mj_name2id(self.model, kind, name)
+        if i < 0:
+            raise sim_model.ModelError(f'{self.profile.name}: the model has no {what} '
+                                       f'{name!r}')
+        return i
 
     def reset(self, pose):
-        """Stand the robot on the ground with joint angles ``pose`` (legs, 3)."""
+        """Stand the robot on the ground with joint angles ``pose`` (legs, joints)."""
         mj, m, d = self.mujoco, self.model, self.data
         mj.mj_resetData(m, d)
-        d.qpos[self.qadr] = np.asarray(pose).reshape(-1)
-        d.qpos[0:3] = (0.0, 0.0, 1.0)
-        d.qpos[3:7] = (1.0, 0.0, 0.0, 0.0)
+        pose = np.asarray(pose, dtype=float)
+        d.qpos[self.qadr] = pose.reshape(-1)
+        r = self.root_q
+        d.qpos[r:r + 3] = (0.0, 0.0, 1.0)
+        d.qpos[r + 3:r + 7] = (1.0, 0.0, 0.0, 0.0)
         mj.mj_kinematics(m, d)
-        lowest = np.min(d.geom_xpos[self.foot_geoms, 2]) - self.profile.foot_radius
-        d.qpos[2] = 1.0 - lowest + 1e-4
+        if self.external:      # the feet's lowest points from the profile's kinematics
+            feet = self.profile.kinematics().fk(self.profile.to_kinematic(pose))
+            lowest = 1.0 + np.min(feet[:, 2]) - self.profile.foot_radius
+        else:
+            lowest = np.min(d.geom_xpos[self.foot_geoms, 2]) - self.profile.foot_radius
+        d.qpos[r + 2] = 1.0 - lowest + 1e-4
         mj.mj_forward(m, d)
 
+    def reset_stance(self):
+        """``reset`` in the profile's stance pose; returns the pose (legs, joints)."""
+        pose = self.profile.stance_pose()
+        self.reset(pose)
+        return pose
+
     def step(self, q_target, qd_target):
-        """One physics step tracking the targets (flat, the profile's joint order)."""
+        """One physics step tracking the targets (flat, the profile's joint order):
+        tau = kp (q* - q) + kd (qd* - qd), clipped to the torque limits. Refuses (ValueError)
+        targets that are not finite or not one per joint: nothing non-finite reaches the
+        physics."""
         d = self.data
+        q_target = np.asarray(q_target, dtype=float)
+        qd_target = np.asarray(qd_target, dtype=float)
+        n = len(self.qadr)
+        if q_target.shape != (n,) or qd_target.shape != (n,):
+            raise ValueError(f'targets: expected {n} positions and velocities, got shapes '
+                             f'{q_target.shape} and {qd_target.shape}')
+        if not (np.isfinite(q_target).all() and np.isfinite(qd_target).all()):
+            raise ValueError('targets: not finite')
         q, qd = d.qpos[self.qadr], d.qvel[self.vadr]
         tau = self.kp * (q_target - q) + self.kd * (qd_target - qd)
         np.clip(tau, -self.torque, self.torque, out=tau)
-        d.ctrl[:] = tau
+        d.ctrl[self.actuators] = tau / self.gear
         self.mujoco.mj_step(self.model, d)
+
+    @property
+    def time(self):
+        return float(self.data.time)
+
+    def joint_states(self):
+        """Measured joint positions (rad), velocities (rad/s) and actuator torques (N m),
+        flat, the profile's joint order."""
+        d = self.data
+        return (d.qpos[self.qadr].copy(), d.qvel[self.vadr].copy(),
+                d.qfrc_actuator[self.vadr].copy())
+
+    def base_twist(self, frame='world'):
+        """The trunk's linear (m/s) and angular (rad/s) velocity, in the world frame or
+        (``frame='body'``) the trunk's own."""
+        d = self.data
+        v = d.qvel[self.root_v:self.root_v + 6]
+        lin, ang_body = v[0:3].copy(), v[3:6].copy()      # MuJoCo: linear in the world,
+        rot = np.empty(9)                                 # angular in the body frame
+        self.mujoco.mju_quat2Mat(rot, d.qpos[self.root_q + 3:self.root_q + 7])
+        rot = rot.reshape(3, 3)
+        if frame == 'body':
+            return rot.T @ lin, ang_body
+        if frame != 'world':
+            raise ValueError(f"frame: 'world' or 'body', got {frame!r}")
+        return lin, rot @ ang_body
+
+    def foot_forces(self):
+        """Per leg in cell order: the floor's normal force on its foot (N)."""
+        d = self.data
+        out = np.zeros(len(self.foot_geoms))
+        for c in range(d.ncon):
+            g1, g2 = d.contact.geom[c]
+            if g1 == self.floor:
+                g1, g2 = g2, g1
+            elif g2 != self.floor:
+                continue
+            hit = np.flatnonzero(self.foot_geoms == g1)
+            if hit.size:
+                self.mujoco.mj_contactForce(self.model, d, c, self._force)
+                out[hit[0]] += self._force[0]
+        return out
+
+    def fallen(self):
+        """The trunk below the profile's fall height, or rolled or pitched beyond 60 deg."""
+        pos, quat = self.base()
+        roll, pitch, _ = euler(quat)
+        return bool(pos[2] < self.profile.fall_height
+                    or math.degrees(max(abs(roll), abs(pitch))) > FALL_TILT)
 
     def contacts(self):
         """Per leg: its foot touches the floor."""
@@ -101,8 +244,10 @@ class World:
         return out
 
     def base(self):
+        """The trunk's position (m, world) and orientation (quaternion w, x, y, z)."""
         d = self.data
-        return d.qpos[0:3].copy(), d.qpos[3:7].copy()
+        r = self.root_q
+        return d.qpos[r:r + 3].copy(), d.qpos[r + 3:r + 7].copy()
 
 
 def _path_speed(pos, a, b, dt, every=0.1):
@@ -121,7 +266,8 @@ def _wrap(a):
 
 def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None,
              settle=0.3, warmup=None, batch=12, kp=KP, kd=KD, library=None,
-             start_strides=3.0, generator_options=None, record=False, stop_on_fall=True):
+             start_strides=3.0, generator_options=None, record=False, stop_on_fall=True,
+             snapshots=()):
     """Run ``gait`` at ``stride_frequency`` strides/s for ``seconds`` (after ``settle``
     seconds standing) and measure.
 
@@ -131,7 +277,10 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     standing start's blend and one stride more, at least 1 s); ``batch``: control steps
     whose targets are computed together;
     ``start_strides``: strides over which the gait's shaping grows from the stand;
-    ``generator_options``: for the ``PatternGenerator`` (e.g. ``transition_strides``).
+    ``generator_options``: for the ``PatternGenerator`` (e.g. ``transition_strides``);
+    ``kp``, ``kd``: numbers or ``'profile'`` (the profile's recommended gains);
+    ``snapshots``: times (s after the start) at which to keep the whole MuJoCo state
+    (``qpos``, for pictures).
 
     Returns a dict: ``speed`` (m/s along the initial heading), ``bl_per_stride`` (speed /
     stride frequency / body length), ``lateral_speed`` (m/s, across the initial heading),
@@ -145,7 +294,7 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     ``clamped`` (joint targets clamped to limits), ``unreachable`` (foot targets outside
     the workspace), ``segments`` (per gait between switches, from the end of the
     switch: speed, BL/stride, heading drift), ``wall`` (s). With ``record`` also the time
-    series (``trace``).
+    series (``trace``); with ``snapshots`` a list ``snapshots`` of (t, qpos).
     """
     wall0 = time.perf_counter()
     world = World(profile, kp, kd)
@@ -172,6 +321,8 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     pos[0], quat[0] = world.base()
     contact[0] = world.contacts()
     events = [(int(round(t / dt)), g) for g, t in switches]
+    keep = {int(round(t / dt)): float(t) for t in snapshots if 0.0 <= t <= seconds}
+    kept = [(0.0, world.data.qpos.copy())] if 0 in keep else []
     clamped = unreachable = 0
     fell_at, done = None, steps
     i = 0
@@ -191,6 +342,8 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
             pos[j], quat[j] = world.base()
             contact[j] = world.contacts()
             stance_cmd[j] = b.targets.stance[k]
+            if j in keep:
+                kept.append((keep[j], world.data.qpos.copy()))
         roll, pitch, _ = euler(quat[i + 1:i + n + 1])
         bad = ((pos[i + 1:i + n + 1, 2] < profile.fall_height)
                | (np.degrees(np.maximum(np.abs(roll), np.abs(pitch))) > FALL_TILT))
@@ -265,6 +418,8 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
                                                    - yaw_u[min(a, done)])})
     out['segments'] = segs
     out['wall'] = time.perf_counter() - wall0
+    if keep:
+        out['snapshots'] = kept
     if record:
         out['trace'] = {'t': t, 'pos': pos, 'roll': roll, 'pitch': pitch, 'yaw': yaw_u,
                         'contact': contact, 'stance': stance_cmd}
