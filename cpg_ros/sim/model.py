@@ -248,10 +248,15 @@ def mjcf(profile, timestep=TIMESTEP, friction=FRICTION):
     <default class="foot"><geom density="0" condim="6" priority="1"
       friction="{friction:g} 0.02 0.01" rgba="0.1 0.1 0.1 1"/></default>
   </default>
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.85 0.85 0.85"
+      rgb2="0.72 0.72 0.72" width="512" height="512"/>
+    <material name="grid" texture="grid" texrepeat="2 2" texuniform="true"/>
+  </asset>
   <worldbody>
     <light pos="0 0 3" dir="0 0 -1"/>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="1"
-      friction="{friction:g} 0.02 0.01" rgba="0.8 0.8 0.8 1"/>
+      friction="{friction:g} 0.02 0.01" material="grid"/>
     <body name="trunk" pos="0 0 {profile.body_height:.6g}">
       <freejoint name="root"/>
       <inertial pos="{_f(*profile.trunk_com)}" mass="{tm:.6g}" diaginertia="{_f(*ti)}"/>
