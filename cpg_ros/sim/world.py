@@ -283,7 +283,9 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     (``qpos``, for pictures).
 
     Returns a dict: ``speed`` (m/s along the initial heading), ``bl_per_stride`` (speed /
-    stride frequency / body length), ``lateral_speed`` (m/s, across the initial heading),
+    stride frequency / body length), ``lateral_speed`` (m/s, across the initial heading)
+    and ``lateral_drift`` (m, across it over the measured time, from ``measured_from``
+    s),
     ``heading_drift`` (deg, yaw at the end less at the start; with a command turning,
     ``yaw_rate`` rad/s tells the turn), ``path_speed`` (m/s along the path, for turns),
     ``max_roll``/``max_pitch`` (deg, after the warm-up), ``max_tilt`` (deg, all along),
@@ -377,10 +379,12 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     if meas is not None:
         fwd, lat, yaw_rate = meas
         out.update(speed=fwd, bl_per_stride=fwd / f / bl, lateral_speed=lat,
-                   yaw_rate=yaw_rate)
+                   yaw_rate=yaw_rate, lateral_drift=lat * (min(done, steps) - warm) * dt)
     else:
         out.update(speed=float('nan'), bl_per_stride=float('nan'),
-                   lateral_speed=float('nan'), yaw_rate=float('nan'))
+                   lateral_speed=float('nan'), yaw_rate=float('nan'),
+                   lateral_drift=float('nan'))
+    out['measured_from'] = min(warm, done) * dt
     after = slice(min(warm, done), done + 1)
     tilt = np.degrees(np.maximum(np.abs(roll), np.abs(pitch)))
     out.update(
