@@ -169,3 +169,57 @@ def test_joint_velocity_inverts_the_jacobian(make):
     qd = rng.normal(size=q.shape)
     v = (leg.jacobian(q) @ qd[..., None])[..., 0]
     assert np.max(np.abs(leg.joint_velocity(q, v) - qd)) < 1e-4 * np.max(np.abs(qd))
+
+
+def ant_leg():
+    from cpg_ros.engine.kinematics import YawPitchLeg
+    mount = np.array([[-0.2, 0.2, 0.0], [-0.2, -0.2, 0.0], [0.2, 0.2, 0.0], [0.2, -0.2, 0.0]])
+    return YawPitchLeg(mount, [2.356, -2.356, 0.785, -0.785], 0.283, 0.566)
+
+
+def test_yaw_pitch_leg_fk_ik_round_trip_and_hand_computed_angles():
+    leg = ant_leg()
+    rng = np.random.default_rng(6)
+    q = rng.uniform([-0.5, -1.3], [0.5, 0.3], size=(500, 4, 2))
+    p = leg.fk(q)
+    assert p.shape == (500, 4, 3)
+    q2, clamped = leg.ik(p)
+    assert q2.shape == q.shape and not clamped.any()
+    assert np.max(np.abs(q2 - q)) < 1e-9
+    # ankle 0.8 rad down, hip 0.2: the foot 0.566 sin(0.8) below the mount, in the leg's
+    # direction turned by 0.2, 0.283 + 0.566 cos(0.8) out
+    r = 0.283 + 0.566 * math.cos(-0.8)
+    a = leg.mount_yaw + 0.2
+    target = leg.mount + np.stack([r * np.cos(a), r * np.sin(a),
+                                   np.full(4, 0.566 * math.sin(-0.8))], axis=1)
+    q, _ = leg.ik(target)
+    assert np.allclose(q, np.tile([0.2, -0.8], (4, 1)), atol=1e-12)
+    # two joints: a target at the wrong reach keeps its direction and height
+    q, clamped = leg.ik(target + 0.1 * np.stack([np.cos(a), np.sin(a), np.zeros(4)], 1))
+    assert np.allclose(q, np.tile([0.2, -0.8], (4, 1)), atol=1e-12) and not clamped.any()
+    # a height beyond the lower leg: clamped (straight down), flagged, finite
+    q, clamped = leg.ik(leg.mount + [0.3, 0.0, -2.0])
+    assert clamped.all() and np.allclose(q[:, 1], -math.pi / 2)
+
+
+def test_yaw_pitch_leg_velocities_follow_its_ik():
+    leg = ant_leg()
+    rng = np.random.default_rng(7)
+    q = rng.uniform([-0.4, -1.2], [0.4, -0.5], size=(50, 4, 2))
+    jac = leg.jacobian(q)
+    h = 1e-6
+    for k in range(2):
+        dq = np.zeros(2)
+        dq[k] = h
+        num = (leg.fk(q + dq) - leg.fk(q - dq)) / (2 * h)
+        assert np.max(np.abs(num - jac[..., k])) < 1e-8
+    # along any foot path: the chain rule on the IK map equals the IK's own derivative
+    p = leg.fk(q)
+    v = rng.normal(size=p.shape)
+    qd = leg.joint_velocity(q, v)
+    num = (leg.ik(p + h * v)[0] - leg.ik(p - h * v)[0]) / (2 * h)
+    assert np.max(np.abs(qd - num)) < 1e-5
+    # a velocity the joints can follow is followed exactly
+    qd_true = rng.normal(size=q.shape)
+    v = (jac @ qd_true[..., None])[..., 0]
+    assert np.max(np.abs(leg.joint_velocity(q, v) - qd_true)) < 1e-6

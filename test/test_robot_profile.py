@@ -1,6 +1,7 @@
 """Robot profiles: the Go2's data and conventions, and validation messages."""
 
 import copy
+import math
 
 import numpy as np
 import pytest
@@ -118,3 +119,97 @@ def test_gait_shapes_override_the_defaults():
     walk = GO2.gait_shape('walk')
     assert walk.duty == RAW['gaits']['walk']['duty']
     assert GO2.gait_shape('no_such_gait') == GO2.shaping
+
+
+# -- the other shipped profiles ------------------------------------------------------------
+
+HEX = load_profile('hexapod')
+
+
+def test_all_shipped_profiles_load():
+    assert {'unitree_go2', 'hexapod', 'millipede', 'gym_ant'} <= set(available())
+    for name in available():
+        prof = load_profile(name)
+        assert prof.n_legs % 2 == 0
+        assert np.all(np.isfinite(prof.stance_pose()))
+        pose = prof.stance_pose()
+        assert np.all((pose >= prof.lower - 1e-12) & (pose <= prof.upper + 1e-12)), name
+
+
+def test_hexapod_legs_joints_and_sign_conventions():
+    assert HEX.leg_names() == ['LH', 'RH', 'LM', 'RM', 'LF', 'RF']
+    assert HEX.joint_names()[:3] == ['LH_coxa', 'LH_femur', 'LH_tibia']
+    assert HEX.n_joints == 3 and len(HEX.joint_names()) == 18
+    assert HEX.mass == pytest.approx(4.1) and HEX.body_length == pytest.approx(0.3)
+    kin = HEX.kinematics()
+    feet = HEX.stance_feet()
+    mid = HEX.to_robot(kin.ik(feet)[0])
+    fwd = HEX.to_robot(kin.ik(feet + [0.03, 0.0, 0.0])[0])
+    # a positive coxa angle swings the foot forward on both sides (mirrored servos)
+    assert np.all(fwd[:, 0] > mid[:, 0])
+    assert np.allclose(HEX.sign[:, 0], [-1, 1, -1, 1, -1, 1])
+    # the tibia angle: 0 at a right angle to the femur, positive folding it in
+    q = np.tile([0.0, 0.3, -math.pi / 2], (6, 1))
+    assert np.allclose(HEX.to_robot(q)[:, 2], 0.0, atol=1e-4)
+    assert np.all(HEX.to_robot(q - [0, 0, 0.3])[:, 2] > 0.0)
+    # lifting a foot raises the femur
+    up = HEX.to_robot(kin.ik(feet + [0.0, 0.0, 0.04])[0])
+    assert np.all(up[:, 1] > mid[:, 1])
+    # standing: the feet 0.18 m out from the mounts, at the body height below
+    out = feet[:, :2] - np.array([leg.origin[:2] for leg in HEX.legs])
+    assert np.allclose(np.hypot(out[:, 0], out[:, 1]), 0.18)
+    assert np.allclose(feet[:, 2], -0.12 + 0.015)
+
+
+def test_hexapod_shapes_every_gait_of_the_library():
+    from cpg_ros.model.gaits import load_library
+    lib = load_library()
+    for gait in lib.gaits(6):
+        assert gait in HEX.gaits, gait
+
+
+def test_the_many_legged_body_by_name():
+    for legs in (4, 8, 20, 40):
+        prof = load_profile(f'millipede_{legs}')
+        assert prof.name == f'millipede_{legs}' and prof.n_legs == legs
+    assert load_profile('millipede').n_legs == 20           # the file's default
+    assert load_profile('millipede', legs=12).name == 'millipede_12'
+    with pytest.raises(ProfileError, match='legs: must be an even'):
+        load_profile('millipede_7')
+    with pytest.raises(ProfileError, match="no robot profile 'centipede_40'"):
+        load_profile('centipede_40')
+    with pytest.raises(ProfileError, match="has no 'segments'"):
+        load_profile('unitree_go2', legs=8)
+    with pytest.raises(ProfileError, match='must be a whole number of pairs'):
+        load_profile('millipede', legs=400)
+
+
+def test_gym_ant_profile_without_its_model():
+    ant = load_profile('gym_ant')
+    assert ant.leg_kind == 'yaw_pitch' and ant.n_joints == 2
+    assert ant.joint_names() == ['hip_2', 'ankle_2', 'hip_3', 'ankle_3', 'hip_1', 'ankle_1',
+                                 'hip_4', 'ankle_4']
+    assert [leg.foot_geom for leg in ant.legs] == ['right_ankle_geom', 'third_ankle_geom',
+                                                   'left_ankle_geom', 'fourth_ankle_geom']
+    assert ant.mjcf == {'package': 'gymnasium', 'file': 'envs/mujoco/assets/ant.xml'}
+    # the fore ankles bend with a positive angle, the hind ones with a negative one
+    assert np.allclose(ant.sign[:, 1], [1, 1, -1, -1])
+    pose = ant.stance_pose()
+    assert np.all(pose[2:, 1] > 0) and np.all(pose[:2, 1] < 0)
+    assert np.allclose(ant.kp, 400.0) and np.allclose(ant.kd, 30.0)
+
+
+@pytest.mark.parametrize('change, words', [
+    ({'mjcf': {'package': 'gymnasium'}}, ["field 'mjcf'", 'package and file']),
+    ({'mjcf': {'path': 3}}, ["mjcf: field 'path'", '3']),
+    ({'mjcf': {'url': 'x'}}, ["unknown field 'url'"]),
+    ({'joint_defaults': [{'sign': 1}]}, ["'joint_defaults'", 'must list 2 joints']),
+])
+def test_yaw_pitch_profile_validation(change, words):
+    with open(profiles_dir() / 'gym_ant.yaml', encoding='utf-8') as fh:
+        data = yaml.safe_load(fh)
+    data.update(change)
+    with pytest.raises(ProfileError) as err:
+        parse_profile(data, 'robots/ant.yaml')
+    for w in words:
+        assert w in str(err.value)
