@@ -68,7 +68,7 @@ stance:
   body_height: 0.5         # torso centre above the ground (ankles at 48 deg)
 fall_height: 0.27          # the torso sphere (radius 0.25) nearly on the ground
 shaping:
-  step_length: 0.3
+  step_length: 0.4
   swing_height: 0.08
   duty: 0.6
   reach: [0.25, 0.2]
@@ -78,5 +78,5 @@ shaping:
 # and height, its reach follows), so the feet slip and a longer step is needed for the
 # same travel.
 gaits:
-  trot: {duty: 0.7, step_length: 0.4}
-  walk: {duty: 0.6, step_length: 0.4}
+  trot: {duty: 0.7, step_length: 0.6}
+  walk: {duty: 0.6, step_length: 0.6}

@@ -294,8 +294,10 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     ``fell`` (base below the profile's fall height or tilt beyond 60 deg) and ``fell_at``
     (s), ``accepted`` (base above 0.16 m and tilt within 40 deg all along), ``min_height``,
     ``clamped`` (joint targets clamped to limits), ``unreachable`` (foot targets outside
-    the workspace), ``segments`` (per gait between switches, from the end of the
-    switch: speed, BL/stride, heading drift), ``wall`` (s). With ``record`` also the time
+    the workspace), ``tracking_rms`` / ``tracking_max`` (rad: the joints' distance from
+    their position targets after each step, RMS and largest, after the warm-up),
+    ``segments`` (per gait between switches, from the end of the switch: speed,
+    BL/stride, heading drift), ``wall`` (s). With ``record`` also the time
     series (``trace``); with ``snapshots`` a list ``snapshots`` of (t, qpos).
     """
     wall0 = time.perf_counter()
@@ -326,6 +328,8 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     keep = {int(round(t / dt)): float(t) for t in snapshots if 0.0 <= t <= seconds}
     kept = [(0.0, world.data.qpos.copy())] if 0 in keep else []
     clamped = unreachable = 0
+    n_joints = len(world.qadr)
+    err2, err_max, n_err = np.zeros(n_joints), np.zeros(n_joints), 0
     fell_at, done = None, steps
     i = 0
     while i < steps:
@@ -341,6 +345,11 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
         for k in range(n):
             world.step(q_t[k], qd_t[k])
             j = i + k + 1
+            if j > warm:
+                e = q_t[k] - world.data.qpos[world.qadr]
+                err2 += e * e
+                err_max = np.maximum(err_max, np.abs(e))
+                n_err += 1
             pos[j], quat[j] = world.base()
             contact[j] = world.contacts()
             stance_cmd[j] = b.targets.stance[k]
@@ -403,7 +412,9 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
         max_tilt=float(np.max(tilt)),
         distance=float(np.hypot(*(pos[-1, :2] - pos[0, :2]))),
         path_speed=_path_speed(pos, warm, done, dt),
-        clamped=clamped, unreachable=unreachable)
+        clamped=clamped, unreachable=unreachable,
+        tracking_rms=float(np.sqrt(np.mean(err2) / n_err)) if n_err else float('nan'),
+        tracking_max=float(np.max(err_max)) if n_err else float('nan'))
     # per segment between switches (the switch itself, transition and release, not
     # measured)
     bounds = [0] + [int(round(ts / dt)) for _, ts in switches] + [steps]
