@@ -25,9 +25,12 @@
 # 30..70 deg) and raises it on the hind legs (2, 3; sign 1, range -70..-30 deg). Zeros
 # are 0: at ankle 0 the lower leg is horizontal, as the kinematic convention's.
 #
-# Gains: the Go2's kp 100 / kd 2 leave the Ant's joints (armature 1 kg m^2) at 1.6 Hz and
-# a damping ratio of 0.15: the stride is not tracked. Recommended here: kp 400, kd 30
-# (3.2 Hz, near-critical), `cpg sim` uses them (it takes the profile's gains).
+# Gains: the Go2's kp 100 / kd 2 leave the Ant's joints (armature 1 kg m^2, damping 1) a
+# 1.6 Hz spring with a damping ratio of 0.15: in a 10 s trot they stay 0.12 rad RMS from
+# their targets (the Ant then flings itself forward, faster than with these gains, its feet
+# down 28 % of the time). Recommended here: kp 400, kd 30 (3.2 Hz, damping ratio 0.8;
+# 0.02-0.04 rad RMS); `cpg sim` and the bench take the profile's gains
+# (BENCHMARKS.md section 7 has both).
 name: gym_ant
 description: Gymnasium's Ant (ant.xml of the installed gymnasium; 8 joints, 0.91 kg)
 mass: 0.91
