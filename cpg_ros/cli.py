@@ -465,6 +465,11 @@ def _sim_inputs(args):
     return profile, lib, sorted(args.switch, key=lambda s: s[1])
 
 
+def _num(value, spec):
+    """``value`` formatted, or n/a (not measured: a run too short for its warm-up)."""
+    return format(value, spec) if value is not None and np.isfinite(value) else 'n/a'
+
+
 def _print_sim(profile, r, kp, kd):
     f = r['stride_frequency']
     fell = (f"at {r['fell_at']:.2f} s (base below {profile.fall_height:g} m or tilt beyond "
@@ -472,11 +477,12 @@ def _print_sim(profile, r, kp, kd):
     print(f"{profile.name}: {r['gait']} at {f:g} strides/s for {r['seconds']:g} s (PD kp "
           f"{_gain_text(kp)}, kd {_gain_text(kd)}; 2 ms physics); measured from "
           f"{r['measured_from']:.2f} s")
-    print(f"  forward speed   {r['speed']:+.3f} m/s = {r['bl_per_stride']:+.3f} body lengths "
-          f"a stride (body length {profile.body_length:g} m)")
-    print(f"  sideways drift  {r['lateral_speed']:+.3f} m/s ({r['lateral_drift']:+.3f} m)")
+    print(f"  forward speed   {_num(r['speed'], '+.3f')} m/s = {_num(r['bl_per_stride'], '+.3f')}"
+          f" body lengths a stride (body length {profile.body_length:g} m)")
+    print(f"  sideways drift  {_num(r['lateral_speed'], '+.3f')} m/s "
+          f"({_num(r['lateral_drift'], '+.3f')} m)")
     print(f"  heading drift   {r['heading_drift']:+.1f} deg (largest "
-          f"{r['max_heading_drift']:.1f}; yaw rate {r['yaw_rate']:+.3f} rad/s)")
+          f"{r['max_heading_drift']:.1f}; yaw rate {_num(r['yaw_rate'], '+.3f')} rad/s)")
     print(f"  largest roll    {r['max_roll']:.1f} deg, pitch {r['max_pitch']:.1f} deg")
     print('  duty factor from the foot contacts (commanded), front pair on top, left | right:')
     names = profile.leg_names()
@@ -487,7 +493,8 @@ def _print_sim(profile, r, kp, kd):
         print('   ' + ' | '.join(cells))
     if len(r['segments']) > 1:
         print('  segments (from the end of each switch): ' + ';  '.join(
-            f"{s['gait']} {s['speed']:+.3f} m/s {s['bl_per_stride']:+.2f} BL/stride"
+            f"{s['gait']} {_num(s['speed'], '+.3f')} m/s {_num(s['bl_per_stride'], '+.2f')} "
+            f"BL/stride"
             for s in r['segments']))
     print(f'  fell: {fell}')
 
