@@ -28,7 +28,6 @@ from std_srvs.srv import Trigger
 from cpg_ros.engine.robot_profile import ProfileError, load_profile
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
-from cpg_ros.sim import sensors
 from cpg_ros.sim.targets import REASONS, JointTargets
 
 WALL_PERIOD = 0.005       # s of wall time between stepping callbacks
@@ -138,7 +137,7 @@ class CpgSim(Node):
         return response
 
     def _put_back(self):
-        self.world.reset(self.profile.stance_pose())
+        self.world.reset_stance()
         self.targets.reset()
         self.fallen = False
 
@@ -183,13 +182,13 @@ class CpgSim(Node):
 
     def _publish_state(self):
         w, stamp = self.world, _stamp(self.sim_time)
-        q, qd, tau = sensors.joint_state(w)
+        q, qd, tau = w.joint_states()
         m = self.state_msg
         m.header.stamp = stamp
         m.position, m.velocity, m.effort = q.tolist(), qd.tolist(), tau.tolist()
         self.state_pub.publish(m)
-        pos, quat = sensors.base_pose(w)
-        lin, ang = sensors.base_twist(w)
+        pos, quat = w.base()
+        lin, ang = w.base_twist('body')        # nav_msgs: the twist in the child frame
         o = self.odom_msg
         o.header.stamp = stamp
         p, r = o.pose.pose.position, o.pose.pose.orientation
@@ -199,9 +198,9 @@ class CpgSim(Node):
         t.linear.x, t.linear.y, t.linear.z = (float(x) for x in lin)
         t.angular.x, t.angular.y, t.angular.z = (float(x) for x in ang)
         self.odom_pub.publish(o)
-        self.contact_msg.data = sensors.foot_forces(w).tolist()
+        self.contact_msg.data = w.foot_forces().tolist()
         self.contact_pub.publish(self.contact_msg)
-        down = sensors.fallen(w, self.profile)
+        down = w.fallen()
         if down and not self.fallen:
             self.falls += 1
             self.get_logger().warning(f'{self.profile.name} fell at {self.sim_time:.2f} s '
