@@ -3,16 +3,29 @@
 The node needs, per gait: the period T (to map one cycle to one stride), the range of each
 cell variable over the cycle (to normalise the published signal to [-1, 1]), and the
 waveform of cell 1 over one cycle with the phase of every cell (to steer a switch into the
-pattern). All three come from one long simulation, started near the stand in the direction
-of the gait's own mode (its leading eigenvector at the stand, §6.1), run until successive
-returns to a Poincaré section agree.
+pattern). All three come from the periodic solution reached from near the stand in the
+direction of the gait's own mode (its leading eigenvector at the stand, §6.1).
+
+Two ways to it, the same orbit (periods agree to 1e-6, ``test/test_limit_cycle.py``):
+
+* small networks (``NEWTON_MAX`` states): ``SETTLE`` time units of RK4 from the seed, then
+  Newton's method on the return map to the Poincaré section (cell 1's x rising through the
+  stand's), with the monodromy matrix by finite differences, all perturbed orbits in one
+  batched RK4 (``Network.rhs_many``). The gaits' slowest Floquet multipliers are about 0.96
+  a period, so settling alone takes some 300 periods; Newton takes 4-8 iterations of one
+  period. The orbit is accepted if every multiplier but the trivial one lies inside the
+  unit circle (stable in the whole state space, not only in the pattern's subspace);
+  otherwise, or if Newton does not converge, the settling below decides. No scipy: a node
+  that computes a small gait's cycle at start does not import it.
+* otherwise: one long simulation (scipy's DOP853) until successive returns to the section
+  agree.
 """
 
 import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from cpg_ros.analysis.phases import upward_crossings
 from cpg_ros.model.stability import eigenvector_seed
@@ -20,6 +33,10 @@ from cpg_ros.model.symmetry import circular_distance
 
 
 SEED_AMPLITUDE = 0.3   # largest deviation of the start from the stand
+NEWTON_MAX = 64        # state size up to which the cycle is found by Newton's method
+SETTLE = 150.0         # time units of RK4 from the seed before Newton
+H_MAX = 0.05           # RK4 step of Newton's return map (the node's own step)
+NEWTON_TOL = 1e-10     # largest residual of the return map
 
 
 class NoLimitCycle(RuntimeError):
@@ -62,11 +79,24 @@ class LimitCycle:
 
 def compute(network, pattern=None, z0=None, samples=1024, max_time=6000.0, tol=1e-7,
             min_amplitude=0.02):
-    """Settle ``network`` from ``z0`` (default: the stand plus the pattern's own mode,
-    ``eigenvector_seed`` at ``SEED_AMPLITUDE``) and tabulate its periodic solution. Raises
-    ``NoLimitCycle`` if it does not settle."""
+    """The periodic solution of ``network`` reached from ``z0`` (default: the stand plus the
+    pattern's own mode, ``eigenvector_seed`` at ``SEED_AMPLITUDE``), tabulated at
+    ``samples`` phases. Raises ``NoLimitCycle`` if it does not settle."""
     if z0 is None:
         z0 = eigenvector_seed(network, pattern, SEED_AMPLITUDE)
+    if network.size <= NEWTON_MAX:
+        found = newton(network, np.asarray(z0, dtype=float))
+        if found is not None:
+            cycle = _tabulate(network, found[1], found[0], samples)
+            if cycle.hi[0] - cycle.lo[0] >= 2 * min_amplitude:
+                return cycle
+    return settle(network, z0, samples, max_time, tol, min_amplitude)
+
+
+def settle(network, z0, samples=1024, max_time=6000.0, tol=1e-7, min_amplitude=0.02):
+    """``compute`` by simulation alone (scipy's DOP853): from ``z0`` until successive
+    returns to the section agree to ``tol``."""
+    from scipy.integrate import solve_ivp   # here: only the settling needs scipy
     n = network.cells
     stand = network.stand()
 
@@ -118,6 +148,114 @@ def compute(network, pattern=None, z0=None, samples=1024, max_time=6000.0, tol=1
     grid = np.where(grid > t2 + period, grid - period, grid)  # wrap into the dense span
     states = sol.sol(grid).T
     return LimitCycle(period, states, _cell_phases(states, n, dim), lo, hi, n)
+
+
+def _flow_many(network, states, period, steps):
+    """RK4 over ``period`` in ``steps`` equal steps from every row of ``states`` at once."""
+    h = period / steps
+    z = states
+    with np.errstate(over='ignore', invalid='ignore'):
+        for _ in range(steps):
+            a = network.rhs_many(z)
+            b = network.rhs_many(z + (0.5 * h) * a)
+            c = network.rhs_many(z + (0.5 * h) * b)
+            d = network.rhs_many(z + h * c)
+            b += c
+            b *= 2.0
+            b += a
+            b += d
+            z = z + (h / 6.0) * b
+    return z
+
+
+def _returns(network, z, level, h, span):
+    """RK4 for ``span`` from ``z``: the last two upward crossings of cell 1's x through
+    ``level``, as (time between them, the state at the last one), or None."""
+    states, _ = network.rk4_samples(z, h, 1, int(span / h))
+    if not np.all(np.isfinite(states[-1])):
+        return None
+    x = states[:, 0]
+    up = np.flatnonzero((x[:-1] < level) & (x[1:] >= level))
+    if up.size < 3:
+        return None
+    times = []
+    for i in up[-2:]:
+        frac = (level - x[i]) / (x[i + 1] - x[i])
+        times.append((i + 1 + frac) * h)
+    i = up[-1]
+    return times[1] - times[0], network.rk4(states[i], (times[1] / h - 1 - i) * h, 1)
+
+
+def newton(network, z0, settle_time=SETTLE, h_max=H_MAX, tol=NEWTON_TOL, iterations=12,
+           eps=1e-7):
+    """The stable periodic orbit near the end of ``settle_time`` units of RK4 from ``z0``:
+    (period, state on the section), or None (no oscillation yet, no convergence, or not
+    stable). Unknowns: the period and the state but its cell-1 x (fixed on the section);
+    equations: the return after one period equals the start."""
+    level = network.stand()[0]
+    start = _returns(network, z0, level, h_max, settle_time)
+    if start is None:
+        return None
+    period, z = start
+    steps = max(8, math.ceil(period / h_max))
+    n = z.size
+    eye = np.eye(n)
+    for _ in range(iterations):
+        ends = _flow_many(network, np.vstack([z[None, :], z[None, :] + eps * eye]), period,
+                          steps)
+        res = ends[0] - z
+        mono = (ends[1:] - ends[0]).T / eps          # d end / d start
+        jac = mono - eye
+        jac[:, 0] = network.rhs(ends[0])             # d end / d period
+        if not np.all(np.isfinite(jac)):
+            return None
+        try:
+            du = np.linalg.solve(jac, -res)
+        except np.linalg.LinAlgError:
+            return None
+        if np.max(np.abs(res)) < tol:
+            return (period, z) if _stable(mono) else None
+        period += du[0]
+        z = z.copy()
+        z[1:] += du[1:]
+        if not (0.0 < period < 1e3 and np.max(np.abs(z)) < 1e3):
+            return None
+    return None
+
+
+def _stable(mono, margin=1e-6):
+    """Every Floquet multiplier but the trivial one (nearest 1) inside the unit circle."""
+    mu = np.linalg.eigvals(mono)
+    rest = np.delete(mu, np.argmin(np.abs(mu - 1.0)))
+    return bool(np.all(np.abs(rest) < 1.0 - margin))
+
+
+def _tabulate(network, z, period, samples):
+    """The orbit through ``z`` (on the section) at ``samples`` phases of one RK4 step each,
+    phase 0 where cell 1's x rises through the middle of its range."""
+    h = period / samples
+    states, fields = network.rk4_samples(z, h, 1, samples - 1)
+    table = np.vstack([z[None, :], states])
+    x1 = table[:, 0]
+    mid = 0.5 * (x1.max() + x1.min())
+    up = np.flatnonzero((x1 < mid) & (np.roll(x1, -1) >= mid))
+    if up.size == 0:
+        return _cycle(network, period, table)
+    i = int(up[0])
+    nxt = x1[(i + 1) % samples]
+    frac = (mid - x1[i]) / (nxt - x1[i])
+    zc = network.rk4(table[i], frac * h, 1)
+    frac -= (zc[0] - mid) / (network.rhs(zc)[0] * h)   # one Newton step on the crossing
+    zc = network.rk4(table[i], frac * h, 1)
+    states, _ = network.rk4_samples(zc, h, 1, samples - 1)
+    return _cycle(network, period, np.vstack([zc[None, :], states]))
+
+
+def _cycle(network, period, states):
+    u = states.reshape(states.shape[0], network.dim, network.cells)
+    lo, hi = u.min(axis=(0, 2)), u.max(axis=(0, 2))
+    return LimitCycle(float(period), states, _cell_phases(states, network.cells, network.dim),
+                      lo, hi, network.cells)
 
 
 def _cell_phases(states, cells, dim):
