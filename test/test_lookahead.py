@@ -219,3 +219,33 @@ def test_reanchor_and_new_period_restart_the_grid_from_the_last_sample():
     pos, _, t = served(la, 10_000_000)
     assert t == 10_000_000
     assert np.allclose(pos, ref.tick(0.005)[0], atol=TOL)
+
+
+def test_on_the_timer_schedule_a_late_tick_loses_no_sample_and_none_is_ahead():
+    """Anchored on the timer's schedule, a tick late by up to 0.95 period still sends the
+    sample of its own slot; no stamp is ever later than the tick that sends it."""
+    la = Lookahead(engine(), SetpointMap(4), PERIOD_NS)
+    origin = 5 * 10 ** 9
+    la.anchor(origin)
+    rng = np.random.default_rng(0)
+    stamps = []
+    for k in range(1, 400):
+        late = int(rng.choice([0, 10_000, 600_000, 950_000]))   # up to 0.95 period
+        now = origin + k * PERIOD_NS + late
+        _, _, t = served(la, now)
+        assert t <= now
+        stamps.append(t)
+    assert stamps == [origin + k * PERIOD_NS for k in range(1, 400)]
+
+
+def test_rehearsing_a_switch_changes_nothing():
+    """``rehearse`` (at configure: the first switch's first-use work) leaves the engine
+    where it was: the same samples as a lookahead that did not rehearse."""
+    a = Lookahead(engine(), SetpointMap(4), PERIOD_NS)
+    b = Lookahead(engine(), SetpointMap(4), PERIOD_NS)
+    a.rehearse()
+    assert a.generator.gait == 'walk' and not a.generator.switching
+    for k in range(1, 120):
+        pa, va, ta = served(a, k * PERIOD_NS)
+        pb, vb, tb = served(b, k * PERIOD_NS)
+        assert ta == tb and np.array_equal(pa, pb) and np.array_equal(va, vb)

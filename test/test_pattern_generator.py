@@ -226,3 +226,17 @@ def test_steering_references_all_at_once_equal_the_definition():
             ph = theta[idx] + src.phases[c] + w * tr.delta[c]
             want = (1 - w) * lerp(src.waveform, ph) + w * lerp(dst.waveform, ph)
             assert np.allclose(got[idx][:, c], want, rtol=0, atol=1e-12)
+
+
+def test_a_gait_added_later_can_be_switched_to():
+    """A limit cycle that arrives after construction (computed behind the first) makes its
+    gait selectable; its network is built when it is added, not at its first step."""
+    pg = PatternGenerator(dict(GAITS), {'walk': CYCLES['walk']}, 'walk')
+    with pytest.raises(KeyError, match='trot'):
+        pg.switch('trot')
+    pg.add('trot', GAITS['trot'], CYCLES['trot'])
+    assert pg.networks['trot']._linear is not None
+    assert 'trot' in pg.available() and pg.switch('trot')
+    for _ in range(400):
+        pg.advance(0.01)
+    assert not pg.switching and pg.gait == 'trot'

@@ -6,13 +6,16 @@ times that in the live node. ``Lookahead`` therefore computes the setpoints of t
 ``depth`` ticks in one go (``batching.run`` and ``SetpointMap.run``), right after a
 tick has published, and a tick only picks its sample.
 
-The samples lie on a grid of times ``base + k period`` (the clock's nanoseconds); a tick at
-time ``now`` takes the next sample, or the one nearest to ``now`` if it is late, and the
-sample's time is the message's stamp. The values are those of the engine advanced by one
-period per tick (``batching.run``: a steady gait integrated over the batch in steps
-of up to ``h_max`` and sampled between them, a switch step by step). Nothing is delayed by
-computing ahead: before anything changes the engine (a gait switch, a parameter),
-``rewind()`` puts the generator and the setpoint map back at the last sample served
+The samples lie on a grid of times ``base + k period`` (the clock's nanoseconds), the
+timer's own schedule where the node gives it (``anchor``); a tick at time ``now`` takes
+the latest sample due by ``now`` (a tick late by less than a period takes its own; one
+that comes before a new sample is due takes the next, never the same twice), and the
+sample's time is the message's stamp. So no sample is stamped ahead of the tick that sends
+it, and a tick late by a fraction of a period loses none. The values are those of the
+engine advanced by one period per tick (``batching.run``: a steady gait integrated over
+the batch in steps of up to ``h_max`` and sampled between them, a switch step by step).
+Nothing is delayed by computing ahead: before anything changes the engine (a gait switch,
+a parameter), ``rewind()`` puts the generator and the setpoint map back at the last sample served
 (``batching.resume``) and drops the rest.
 
 How many ticks go in a batch is a matter of cost (it moves the values only within the
@@ -60,6 +63,13 @@ class Lookahead:
         self.rewind()
         self.base = None
 
+    def anchor(self, origin_ns):
+        """Put the grid on ``origin_ns + k period``: the schedule of the timer that will
+        call ``sample`` (created at ``origin_ns``, read just before). Rewinds."""
+        self.rewind()
+        self.base = int(origin_ns)
+        self.cursor = self.count = 0
+
     # -- serving ---------------------------------------------------------------------
 
     def sample(self, now_ns):
@@ -69,7 +79,7 @@ class Lookahead:
         if self.base is None:
             self.base = now_ns - period
             self.cursor, self.count = 0, 0
-        j = (now_ns - self.base + period // 2) // period
+        j = (now_ns - self.base) // period     # the latest sample due by now
         if j <= self.cursor:
             j = self.cursor + 1
         if j > self.count:       # past the batch (a late tick, a stall): go there
@@ -119,6 +129,25 @@ class Lookahead:
         sp.restore(self._saved[1])
         sp.run(self._samples.value[:k], self._samples.rate[:k], self.dt)  # the ramps again
         self.cursor = self.count = 0
+
+    def rehearse(self):
+        """Run the code of a switch, to every other gait there is, for two ticks each, and
+        put everything back: before the first tick, so that the first real switch pays
+        none of the first-use costs (the first calls of the steering code and of numpy's
+        functions on it, each network's first steps)."""
+        gen, sp = self.generator, self.setpoints
+        saved, sp_saved = gen.save(), sp.save()
+        counters = (gen.resets, gen.skipped_periods, gen.diverged)
+        for name in gen.available():
+            if name == gen.gait:
+                continue
+            gen.switch(name)
+            samples = batching.run(gen, self.dt, 2)
+            sp.run(samples.value, samples.rate, self.dt)
+            batching.resume(gen, saved, samples, 1)
+            gen.restore(saved)
+        sp.restore(sp_saved)
+        gen.resets, gen.skipped_periods, gen.diverged = counters
 
     # -- computing -------------------------------------------------------------------
 

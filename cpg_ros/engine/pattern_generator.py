@@ -46,8 +46,8 @@ class PatternGenerator:
                  divergence_bound=1e3):
         if not cycles:
             raise ValueError('no gait with a limit cycle to run')
-        self.gaits, self.cycles = gaits, cycles
-        self.networks = {name: gaits[name].network() for name in cycles}
+        self.gaits, self.cycles = gaits, dict(cycles)
+        self.networks = {name: _built(g.network()) for name, g in gaits.items()}
         self.shapes = {name: cycle_shape(c) for name, c in cycles.items()}
         self.h_max, self.max_steps = float(h_max), int(max_steps)
         self.transition_strides, self.hold_strides = transition_strides, hold_strides
@@ -70,6 +70,15 @@ class PatternGenerator:
         self._norm = None   # (shape, mid, half): the steady normalisation of output()
         self._steer_at = None  # (transition, progress, theta, gain, reference) at the state
         self.start(gait)
+
+    def add(self, name, gait, cycle):
+        """A gait whose limit cycle arrived after construction (computed behind the first):
+        selectable from now on. Its network is built now, not at its first step."""
+        self.gaits[name] = gait
+        if name not in self.networks:
+            self.networks[name] = _built(gait.network())
+        self.shapes[name] = cycle_shape(cycle)
+        self.cycles[name] = cycle
 
     # -- gait selection --------------------------------------------------------------
 
@@ -292,3 +301,10 @@ class PatternGenerator:
         u = self.z.reshape(self.dim, self.cells)[:, :legs]
         du = self.derivative().reshape(self.dim, self.cells)[:, :legs]
         return (u - mid) / half, du / half
+
+
+def _built(network):
+    """``network`` with its matrix form (and, for small ones, its generated stepper) built:
+    the first evaluation does that (milliseconds), which must not fall into a tick."""
+    network.rhs(network.stand())
+    return network
