@@ -15,4 +15,5 @@
     knee_offset: 0.0            # rad, -pi..pi
     per_leg_topics: true        # also ~/legs/<leg>; read-only
     autostart: true             # configure and activate once spinning; read-only
+    design_timeout: 60.0        # s, 0..3600: longest wait for the first limit cycle; read-only
     use_sim_time: false         # follow /clock

@@ -84,6 +84,8 @@ def spinning(*nodes, active=True):
             while not all(n.active for n in lifecycle) and time.monotonic() < end:
                 time.sleep(0.02)
             assert all(n.active for n in lifecycle), 'a node did not activate'
+            while not all(all_cycles(n) for n in lifecycle) and time.monotonic() < end:
+                time.sleep(0.02)      # and every limit cycle computed behind the first
         yield
     finally:
         stop.set()
@@ -93,10 +95,18 @@ def spinning(*nodes, active=True):
             n.destroy_node()
 
 
+def all_cycles(node):
+    """Every limit cycle of a cpg_node has arrived (those behind the first included)."""
+    supply = getattr(node, 'supply', None)
+    return supply is None or supply.done
+
+
 def started(node):
-    """A Harness spinning ``node`` (a cpg_node), once it has activated itself."""
+    """A Harness spinning ``node`` (a cpg_node), once it has activated itself and every
+    limit cycle has arrived."""
     h = Harness(node)
     assert h.spin_until(lambda: node.active, 60.0), 'the node did not activate'
+    assert h.spin_until(lambda: all_cycles(node), 120.0), 'limit cycles missing'
     return h
 
 

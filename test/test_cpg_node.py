@@ -45,6 +45,8 @@ def rig(request):
     h.ns = '/' + node.get_name()
     if params.get('autostart', True):     # it configures and activates once spun
         assert h.spin_until(lambda: node.active, 60.0)
+        # and every limit cycle has arrived (test_cycle_supply.py: before they have)
+        assert h.spin_until(lambda: node.supply.done, 120.0)
     yield h
     h.close()
 
@@ -285,7 +287,7 @@ def test_stall_lands_where_the_clock_says(rig):
     ({'legs': 5}, 'legs'),
     ({'leg_names': ['a', 'b']}, 'leg_names'),
     ({'gait': 'gallop'}, 'gallop'),
-    ({'legs': 14}, 'no gaits for 14 legs'),
+    ({'legs': 14, 'gait': 'trot'}, 'not available for 14 legs'),
 ])
 def test_bad_start_values_name_the_value(params, words):
     with pytest.raises((ConfigError, rclpy.exceptions.InvalidParameterValueException),
@@ -313,6 +315,8 @@ def test_gait_without_oscillation_cannot_be_selected(tmp_path):
     try:
         assert h.spin_until(lambda: node.active, 60.0)
         assert node.generator.gait == 'trot'
+        # its limit cycle is computed behind trot's, and found not to exist
+        assert h.spin_until(lambda: 'dead' in node.unavailable, 120.0)
         res = h.call(Trigger, f'/{node.get_name()}/set_gait/dead')
         assert not res.success and 'cannot run' in res.message
     finally:

@@ -209,3 +209,42 @@ def test_sim_time_follows_clock_and_survives_a_jump_back():
     finally:
         h.close()
         stop(proc)
+
+
+def test_a_design_that_cannot_finish_in_time_stops_with_the_command_to_run(tmp_path):
+    """14 legs (no stored gaits) with design_timeout 0 and an empty cache: one line naming
+    the cpg design command, exit status 2."""
+    env = {**os.environ, 'CPG_ROS_CACHE_DIR': str(tmp_path / 'cache')}
+    proc = subprocess.run([str(BIN / 'cpg_node'), '--ros-args', '-p', 'legs:=14', '-p',
+                           'design_timeout:=0.0'], capture_output=True, text=True, timeout=120,
+                          env=env)
+    assert proc.returncode == 2, proc.stderr
+    assert 'Traceback' not in proc.stderr
+    errors = [ln for ln in proc.stderr.splitlines() if ln.startswith('cpg_node: error:')]
+    assert len(errors) == 1, proc.stderr
+    assert 'cpg design --legs 14 --gait wave_1 --seed 0 --write' in errors[0]
+    assert 'design_timeout=0' in errors[0]
+
+
+def test_limit_cycles_are_kept_across_runs(tmp_path):
+    """The first run computes the six quadruped cycles and leaves them in the cache; the
+    next run has every one of them at configure (its log line says so)."""
+    env = {**os.environ, 'CPG_ROS_CACHE_DIR': str(tmp_path / 'cache')}
+    logs = []
+    for run in range(2):
+        name = f'cpg_cache_run_{run}'
+        proc = start([BIN / 'cpg_node', '--ros-args', '-r', f'__node:={name}'], env=env)
+        try:
+            msgs = receive(f'/{name}/joint_setpoints')
+            assert len(msgs) >= 50
+            end = time.monotonic() + 120      # the cycles computed behind the first
+            while len(list((tmp_path / 'cache').glob('*.npz'))) < 6 and \
+                    time.monotonic() < end:
+                time.sleep(0.1)
+        finally:
+            code, _, err = stop(proc)
+        assert code == 0, err
+        logs.append([ln for ln in err.splitlines() if 'configured:' in ln][0])
+    assert len(list((tmp_path / 'cache').glob('*.npz'))) == 6
+    assert logs[0].endswith('limit cycles ready: walk')
+    assert logs[1].endswith('limit cycles ready: walk, pronk, pace, bound, trot, jump')

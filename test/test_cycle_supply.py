@@ -14,6 +14,7 @@ from cpg_ros.engine.limit_cycle import pattern_error
 from cpg_ros.engine.worker import Worker
 from cpg_ros.model.gaits import load_library, parse_library
 from cpg_ros.model.symmetry import circular_distance
+from fakes import HeldWorker
 
 LIB = load_library()
 
@@ -107,37 +108,6 @@ def test_the_first_is_computed_here_the_rest_behind_it_then_all_from_the_cache(t
     assert again.done and set(again.sources.values()) == {'cache'}
     assert again.worker._proc is None      # no process started for nothing
     assert np.array_equal(again.ready['trot'][1].states, s.ready['trot'][1].states)
-
-
-class HeldWorker:
-    """A stand-in for ``Worker`` that runs a job (in this process) only when released."""
-
-    def __init__(self):
-        self.jobs, self.done, self.busy, self.order = {}, [], None, []
-
-    def submit(self, key, target, *args):
-        self.jobs[key] = args
-        self.order.append(key)
-
-    def prioritize(self, key):
-        self.order.remove(key)
-        self.order.insert(0, key)
-
-    def release(self, key):
-        from cpg_ros.engine.cycle_supply import run_job
-        job, cache_dir = self.jobs.pop(key)
-        self.order.remove(key)
-        try:
-            self.done.append((key, True, run_job(job, cache_dir)))
-        except Exception as exc:  # noqa: BLE001
-            self.done.append((key, False, str(exc)))
-
-    def results(self):
-        out, self.done = self.done, []
-        return out
-
-    def close(self):
-        pass
 
 
 def test_a_failed_first_gait_starts_the_next_ready_one(tmp_path):

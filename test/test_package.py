@@ -13,7 +13,7 @@ PACKAGE = REPO / 'cpg_ros'
 # a top-level module and the rosdep key that provides it, where the two names differ
 ROSDEP = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'yaml': 'python3-yaml',
           'matplotlib': 'python3-matplotlib', 'pytest': 'python3-pytest'}
-LOCAL_TEST_MODULES = {'rosharness', 'conftest'}
+LOCAL_TEST_MODULES = {'rosharness', 'conftest', 'fakes'}
 
 
 def imports(path):

@@ -6,6 +6,7 @@ parameters in, ``sensor_msgs/JointState`` out. See the README for the interface.
 executor spins, so that construction does not block and the transitions can be observed.
 """
 
+import gc
 import sys
 import time
 
@@ -17,13 +18,15 @@ from rclpy.parameter import Parameter
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
-from cpg_ros.engine.limit_cycle import NoLimitCycle, for_gait
+from cpg_ros.engine.cycle_supply import CycleJob, CycleSupply, first, gait_jobs
 from cpg_ros.engine.lookahead import Lookahead
 from cpg_ros.engine.pattern_generator import PatternGenerator
 from cpg_ros.engine.setpoints import FIELDS, SetpointMap
 from cpg_ros.model.gaits import STAND, GaitFileError, load_library
 from cpg_ros.model.legs import leg_names
+from cpg_ros.ros.deferred import Deferred
 from cpg_ros.ros.executor import run_node
+from cpg_ros.ros.gait_control import GaitControl
 from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
 from cpg_ros.ros.qos import LATCHED
 from cpg_ros.ros.setpoint_topics import SetpointTopics
@@ -31,6 +34,7 @@ from cpg_ros.ros.setpoint_topics import SetpointTopics
 DEFAULT_GAIT = {4: 'walk', 6: 'tripod'}
 LATE_FACTOR = 1.5  # a tick later than this many periods after the previous one is late
 REFRESH_NS = 25_000_000  # subscribers and clock offset looked up at most this often
+OFFSET_READ_NS = 20_000  # a clock offset read taking longer is not trusted
 
 
 def default_gait(library, legs):
@@ -84,11 +88,14 @@ def node_specs(legs, gait_names, default):
         Spec('per_leg_topics', True, 'also publish ~/legs/<leg> (one message per leg per '
              'tick)', read_only=True),
         Spec('autostart', True, 'configure and activate once spinning', read_only=True),
+        Spec('design_timeout', 60.0, 'longest wait, s, for the limit cycle of the gait to '
+             'start with (designing it, for a leg count without stored gaits); 0: only '
+             'from the cache', 0.0, 3600.0, read_only=True),
     ]
     return specs
 
 
-class CpgNode(LifecycleNode):
+class CpgNode(GaitControl, LifecycleNode):
 
     def __init__(self, node_name='cpg_node', **kwargs):
         super().__init__(node_name, **kwargs)
@@ -98,14 +105,10 @@ class CpgNode(LifecycleNode):
             self.library = load_library(base['gaits_file'] or None)
         except GaitFileError as exc:
             raise ConfigError(str(exc)) from None
-        if not self.library.gaits(self.legs):
-            raise ConfigError(
-                f'parameter legs={self.legs}: the gait library {self.library.path} has no '
-                f'gaits for {self.legs} legs (it has: '
-                f'{", ".join(map(str, self.library.leg_counts()))})')
-        self.gait_names = self.library.names(self.legs)
-        self.specs = BASE + node_specs(self.legs, self.gait_names,
-                                       default_gait(self.library, self.legs))
+        jobs, self.designed = gait_jobs(self.library, self.legs)
+        self.gait_names = [job.name for job in jobs] + [STAND]
+        default = jobs[0].name if self.designed else default_gait(self.library, self.legs)
+        self.specs = BASE + node_specs(self.legs, self.gait_names, default)
         values = declare(self, self.specs[len(BASE):])
         self.leg_names = list(values['leg_names'])
         self.per_leg_topics = values['per_leg_topics']
@@ -113,7 +116,15 @@ class CpgNode(LifecycleNode):
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._after_set_parameters)
 
-        self.unavailable = {}  # gait -> why it cannot run (no limit cycle)
+        self.design_timeout = float(values['design_timeout'])
+        start = values['gait'] if values['gait'] != STAND else default
+        self.supply = CycleSupply(first(jobs, start))   # limit cycles, that one first
+        self.unavailable = self.supply.failed  # gait -> why it cannot run (no limit cycle)
+        self.later = Deferred(self.get_logger())    # what callbacks leave for after a tick
+        if self.designed:
+            self.get_logger().info(
+                f'the gait library {self.library.path} has no gaits for {self.legs} legs: '
+                f'designing {", ".join(self.gait_names[:-1])} at start ({start} first)')
         self.generator = self.setpoints = self.lookahead = None
         self.timer = None
         self.active = False
@@ -135,17 +146,6 @@ class CpgNode(LifecycleNode):
         self._autostart = None
         if values['autostart']:
             self._autostart = self.create_timer(0.0, self._start, clock=self._steady)
-
-    def _start(self):
-        """The one-shot autostart: configure, then activate, once the executor spins (the
-        EventsExecutor may still deliver an event of the timer after it is cancelled)."""
-        if self._autostart is None:
-            return
-        self._autostart.cancel()
-        self.destroy_timer(self._autostart)
-        self._autostart = None
-        if self.trigger_configure() == TransitionCallbackReturn.SUCCESS:
-            self.trigger_activate()
 
     # -- parameters ------------------------------------------------------------------
 
@@ -183,62 +183,24 @@ class CpgNode(LifecycleNode):
     def stride_frequency(self):
         return float(self.get_parameter('stride_frequency_hz').value)
 
-    def _apply_gait(self, name):
-        if self.generator is None:
-            return  # applied at configure
-        before = self.generator.gait
-        self._rewind()
-        if self.generator.switch(name):
-            self.get_logger().info(f'gait {before} -> {name}')
-        self._publish_gait()
-
-    def _gait_service(self, name):
-        def callback(request, response):
-            current = self.get_parameter('gait').value
-            if not self.active:
-                response.success = False
-                response.message = f'{self.get_name()} is not active'
-            elif name == current:
-                response.success = True
-                response.message = f'already {name}'
-            else:
-                result = self.set_parameters([Parameter('gait', Parameter.Type.STRING,
-                                                        name)])[0]
-                response.success = result.successful
-                response.message = (f'{current} -> {name}' if result.successful
-                                    else result.reason)
-            return response
-        return callback
-
     # -- lifecycle -------------------------------------------------------------------
 
     def on_configure(self, state):
-        gaits = self.library.gaits(self.legs)
-        cycles = {}
-        for name, gait in gaits.items():
-            try:
-                cycles[name] = for_gait(gait)
-            except NoLimitCycle as exc:
-                self.unavailable[name] = str(exc)
-                self.get_logger().warning(f'gait {name!r} from {self.library.path} has no '
-                                          f'stable oscillation ({exc}); it cannot be selected')
-        if not cycles:
-            self.get_logger().error(f'no gait for {self.legs} legs in {self.library.path} '
-                                    'oscillates')
+        gait = self._start_gait()    # its limit cycle is there (gait_control)
+        if gait is None:
             return TransitionCallbackReturn.FAILURE
-        gait = self.get_parameter('gait').value
-        if gait in self.unavailable:
-            fallback = next(iter(cycles))
-            self.get_logger().warning(f'gait {gait!r} cannot run; starting {fallback!r}')
-            gait = fallback
-            self.set_parameters([Parameter('gait', Parameter.Type.STRING, gait)])
-        self.generator = PatternGenerator(gaits, cycles, gait,
+        ready = self.supply.ready
+        gaits = {n: j.gait for n, j in self.supply.jobs.items() if isinstance(j, CycleJob)}
+        gaits.update({n: g for n, (g, _) in ready.items()})
+        self.generator = PatternGenerator(gaits, {n: c for n, (_, c) in ready.items()}, gait,
                                           stride_frequency=self.stride_frequency())
         self.setpoints = SetpointMap(self.legs, *(self.get_parameter(f).value
                                                   for f in FIELDS))
         self.lookahead = Lookahead(self.generator, self.setpoints, self._period_ns())
+        self.lookahead.rehearse()    # the first switch's first-use work, now
         self.topics = SetpointTopics(self, self.leg_names, per_leg=self.per_leg_topics)
         self._publish_gait()
+        self.get_logger().info(f'configured: {gait}; limit cycles ready: {", ".join(ready)}')
         return TransitionCallbackReturn.SUCCESS
 
     def on_activate(self, state):
@@ -246,6 +208,7 @@ class CpgNode(LifecycleNode):
         self.lookahead.reanchor()
         self._make_timer()
         self.active = True
+        gc.freeze()   # what exists now is never collected: no long collections in ticks
         return super().on_activate(state)
 
     def on_deactivate(self, state):
@@ -271,6 +234,12 @@ class CpgNode(LifecycleNode):
         if self.timer is not None:
             self.destroy_timer(self.timer)
             self.timer = None
+        self.later.ticking = False
+        self.later.run_all()
+
+    def destroy_node(self):
+        self.supply.close()         # the worker process, if any
+        return super().destroy_node()
 
     def _teardown(self):
         self.active = False
@@ -294,7 +263,10 @@ class CpgNode(LifecycleNode):
         self._last_ns = self._refreshed = None
         self._clk = self._tick_clock()
         self.lookahead.set_period(self._period_ns())
+        origin = self._clk.now().nanoseconds   # the timer's schedule: origin + k period
         self.timer = self.create_timer(self._period, self._tick, clock=self._clk)
+        self.lookahead.anchor(origin)
+        self.later.ticking = True
 
     # -- the hot path ----------------------------------------------------------------
 
@@ -319,6 +291,8 @@ class CpgNode(LifecycleNode):
         self.topics.publish(pos, vel, t_ns)
         count['ticks'] += 1
         la.prefetch()               # the next ticks' samples, once this batch is out
+        if self.later:
+            self.later.run_one()    # what a callback left for after a tick
 
     def _refresh(self):
         """At a new batch, at most every ``REFRESH_NS`` (see ``lookahead``): the node
@@ -326,8 +300,13 @@ class CpgNode(LifecycleNode):
         new subscriber is served within 25 ms)."""
         ros_clock = self.get_clock()
         offset = 0
-        if self._clk is not ros_clock:
-            offset = ros_clock.now().nanoseconds - self._clk.now().nanoseconds
+        if self._clk is not ros_clock:   # read between two reads of the tick clock: a
+            before = self._clk.now().nanoseconds      # read interrupted by more than
+            offset = ros_clock.now().nanoseconds      # 20 us keeps the last offset
+            after = self._clk.now().nanoseconds
+            offset -= (before + after) // 2
+            if after - before > OFFSET_READ_NS and self.topics.offset_ns:
+                offset = self.topics.offset_ns
         self.topics.refresh(offset)
 
     def _check_divergence(self):
@@ -377,6 +356,8 @@ def generator_status(node, rate, late, measured, now):
         'clock_resets': str(node.counters['clock_resets']),
         'skipped_periods': str(gen.skipped_periods if gen else 0),
         'unavailable_gaits': ', '.join(sorted(node.unavailable)) or 'none',
+        'waiting_for_gait': node.pending or 'none',
+        'limit_cycles_ready': f'{len(node.supply.ready)} of {len(node.supply.jobs)}',
     }
     status = DiagnosticStatus(name=f'{node.get_name()}: pattern generator',
                               hardware_id=node.get_fully_qualified_name(),

@@ -1,0 +1,63 @@
+"""Work a callback leaves for after the next tick: log lines, status messages, parameter
+events.
+
+A service or parameter callback runs between two ticks; at 1 kHz whatever it does delays
+the next one, and a log line through rclpy costs a few hundred microseconds (it inspects
+the caller's frames and publishes on ``/rosout``), a parameter event as much. So a callback
+does only what changes the engine and queues the rest here; the timer callback runs one
+queued item right after it has published (the point with the most time before the next
+tick). While the node does not tick, items run at once.
+
+Log lines go through one method per severity (``info``, ``warning``, ``error``): rclpy keys
+a logging call site to one severity.
+"""
+
+import collections
+
+
+class Deferred:
+
+    def __init__(self, logger):
+        self.logger = logger
+        self.ticking = False          # True while a tick will come to run the queue
+        self._items = collections.deque()
+
+    def __bool__(self):
+        return bool(self._items)
+
+    def __len__(self):
+        return len(self._items)
+
+    def call(self, fn, *args):
+        if self.ticking:
+            self._items.append((fn, args))
+        else:
+            fn(*args)
+
+    def info(self, text):
+        self.call(self._info, text)
+
+    def warning(self, text):
+        self.call(self._warning, text)
+
+    def error(self, text):
+        self.call(self._error, text)
+
+    def run_one(self):
+        """Run the oldest item (the timer callback, after publishing)."""
+        if self._items:
+            fn, args = self._items.popleft()
+            fn(*args)
+
+    def run_all(self):
+        while self._items:
+            self.run_one()
+
+    def _info(self, text):
+        self.logger.info(text)
+
+    def _warning(self, text):
+        self.logger.warning(text)
+
+    def _error(self, text):
+        self.logger.error(text)
