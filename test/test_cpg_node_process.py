@@ -244,7 +244,7 @@ def test_limit_cycles_are_kept_across_runs(tmp_path):
         finally:
             code, _, err = stop(proc)
         assert code == 0, err
-        logs.append([ln for ln in err.splitlines() if 'configured:' in ln][0])
+        logs.append([ln for ln in err.splitlines() if 'active:' in ln][0])
     assert len(list((tmp_path / 'cache').glob('*.npz'))) == 6
     assert logs[0].endswith('limit cycles ready: walk')
     assert logs[1].endswith('limit cycles ready: walk, pronk, pace, bound, trot, jump')

@@ -90,6 +90,8 @@ def test_a_service_call_leaves_log_status_and_parameter_for_after_the_tick(held)
     node = held.node
     held.worker.release('trot')
     assert held.spin_until(lambda: 'trot' in node.generator.cycles)
+    node.later.warming.join(60.0)      # the logging warmed up in the background
+    held.spin_until(lambda: not node.later)
     res = node._gait_service('trot')(Trigger.Request(), Trigger.Response())
     assert res.success and res.message == 'walk -> trot'
     assert node.generator.gait == 'trot' and node.generator.switching
@@ -100,10 +102,14 @@ def test_a_service_call_leaves_log_status_and_parameter_for_after_the_tick(held)
     assert node.get_parameter('gait').value == 'trot'
 
 
-def test_first_use_work_is_done_before_the_first_tick(held):
+def test_first_use_work_is_done_before_the_first_tick_or_beside_the_ticks(held):
     node = held.node
     assert all(net._linear is not None for net in node.generator.networks.values())
     assert gc.get_freeze_count() > 0
+    node.later.warming.join(60.0)      # inspect's module map, for rclpy's log calls
+    import inspect
+    import cpg_ros.ros.deferred as deferred
+    assert deferred.__file__ in inspect.modulesbyfile
 
 
 @pytest.mark.parametrize('legs', [14])

@@ -15,7 +15,6 @@ read-only: nothing fails for it.
 import hashlib
 import json
 import os
-import tempfile
 import zipfile
 from pathlib import Path
 
@@ -146,6 +145,7 @@ class CycleCache:
                            lambda fh: fh.write(text.encode('utf-8')))
 
     def _write(self, path, fill):
+        import tempfile      # here: a node that finds its cycles cached never writes
         try:
             self.directory.mkdir(parents=True, exist_ok=True)
             fd, tmp = tempfile.mkstemp(prefix=f'.{path.stem[:12]}-', suffix='.tmp',

@@ -18,7 +18,6 @@ import collections
 import importlib
 import os
 import pickle
-import subprocess
 import sys
 import threading
 import traceback
@@ -35,6 +34,7 @@ def _package_parent():
 
 def _end(proc):
     """Stop the child now (it may be in the middle of a long job)."""
+    import subprocess
     if proc.poll() is None:
         try:
             proc.stdin.close()
@@ -109,6 +109,7 @@ class Worker:
     def _ensure_started(self):
         if self._proc is not None:
             return
+        import subprocess    # here: a node whose cycles are all cached starts no process
         self._proc = subprocess.Popen(
             [sys.executable, '-c', BOOT, _package_parent(), str(self.nice)],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=dict(os.environ),

@@ -22,6 +22,8 @@ REQUIRED = ('pattern', 'c', 'alpha', 'beta', 'gamma', 'delta')
 OPTIONAL = ('a', 'b', 'source', 'note', 'extra_couplings')
 COUPLING_FIELDS = ('offset', 'cross', 'x', 'y')
 NAME_RE = re.compile(r'^[a-z][a-z0-9_]*$')
+# libyaml's safe loader where PyYAML has it (the same documents, 10 x faster: a node's start)
+SAFE_LOADER = getattr(yaml, 'CSafeLoader', yaml.SafeLoader)
 
 
 class GaitFileError(CpgError, ValueError):
@@ -247,7 +249,7 @@ def load_library(path=None):
     path = str(path) if path else default_path()
     try:
         with open(path, encoding='utf-8') as fh:
-            data = yaml.safe_load(fh)
+            data = yaml.load(fh, Loader=SAFE_LOADER)
     except OSError as exc:
         raise GaitFileError(f'{path}: cannot read: {exc.strerror or exc}') from None
     except yaml.YAMLError as exc:

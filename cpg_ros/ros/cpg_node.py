@@ -24,7 +24,7 @@ from cpg_ros.engine.pattern_generator import PatternGenerator
 from cpg_ros.engine.setpoints import FIELDS, SetpointMap
 from cpg_ros.model.gaits import STAND, GaitFileError, load_library
 from cpg_ros.model.legs import leg_names
-from cpg_ros.ros.deferred import Deferred
+from cpg_ros.ros.deferred import Deferred, warm_logging
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.gait_control import GaitControl
 from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
@@ -200,7 +200,6 @@ class CpgNode(GaitControl, LifecycleNode):
         self.lookahead.rehearse()    # the first switch's first-use work, now
         self.topics = SetpointTopics(self, self.leg_names, per_leg=self.per_leg_topics)
         self._publish_gait()
-        self.get_logger().info(f'configured: {gait}; limit cycles ready: {", ".join(ready)}')
         return TransitionCallbackReturn.SUCCESS
 
     def on_activate(self, state):
@@ -209,6 +208,10 @@ class CpgNode(GaitControl, LifecycleNode):
         self._make_timer()
         self.active = True
         gc.freeze()   # what exists now is never collected: no long collections in ticks
+        if self.later.warming is None:
+            self.later.warming = warm_logging()   # the first log line's cost, between ticks
+        self.later.info(f'active: {self.generator.gait}; limit cycles ready: '
+                        f'{", ".join(self.supply.ready)}')
         return super().on_activate(state)
 
     def on_deactivate(self, state):

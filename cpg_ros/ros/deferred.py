@@ -10,9 +10,20 @@ tick). While the node does not tick, items run at once.
 
 Log lines go through one method per severity (``info``, ``warning``, ``error``): rclpy keys
 a logging call site to one severity.
+
+The first log line of a process costs 10-30 ms: rclpy finds the caller's source file through
+``inspect``, whose first lookup maps every loaded module to its file. ``warm_logging`` does
+that lookup in a background thread, with the interpreter's switch interval at 0.1 ms
+meanwhile, so that it runs while the node waits between ticks and a tick waits for the GIL
+at most that long.
 """
 
 import collections
+import inspect
+import sys
+import threading
+
+WARM_SWITCH_INTERVAL = 1e-4   # s, while the background warm-up runs
 
 
 class Deferred:
@@ -20,6 +31,7 @@ class Deferred:
     def __init__(self, logger):
         self.logger = logger
         self.ticking = False          # True while a tick will come to run the queue
+        self.warming = None           # the warm_logging thread: nothing runs before it ends
         self._items = collections.deque()
 
     def __bool__(self):
@@ -44,14 +56,16 @@ class Deferred:
         self.call(self._error, text)
 
     def run_one(self):
-        """Run the oldest item (the timer callback, after publishing)."""
-        if self._items:
+        """Run the oldest item (the timer callback, after publishing), once the logging is
+        warm."""
+        if self._items and (self.warming is None or not self.warming.is_alive()):
             fn, args = self._items.popleft()
             fn(*args)
 
     def run_all(self):
         while self._items:
-            self.run_one()
+            fn, args = self._items.popleft()
+            fn(*args)
 
     def _info(self, text):
         self.logger.info(text)
@@ -61,3 +75,18 @@ class Deferred:
 
     def _error(self, text):
         self.logger.error(text)
+
+
+def warm_logging():
+    """Start the background thread of ``inspect``'s first module lookup (see above);
+    returns it."""
+    def warm():
+        previous = sys.getswitchinterval()
+        sys.setswitchinterval(WARM_SWITCH_INTERVAL)
+        try:
+            inspect.getmodule(inspect.currentframe(), __file__)
+        finally:
+            sys.setswitchinterval(previous)
+    th = threading.Thread(target=warm, name='cpg-warm-logging', daemon=True)
+    th.start()
+    return th
