@@ -2,8 +2,9 @@
 
 For a leg count the library has gaits for, this is plain ``cpg_node``. Otherwise it writes
 a gaits file with the synthetic walk of ``synthetic.py`` (the quadruped walk's parameters on
-the bigger network) and runs ``cpg_node`` on it with ``for_gait`` replaced by the
-synthetic cycle (no limit-cycle computation), so the node's per-tick work is the real one.
+the bigger network) and runs ``cpg_node`` on it with the cycle supply's cache lookup
+(``CycleJob.cached``) replaced by the synthetic cycle (no limit-cycle computation), so the
+node's per-tick work is the real one.
 """
 
 import os
@@ -26,7 +27,9 @@ def main():
     os.close(fd)
     try:
         synthetic.write_library(legs, path)
-        cpg_node.for_gait = synthetic.synthetic_cycle
+        from cpg_ros.engine import cycle_supply
+        cycle_supply.CycleJob.cached = lambda job, cache: (job.gait,
+                                                           synthetic.synthetic_cycle(job.gait))
         sys.argv = ['cpg_node'] + ros + ['-p', f'legs:={legs}', '-p', f'gaits_file:={path}']
         return cpg_node.main()
     finally:

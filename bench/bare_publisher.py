@@ -1,7 +1,7 @@
 """The floor: a bare rclpy publisher of the JointState cpg_node publishes, nothing else.
 
 ``bare_publisher.py [--rate HZ] [--legs N] [--per-leg] [--executor events|single]
-[--compute] [--per-tick] [--ops K]``
+[--compute] [--per-tick] [--ops K] [--node-publishers]``
 
 Node ``bare`` publishes ``/bare/joint_setpoints`` (2 x legs joints named like cpg_node's,
 position and velocity filled from an array each tick, header stamp = node clock) on a
@@ -13,7 +13,11 @@ SetpointMap of the library's walk for ``legs``, as cpg_node runs it) to each tic
 publishes its values: to attribute the node's cost; with ``--per-tick``, the computation
 before the lookahead instead (one ``advance`` and ``output`` per tick). ``--ops K``
 adds K trivial numpy operations on a 16-element array (the quadruped's state) to each
-tick: the price of one numpy call in a 1 kHz process.
+tick: the price of one numpy call in a 1 kHz process. ``--node-publishers`` creates every
+publisher cpg_node creates (``~/legs/<leg>`` for each leg, ``~/gait`` latched,
+``/diagnostics``) and publishes on ``~/joint_setpoints`` only, as cpg_node does with one
+listener there: the floor of the node's start-up (``startup.py``); ``--first-tick`` prints
+``TICK <time.monotonic()>`` at the first tick.
 """
 
 import argparse
@@ -41,6 +45,8 @@ def main(argv=None):
     p.add_argument('--compute', action='store_true')
     p.add_argument('--per-tick', action='store_true')
     p.add_argument('--ops', type=int, default=0)
+    p.add_argument('--node-publishers', action='store_true')
+    p.add_argument('--first-tick', action='store_true')
     args = p.parse_args(argv)
     rclpy.init()
     node = rclpy.create_node('bare')
@@ -55,6 +61,16 @@ def main(argv=None):
             m = JointState()
             m.name = [f'{leg}_hip', f'{leg}_knee']
             leg_msgs.append(m)
+    if args.node_publishers:
+        from diagnostic_msgs.msg import DiagnosticArray
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        from std_msgs.msg import String
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        node.create_publisher(String, '~/gait', latched).publish(String(data='walk'))
+        node.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        for leg in legs:
+            node.create_publisher(JointState, f'~/legs/{leg}', 10)
     pos = np.linspace(-0.3, 0.3, 2 * len(legs))
     vel = np.linspace(0.1, 0.2, 2 * len(legs))
     clock = node.get_clock()
@@ -75,7 +91,13 @@ def main(argv=None):
     work = np.zeros(16)
     ops = range(args.ops)
 
+    first = [args.first_tick]
+
     def tick():
+        if first[0]:
+            import time
+            print(f'TICK {time.monotonic():.6f}', flush=True)
+            first[0] = False
         for _ in ops:
             np.multiply(work, 1.0, out=work)
         if args.compute and ahead is not None:
