@@ -169,7 +169,7 @@ def check_designs(legs, cache, n_random):
         ver = verify(gait.network(), gait.pattern, n_random=n_random, seed=0)
         s = ver.seeded
         err = pattern_error(cycle, gait.pattern)
-        rows.append([legs, job.name, gait.pattern.name, f'{err:.4f}',
+        rows.append([legs, job.name, gait.pattern.name, f'{err:.1e}',
                      'reached' if s.reached else 'missed', f'{s.cell_error:.4f}',
                      f'{ver.random_reached}/{len(ver.random)}', f'{cycle.period:.3f}'])
         print(f'  checked {legs} {job.name}: {rows[-1][3:]} ({time.monotonic() - t:.0f} s)',

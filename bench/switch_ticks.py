@@ -2,7 +2,7 @@
 switches through every ordered pair of the six quadruped gaits, and under 100 calls/s.
 
 ``python bench/switch_ticks.py [--rounds R] [--interval S] [--seconds S] [--baseline DIR]
-[--quick]``
+[--nice N] [--quick]``
 
 Each round, for the current tree and (``--baseline DIR``) another source tree in turn:
 cpg_node as a process at ``rate_hz`` 1000 (defaults otherwise), ``_recorder.py`` (another
@@ -22,8 +22,12 @@ between the first and the last stamp; *gaps > 2*: stamp intervals longer than 2 
 (2.5 or more); the longest stamp interval, in periods; *recv gaps > 2*: receive intervals
 longer than 2.5 ms (what a 1 kHz controller sees, the middleware included); for the
 circuit, the longest interval within 0.1 s after the first call; the rate = messages per
-second of stamps. The node runs with ``CPG_ROS_CACHE_DIR`` pointed at a fresh directory
-that one start of the node has filled first (a warm cache: every gait ready at configure).
+second of stamps; the gaps are also counted by where they fall: within 50 ms after a call
+(the switch's doing) or not. The node runs with ``CPG_ROS_CACHE_DIR`` pointed at a fresh
+directory that one start of the node has filled first (a warm cache: every gait ready at
+configure). ``--nice N`` starts both nodes under ``nice -n N`` (N < 0 needs the privilege):
+on a machine shared with other work, the other processes then preempt the node less, and
+what is left is more the code's own.
 """
 
 import argparse
@@ -64,16 +68,25 @@ def circuit():
     return seq + ['stand', 'walk']
 
 
-def stamp_stats(rows, t0, t1):
-    """The figures of one window: rows (receive time, stamp) received in [t0, t1]."""
+def stamp_stats(rows, t0, t1, calls=()):
+    """The figures of one window: rows (receive time, stamp) received in [t0, t1];
+    ``calls``: the times of the service calls in it."""
     sel = rows[(rows[:, 0] >= t0) & (rows[:, 0] <= t1)]
     if len(sel) < 3:
         return None
-    st = np.sort(sel[:, 1])
+    order = np.argsort(sel[:, 1])
+    st, rv = sel[order, 1], sel[order, 0]
     steps = np.diff(st) / PERIOD
     slots = int(round((st[-1] - st[0]) / PERIOD)) + 1
     recv = np.diff(sel[:, 0])
+    near = None
+    if calls is not None:
+        calls, near = np.sort(np.asarray(calls, dtype=float)), 0
+        for i in np.flatnonzero(steps >= 2.5):    # received after the gap: near a call?
+            k = np.searchsorted(calls, rv[i + 1]) - 1
+            near += bool(k >= 0 and rv[i + 1] - calls[k] < 0.05)
     return {'on_time': 100.0 * len(st) / slots, 'gaps': int(np.sum(steps >= 2.5)),
+            'near_calls': near,
             'max_gap': float(np.max(steps)), 'recv_gaps': int(np.sum(recv > 2.5 * PERIOD)),
             'max_recv_ms': float(np.max(recv) * 1e3),
             'rate': (len(st) - 1) / (st[-1] - st[0])}
@@ -103,10 +116,15 @@ class Client:
         rclpy.try_shutdown()
 
 
+NICE = [0]
+
+
 def start_node(ch, env, code, baseline):
     argv = [sys.executable, '-m', benchlib.node_module(baseline if code == 'baseline'
                                                        else None),
             '--ros-args', '-p', 'rate_hz:=1000.0']
+    if NICE[0]:
+        argv = ['nice', '-n', str(NICE[0])] + argv
     cenv, cwd = dict(env), None
     if code == 'baseline':   # python -m puts the working directory first
         cwd = cenv['PYTHONPATH'] = os.path.abspath(baseline)
@@ -137,9 +155,10 @@ def one_run(client, env, code, args):
             time.sleep(args.settle)
             windows = {}
             t0 = time.monotonic()
-            waits, first_call = 0, None
+            waits, first_call, called = 0, None, []
             for g in circuit():
                 tc = time.monotonic()
+                called.append(tc)
                 first_call = first_call or tc
                 ans = client.call(clients[g])
                 if not ans.success:
@@ -171,7 +190,7 @@ def one_run(client, env, code, args):
     finally:
         os.unlink(out)
     for name, (a, b) in windows.items():
-        res[name] = stamp_stats(rows, a, b)
+        res[name] = stamp_stats(rows, a, b, called if name == 'circuit' else None)
     res['first_switch'] = stamp_stats(rows, first_call, first_call + 0.1)['max_gap']
     res['waits'] = waits
     return res
@@ -190,7 +209,9 @@ def fill_cache(env, count=6, timeout=300.0):
 
 
 def fmt(w):
-    return (f'on time {w["on_time"]:7.3f} %, gaps > 2: {w["gaps"]:3d}, longest '
+    near = f' ({w["near_calls"]} within 50 ms after a call)' if w['near_calls'] is not None \
+        else ''
+    return (f'on time {w["on_time"]:7.3f} %, gaps > 2: {w["gaps"]:3d}{near}, longest '
             f'{w["max_gap"]:4.0f} periods, recv gaps > 2.5 ms: {w["recv_gaps"]:3d} (longest '
             f'{w["max_recv_ms"]:5.1f} ms), rate {w["rate"]:6.1f} Hz')
 
@@ -203,16 +224,18 @@ def main(argv=None):
     p.add_argument('--settle', type=float, default=1.0, help='seconds between the first '
                    'setpoint and the first switch')
     p.add_argument('--baseline', default=None)
+    p.add_argument('--nice', type=int, default=0)
     p.add_argument('--quick', action='store_true')
     args = p.parse_args(argv)
+    NICE[0] = args.nice
     if args.quick:
         args.rounds, args.seconds = 1, 3.0
     env = benchlib.ros_env()
     os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')})
     cache = tempfile.mkdtemp(prefix='cpg_cache_')
     env['CPG_ROS_CACHE_DIR'] = cache
-    print(f'# switch_ticks: cpg_node 4 legs at 1000 Hz, circuit {" ".join(circuit())}; '
-          f'{benchlib.machine()}', flush=True)
+    print(f'# switch_ticks: cpg_node 4 legs at 1000 Hz, nice {args.nice}, circuit '
+          f'{" ".join(circuit())}; {benchlib.machine()}', flush=True)
     fill_cache(env)
     client = Client()
     codes = ['current'] + (['baseline'] if args.baseline else [])
@@ -237,7 +260,9 @@ def main(argv=None):
         for name in ('circuit', '100/s', 'quiet'):
             ws = [x[name] for x in rs]
             rows.append([code, name, f'{med([w["on_time"] for w in ws]):.3f}',
-                         f'{med([w["gaps"] for w in ws]):.0f}',
+                         f'{med([w["gaps"] for w in ws]):.0f}' + (
+                             f' ({med([w["near_calls"] for w in ws]):.0f})'
+                             if name == 'circuit' else ''),
                          f'{max(w["max_gap"] for w in ws):.0f}',
                          f'{med([w["recv_gaps"] for w in ws]):.0f}',
                          f'{max(w["max_recv_ms"] for w in ws):.1f}',
@@ -246,7 +271,8 @@ def main(argv=None):
                          else '-'])
     print()
     print(benchlib.table(rows, ['code', 'window', 'ticks on time % (median)',
-                                'stamp gaps > 2 periods (median)', 'longest gap periods (max)',
+                                'stamp gaps > 2 periods (median; of them within 50 ms after '
+                                'a call)', 'longest gap periods (max)',
                                 'recv gaps > 2.5 ms (median)', 'longest recv ms (max)',
                                 'rate Hz (median)', 'first switch longest (max)']))
     return 0

@@ -146,3 +146,34 @@ def test_without_autostart_a_design_that_cannot_finish_is_refused(tmp_path, monk
         assert node.generator is None
     finally:
         node.destroy_node()
+
+
+def test_deferred_items_wait_for_a_tick_and_run_at_once_without_ticks():
+    from cpg_ros.ros.deferred import Deferred
+
+    class Log:
+        def __init__(self):
+            self.lines = []
+
+        def info(self, text):
+            self.lines.append(('info', text))
+
+        def warning(self, text):
+            self.lines.append(('warning', text))
+
+        def error(self, text):
+            self.lines.append(('error', text))
+    log = Log()
+    later = Deferred(log)
+    later.info('now')                       # not ticking: at once
+    assert log.lines == [('info', 'now')] and not later
+    later.ticking = True
+    later.warning('a')
+    later.call(log.lines.append, 'b')
+    later.error('c')
+    assert len(later) == 3 and len(log.lines) == 1
+    later.run_one()
+    assert log.lines[-1] == ('warning', 'a') and len(later) == 2
+    later.ticking = False
+    later.run_all()                         # the timer stops: the rest at once, in order
+    assert log.lines[-2:] == ['b', ('error', 'c')] and not later

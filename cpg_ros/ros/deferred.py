@@ -77,16 +77,22 @@ class Deferred:
         self.logger.error(text)
 
 
+_WARMING = threading.Lock()     # one warm-up at a time in a process (several nodes)
+
+
 def warm_logging():
     """Start the background thread of ``inspect``'s first module lookup (see above);
     returns it."""
     def warm():
-        previous = sys.getswitchinterval()
-        sys.setswitchinterval(WARM_SWITCH_INTERVAL)
-        try:
-            inspect.getmodule(inspect.currentframe(), __file__)
-        finally:
-            sys.setswitchinterval(previous)
+        with _WARMING:
+            if __file__ in inspect.modulesbyfile:
+                return                  # done already (another node of this process)
+            previous = sys.getswitchinterval()
+            sys.setswitchinterval(WARM_SWITCH_INTERVAL)
+            try:
+                inspect.getmodule(inspect.currentframe(), __file__)
+            finally:
+                sys.setswitchinterval(previous)
     th = threading.Thread(target=warm, name='cpg-warm-logging', daemon=True)
     th.start()
     return th
