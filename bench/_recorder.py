@@ -40,8 +40,12 @@ def main():
             ex.spin_once(timeout_sec=0.05)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
-    np.save(out, np.array(rows, dtype=float).reshape(-1, 2))
-    print('DONE', flush=True)
+    except Exception:  # noqa: BLE001 - a callback failing on the context SIGINT shut down
+        if rclpy.ok():
+            raise
+    finally:
+        np.save(out, np.array(rows, dtype=float).reshape(-1, 2))
+        print('DONE', flush=True)
     ex.remove_node(node)
     ex.shutdown()
     node.destroy_node()

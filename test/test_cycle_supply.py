@@ -100,6 +100,7 @@ def test_the_first_is_computed_here_the_rest_behind_it_then_all_from_the_cache(t
         for name in ('walk', 'pronk', 'pace', 'trot'):
             gait, cycle = s.ready[name]
             assert pattern_error(cycle, gait.pattern) < 1e-3
+        assert s.worker.closed and s.worker._proc.poll() is not None   # done: it ended
     finally:
         s.close()
     again = CycleSupply(first(four_legged(['pronk', 'pace', 'walk', 'trot']), 'walk'),

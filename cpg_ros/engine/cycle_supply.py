@@ -5,9 +5,10 @@ a ``CycleJob`` for a stored gait, a ``gait_design.DesignJob`` for one to design.
 takes every cycle the cache has; if the first is missing and quick (a small stored gait,
 ``limit_cycle.NEWTON_MAX``: about 0.1 s), it computes it in the calling thread, so that a
 node can start at once; everything else goes to a ``Worker`` process, one job at a time in
-order (``prioritize`` moves one to the front: a switch waiting for it). ``poll()`` hands over
-what has finished since (never blocking); ``wait()`` blocks until one gait is settled
-(configure, without autostart). The worker writes what it computes into the cache.
+order (``prioritize`` moves one to the front: a switch waiting for it), and the process
+ends once every gait is settled. ``poll()`` hands over what has finished since (never
+blocking); ``wait_startable()`` blocks until the gait to start with is known (configure,
+without autostart). The worker writes what it computes into the cache.
 """
 
 import time
@@ -120,6 +121,8 @@ class CycleSupply:
                 self._settle(name, value, 'worker')
             else:
                 self._fail(name, value)
+        if self.done and self.worker is not None:
+            self.worker.close()      # nothing left for it: the process ends
         out, self._fresh = self._fresh, []
         return out
 
