@@ -12,10 +12,11 @@ at exit; a subscriber listens on ``~/joint_setpoints``. This process makes the c
 ``--gaits`` one after another, 0.5 s apart, starting 2 s after the node is up (the first is
 the node's first switch), or with ``--rate-calls N`` N calls a second for 4 s (walk and trot
 alternately). Printed: for every interval between two tick starts longer than 2 ms, what
-ran in it; and the ``--top`` longest timed calls. Wall time includes any time the process
-was not running (other processes on the machine), so a long tick with nothing long inside
-it is the machine's, not the node's. ``--baseline DIR`` runs cpg_node from another source
-tree instead (the names that do not exist there are skipped).
+ran in it; per timed call its count, median, p99 and longest; and the ``--top`` longest.
+Wall time includes any time the process was not running (other processes on the machine),
+so a long tick with nothing long inside it is the machine's, not the node's.
+``--baseline DIR`` runs cpg_node from another source tree instead (the names that do not
+exist there are skipped).
 """
 
 import argparse
@@ -164,6 +165,14 @@ def main(argv=None):
         gcs = [g[1] for g in data['gc'] if a[1] <= g[2] <= b[1] and g[0] == 'start']
         print(f'  {1e3 * (b[1] - a[1]):6.2f} ms (tick {1e3 * (a[2] - a[1]):.2f} ms): '
               + ', '.join(inside) + (f'; gc generations {gcs}' if gcs else ''))
+    import numpy as np
+    print('\nper timed call, from 0.5 s before the first call (ms): count, median, p99, max')
+    names = sorted({e[0] for e in ev})
+    for name in names:
+        d = np.array([(e[2] - e[1]) * 1e3 for e in ev if e[0] == name and e[1] >= t_from])
+        if d.size:
+            print(f'  {name:<22} {d.size:6d} {np.median(d):7.3f} {np.percentile(d, 99):7.3f} '
+                  f'{d.max():7.3f}')
     print(f'\nthe {args.top} longest timed calls (ms):')
     for d, name in sorted(((e[2] - e[1]) * 1e3, e[0]) for e in ev
                           if e[1] >= t_from)[-args.top:][::-1]:
