@@ -2,7 +2,7 @@
 present) beside a bare rclpy node that creates the same publishers, in the same run; and,
 for leg counts without stored gaits, the designs made at start, checked against eq. (12).
 
-``python bench/startup.py [--legs 4,6,20,40] [--rounds R] [--design 14,200]
+``python bench/startup.py [--legs 4,6,20,40] [--rounds R] [--baseline DIR] [--design 14,200]
 [--design-random N] [--quick]``
 
 1. For each round and leg count, in turn: ``bare_publisher.py --node-publishers`` (the
@@ -17,7 +17,8 @@ for leg counts without stored gaits, the designs made at start, checked against 
    DDS discovery, which here takes either about 0.01 s or about 3 s more, at random (a
    missed initial announcement waits for the periodic one; the same for every variant),
    so the goals are judged on the first tick. Medians over the rounds; the ratio is the
-   median of the per-round ratios to the bare node.
+   median of the per-round ratios to the bare node. ``--baseline DIR`` adds cpg_node from
+   another source tree (``PYTHONPATH=DIR``), which has no cache.
 2. ``--design``: each leg count, once, cold: the time to the first setpoint (the first gait
    designed, then its limit cycle), then the node runs until every candidate is settled
    (designed or failed); each designed set is then checked offline as ``cpg design --check``
@@ -104,7 +105,8 @@ def wait_for_files(directory, suffix, count, child, timeout):
 def startup_rows(args, env):
     legs_list = [int(x) for x in args.legs.split(',') if x]
     warm = {legs: tempfile.mkdtemp(prefix=f'cpg_warm_{legs}_') for legs in legs_list}
-    res = {(legs, v): [] for legs in legs_list for v in ('bare', 'cold', 'warm')}
+    variants = ('bare', 'cold', 'warm') + (('baseline',) if args.baseline else ())
+    res = {(legs, v): [] for legs in legs_list for v in variants}
     try:
         for legs in legs_list:                  # fill the warm caches first
             e = dict(env, CPG_ROS_CACHE_DIR=warm[legs])
@@ -128,9 +130,14 @@ def startup_rows(args, env):
                 res[(legs, 'warm')].append(first_setpoint(
                     dict(env, CPG_ROS_CACHE_DIR=warm[legs]), node_argv(legs),
                     '/cpg_node/joint_setpoints', benchlib.ROOT))
+                if args.baseline:
+                    base = os.path.abspath(args.baseline)
+                    res[(legs, 'baseline')].append(first_setpoint(
+                        dict(env, PYTHONPATH=base), node_argv(legs),
+                        '/cpg_node/joint_setpoints', base))
                 print(f'round {r + 1} legs {legs:3d} (first tick / received): ' + ', '.join(
                     f'{v} {res[(legs, v)][-1][0]:.3f} / {res[(legs, v)][-1][1]:.3f} s'
-                    for v in ('bare', 'cold', 'warm')), flush=True)
+                    for v in variants), flush=True)
     finally:
         for d in warm.values():
             shutil.rmtree(d, ignore_errors=True)
@@ -141,13 +148,19 @@ def startup_rows(args, env):
 
         def both(runs):
             return ' / '.join(f'{med([r[i] for r in runs]):.3f}' for i in (0, 1))
-        rows.append([legs, both(b), both(c), both(w),
-                     f'{med([x[0] / y[0] for x, y in zip(c, b)]):.2f}',
-                     f'{med([x[0] / y[0] for x, y in zip(w, b)]):.2f}'])
-    return benchlib.table(rows, ['legs', 'bare node s (first tick / received)',
-                                 'cold s (first tick / received)',
-                                 'warm s (first tick / received)', 'cold / bare (first tick)',
-                                 'warm / bare (first tick)'])
+
+        def ratio(runs):
+            return f'{med([x[0] / y[0] for x, y in zip(runs, b)]):.2f}'
+        row = [legs, both(b), both(c), both(w), ratio(c), ratio(w)]
+        if args.baseline:
+            row += [both(res[(legs, 'baseline')]), ratio(res[(legs, 'baseline')])]
+        rows.append(row)
+    head = ['legs', 'bare node s (first tick / received)', 'cold s (first tick / received)',
+            'warm s (first tick / received)', 'cold / bare (first tick)',
+            'warm / bare (first tick)']
+    if args.baseline:
+        head += ['baseline s (first tick / received)', 'baseline / bare (first tick)']
+    return benchlib.table(rows, head)
 
 
 def check_designs(legs, cache, n_random):
@@ -220,6 +233,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument('--legs', default='4,6,20,40')
     p.add_argument('--rounds', type=int, default=3)
+    p.add_argument('--baseline', default=None)
     p.add_argument('--design', default='', help='leg counts without stored gaits, e.g. 14,200')
     p.add_argument('--design-random', type=int, default=5)
     p.add_argument('--design-timeout', type=float, default=1800.0,
