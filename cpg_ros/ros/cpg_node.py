@@ -90,7 +90,7 @@ def node_specs(legs, gait_names, default):
         Spec('autostart', True, 'configure and activate once spinning', read_only=True),
         Spec('design_timeout', 60.0, 'longest wait, s, for the limit cycle of the gait to '
              'start with (designing it, for a leg count without stored gaits); 0: only '
-             'from the cache', 0.0, 3600.0, read_only=True),
+             'from the cache or computed in the node', 0.0, 3600.0, read_only=True),
     ]
     return specs
 
