@@ -8,13 +8,16 @@ import yaml
 
 from cpg_ros.errors import CpgError
 
+# libyaml's safe loader where PyYAML has it (the same documents, 10 x faster: a node's start)
+SAFE_LOADER = getattr(yaml, 'CSafeLoader', yaml.SafeLoader)
+
 
 def read_yaml(path, error=CpgError):
     """The document of the YAML file ``path``; ``error`` (a ``CpgError`` type) naming the
     file, and the line and column of a syntax error, if it cannot be read."""
     try:
         with open(path, encoding='utf-8') as fh:
-            return yaml.safe_load(fh)
+            return yaml.load(fh, Loader=SAFE_LOADER)
     except OSError as exc:
         raise error(f'{path}: cannot read: {exc.strerror or exc}') from None
     except yaml.YAMLError as exc:

@@ -47,14 +47,17 @@ class Locomotion:
     standing start: no target jumps); ``'gait'`` starts both at the gait at once;
     ``'stand'`` starts standing (use ``switch`` to go); ``start_strides``: the standing
     start's blend (default: one switch window). ``library``: a ``GaitLibrary``
-    (default the package's); ``generator_options``: passed to ``PatternGenerator``.
+    (default the package's), or ``gaits`` (name -> ``Gait``) and their limit ``cycles``
+    (those ready: the others may be ``add``-ed later); ``generator_options``: passed to
+    ``PatternGenerator``.
     """
 
     def __init__(self, profile, gait='trot', stride_frequency=1.0, library=None,
-                 start='cycle', start_strides=None, generator_options=None, cycles=None):
+                 start='cycle', start_strides=None, generator_options=None, cycles=None,
+                 gaits=None):
         self.profile = profile
-        lib = library or load_library()
-        gaits = lib.gaits(profile.n_legs)
+        if gaits is None:     # the library's for the robot's leg count
+            gaits = (library or load_library()).gaits(profile.n_legs)
         if not gaits:
             raise ValueError(f'the gait library has no gaits for {profile.n_legs} legs')
         if start not in ('cycle', 'gait', 'stand'):
@@ -108,6 +111,13 @@ class Locomotion:
     def set_stride_frequency(self, f):
         self.generator.stride_frequency = float(f)
         self.output.set_stride_frequency(f)
+
+    def add(self, name, gait, cycle):
+        """A gait whose limit cycle arrived after construction: selectable from now on
+        (the generator's gait, and its phase map)."""
+        self.cycles[name] = cycle
+        self.generator.add(name, gait, cycle)
+        self.phases.maps.update(maps_for({name: cycle}))
 
     def set_overrides(self, **values):
         """The shaping the node's parameters override (``LegOutput.set_overrides``)."""

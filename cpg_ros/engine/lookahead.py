@@ -7,14 +7,17 @@ times that in the live node. ``Lookahead`` therefore computes the setpoints of t
 through the setpoint map, or a robot's joint targets), right after a tick has published,
 and a tick only picks its sample.
 
-The samples lie on a grid of times ``base + k period`` (the clock's nanoseconds); a tick at
-time ``now`` takes the next sample, or the one nearest to ``now`` if it is late, and the
-sample's time is the message's stamp. The values are those of the engine advanced by one
-period per tick (``batching.run``: a steady gait integrated over the batch in steps
-of up to ``h_max`` and sampled between them, a switch step by step). Nothing is delayed by
-computing ahead: before anything changes the engine (a gait switch, a parameter, a
-command), ``rewind()`` puts the source back at the last sample served (``resume``) and
-drops the rest.
+The samples lie on a grid of times ``base + k period`` (the clock's nanoseconds), the
+timer's own schedule where the node gives it (``anchor``); a tick at time ``now`` takes
+the latest sample due by ``now`` (a tick late by less than a period takes its own; one
+that comes before a new sample is due takes the next, never the same twice), and the
+sample's time is the message's stamp. So no sample is stamped ahead of the tick that sends
+it, and a tick late by a fraction of a period loses none. The values are those of the
+engine advanced by one period per tick (``batching.run``: a steady gait integrated over
+the batch in steps of up to ``h_max`` and sampled between them, a switch step by step).
+Nothing is delayed by computing ahead: before anything changes the engine (a gait switch,
+a parameter, a command), ``rewind()`` puts the source back at the last sample served
+(its ``resume``) and drops the rest.
 
 How many ticks go in a batch is a matter of cost (it moves the values only within the
 integration error): at most ``horizon`` seconds' worth (and ``max_depth``); a batch that
@@ -62,6 +65,13 @@ class Lookahead:
         self.rewind()
         self.base = None
 
+    def anchor(self, origin_ns):
+        """Put the grid on ``origin_ns + k period``: the schedule of the timer that will
+        call ``sample`` (created at ``origin_ns``, read just before). Rewinds."""
+        self.rewind()
+        self.base = int(origin_ns)
+        self.cursor = self.count = 0
+
     # -- serving ---------------------------------------------------------------------
 
     def sample(self, now_ns):
@@ -71,7 +81,7 @@ class Lookahead:
         if self.base is None:
             self.base = now_ns - period
             self.cursor, self.count = 0, 0
-        j = (now_ns - self.base + period // 2) // period
+        j = (now_ns - self.base) // period     # the latest sample due by now
         if j <= self.cursor:
             j = self.cursor + 1
         if j > self.count:       # past the batch (a late tick, a stall): go there
@@ -123,6 +133,13 @@ class Lookahead:
             return
         self.source.resume(self._saved, self._block, self.cursor)
         self.cursor = self.count = 0
+
+    def rehearse(self):
+        """Run the code of a switch, to every other gait there is, for two ticks each, and
+        put everything back (the source's ``rehearse``): before the first tick, so that the
+        first real switch pays none of the first-use costs (the first calls of the
+        steering code and of numpy's functions on it, each network's first steps)."""
+        self.source.rehearse(self.dt)
 
     # -- computing -------------------------------------------------------------------
 

@@ -69,6 +69,27 @@ class SignalSource:
     def set_stride_frequency(self, f):
         self.generator.stride_frequency = float(f)
 
+    def add(self, name, gait, cycle):
+        """A gait whose limit cycle arrived behind the first."""
+        self.generator.add(name, gait, cycle)
+
+    def rehearse(self, dt):
+        """A switch to every other gait, two samples each, then everything put back (see
+        ``Lookahead.rehearse``)."""
+        gen, sp = self.generator, self.setpoints
+        saved, sp_saved = gen.save(), sp.save()
+        counters = (gen.resets, gen.skipped_periods, gen.diverged)
+        for name in gen.available():
+            if name == gen.gait:
+                continue
+            gen.switch(name)
+            samples = batching.run(gen, dt, 2)
+            sp.run(samples.value, samples.rate, dt)
+            batching.resume(gen, saved, samples, 1)
+            gen.restore(saved)
+        sp.restore(sp_saved)
+        gen.resets, gen.skipped_periods, gen.diverged = counters
+
 
 class RobotSource:
     """A robot's joint targets from ``Locomotion``. ``extra`` per sample: every leg's phase
@@ -115,3 +136,20 @@ class RobotSource:
 
     def set_overrides(self, **values):
         self.locomotion.set_overrides(**values)
+
+    def add(self, name, gait, cycle):
+        """A gait whose limit cycle arrived behind the first."""
+        self.locomotion.add(name, gait, cycle)
+
+    def rehearse(self, dt):
+        """A switch to every other gait, two samples each, then everything put back."""
+        loco = self.locomotion
+        gen = loco.generator
+        saved = loco.save()
+        counters = (gen.resets, gen.skipped_periods, gen.diverged)
+        for name in gen.available():
+            if name != gen.gait:
+                loco.switch(name)
+                loco.run(dt, 2)
+                loco.restore(saved)
+        gen.resets, gen.skipped_periods, gen.diverged = counters

@@ -1,11 +1,14 @@
 """cpg_node: integrates the CPG network in real time and publishes per-leg setpoints.
 
 A thin ROS 2 shell (a managed, lifecycle node) around the engine (``cpg_ros.engine``):
-parameters in, ``sensor_msgs/JointState`` out. See the README for the interface. With
-``autostart`` the node configures and activates itself from a one-shot timer, once the
-executor spins, so that construction does not block and the transitions can be observed.
+parameters in, ``sensor_msgs/JointState`` out (with a robot profile, the robot's joint
+targets). See the README for the interface. With ``autostart`` the node configures and
+activates itself from a one-shot timer, once the executor spins, as soon as the limit cycle
+of the gait to start with is there (``gait_control``): construction does not block and the
+transitions can be observed.
 """
 
+import gc
 import sys
 import time
 
@@ -17,7 +20,7 @@ from rclpy.parameter import Parameter
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
-from cpg_ros.engine.limit_cycle import NoLimitCycle, for_gait
+from cpg_ros.engine.cycle_supply import CycleJob, CycleSupply, first, gait_jobs
 from cpg_ros.engine.locomotion import Locomotion
 from cpg_ros.engine.lookahead import Lookahead
 from cpg_ros.engine.pattern_generator import PatternGenerator
@@ -25,7 +28,9 @@ from cpg_ros.engine.robot_profile import ProfileError, load_profile
 from cpg_ros.engine.setpoints import FIELDS, SetpointMap
 from cpg_ros.engine.sources import RobotSource, SignalSource
 from cpg_ros.model.gaits import STAND, GaitFileError, load_library
+from cpg_ros.ros.deferred import Deferred, warm_logging
 from cpg_ros.ros.executor import run_node
+from cpg_ros.ros.gait_control import GaitControl
 from cpg_ros.ros.node_parameters import BASE, default_gait, legs_spec, node_specs
 from cpg_ros.ros.parameters import ConfigError, declare, refusal
 from cpg_ros.ros.qos import LATCHED
@@ -34,10 +39,10 @@ from cpg_ros.ros.setpoint_topics import SetpointTopics
 
 LATE_FACTOR = 1.5  # a tick later than this many periods after the previous one is late
 REFRESH_NS = 25_000_000  # subscribers and clock offset looked up at most this often
-OFFSET_BRACKET_NS = 50_000  # a clock offset read over a longer span is not trusted
+OFFSET_READ_NS = 20_000  # a clock offset read taking longer is not trusted
 
 
-class CpgNode(LifecycleNode):
+class CpgNode(GaitControl, LifecycleNode):
 
     def __init__(self, node_name='cpg_node', **kwargs):
         super().__init__(node_name, **kwargs)
@@ -57,14 +62,10 @@ class CpgNode(LifecycleNode):
             self.library = load_library(base['gaits_file'] or None)
         except GaitFileError as exc:
             raise ConfigError(str(exc)) from None
-        if not self.library.gaits(self.legs):
-            raise ConfigError(
-                f'parameter legs={self.legs}: the gait library {self.library.path} has no '
-                f'gaits for {self.legs} legs (it has: '
-                f'{", ".join(map(str, self.library.leg_counts()))})')
-        self.gait_names = self.library.names(self.legs)
-        self.specs = BASE + [legs] + node_specs(self.legs, self.gait_names,
-                                                default_gait(self.library, self.legs),
+        jobs, self.designed = gait_jobs(self.library, self.legs)
+        self.gait_names = [job.name for job in jobs] + [STAND]
+        default = jobs[0].name if self.designed else default_gait(self.library, self.legs)
+        self.specs = BASE + [legs] + node_specs(self.legs, self.gait_names, default,
                                                 self.profile)
         values = declare(self, self.specs[len(BASE) + 1:])
         self.leg_names = list(values['leg_names'])
@@ -75,13 +76,21 @@ class CpgNode(LifecycleNode):
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._after_set_parameters)
 
-        self.unavailable = {}  # gait -> why it cannot run (no limit cycle)
+        self.design_timeout = float(values['design_timeout'])
+        start = values['gait'] if values['gait'] != STAND else default
+        self.supply = CycleSupply(first(jobs, start))   # limit cycles, that one first
+        self.unavailable = self.supply.failed  # gait -> why it cannot run (no limit cycle)
+        self.later = Deferred(self.get_logger())    # what callbacks leave for after a tick
+        if self.designed:
+            self.get_logger().info(
+                f'the gait library {self.library.path} has no gaits for {self.legs} legs: '
+                f'designing {", ".join(self.gait_names[:-1])} at start ({start} first)')
         self.generator = self.setpoints = self.source = self.lookahead = None
         self.timer = None
         self.active = False
         self.topics = None      # SetpointTopics, while configured
-        self.steady_clock = Clock(clock_type=ClockType.STEADY_TIME)
-        self._clk = self.steady_clock
+        self._steady = self.steady_clock = Clock(clock_type=ClockType.STEADY_TIME)
+        self._clk = self._steady
         self._period = 1.0 / float(values['rate_hz'])
         self._last_ns = self._refreshed = None
         self.counters = {'ticks': 0, 'late': 0, 'late_total': 0, 'clock_resets': 0,
@@ -91,7 +100,7 @@ class CpgNode(LifecycleNode):
         self.gait_pub = self.create_publisher(String, '~/gait', LATCHED)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.diag_timer = self.create_timer(1.0, self._publish_diagnostics,
-                                            clock=self.steady_clock)
+                                            clock=self._steady)
         self.gait_services = [
             self.create_service(Trigger, f'~/set_gait/{name}', self._gait_service(name))
             for name in self.gait_names]
@@ -99,18 +108,7 @@ class CpgNode(LifecycleNode):
                          if self.profile else None)
         self._autostart = None
         if values['autostart']:
-            self._autostart = self.create_timer(0.0, self._start, clock=self.steady_clock)
-
-    def _start(self):
-        """The one-shot autostart: configure, then activate, once the executor spins (the
-        EventsExecutor may still deliver an event of the timer after it is cancelled)."""
-        if self._autostart is None:
-            return
-        self._autostart.cancel()
-        self.destroy_timer(self._autostart)
-        self._autostart = None
-        if self.trigger_configure() == TransitionCallbackReturn.SUCCESS:
-            self.trigger_activate()
+            self._autostart = self.create_timer(0.0, self._start, clock=self._steady)
 
     # -- parameters ------------------------------------------------------------------
 
@@ -153,63 +151,25 @@ class CpgNode(LifecycleNode):
     def stride_frequency(self):
         return float(self.get_parameter('stride_frequency_hz').value)
 
-    def _apply_gait(self, name):
-        if self.source is None:
-            return  # applied at configure
-        before = self.generator.gait
-        self._rewind()
-        if self.source.switch(name):
-            self.get_logger().info(f'gait {before} -> {name}')
-        self._publish_gait()
-
     def _command(self, vx, vy, wz):
         """A body velocity from ``~/cmd_vel`` (or its time-out): from the last sample."""
         if self.source is not None:
             self._rewind()
             self.source.set_command(vx, vy, wz)
 
-    def _gait_service(self, name):
-        def callback(request, response):
-            current = self.get_parameter('gait').value
-            if not self.active:
-                response.success = False
-                response.message = f'{self.get_name()} is not active'
-            elif name == current:
-                response.success = True
-                response.message = f'already {name}'
-            else:
-                result = self.set_parameters([Parameter('gait', Parameter.Type.STRING,
-                                                        name)])[0]
-                response.success = result.successful
-                response.message = (f'{current} -> {name}' if result.successful
-                                    else result.reason)
-            return response
-        return callback
-
     # -- lifecycle -------------------------------------------------------------------
 
     def on_configure(self, state):
-        gaits = self.library.gaits(self.legs)
-        cycles = {}
-        for name, gait in gaits.items():
-            try:
-                cycles[name] = for_gait(gait)
-            except NoLimitCycle as exc:
-                self.unavailable[name] = str(exc)
-                self.get_logger().warning(f'gait {name!r} from {self.library.path} has no '
-                                          f'stable oscillation ({exc}); it cannot be selected')
-        if not cycles:
-            self.get_logger().error(f'no gait for {self.legs} legs in {self.library.path} '
-                                    'oscillates')
+        gait = self._start_gait()    # its limit cycle is there (gait_control)
+        if gait is None:
             return TransitionCallbackReturn.FAILURE
-        gait = self.get_parameter('gait').value
-        if gait in self.unavailable:
-            fallback = next(iter(cycles))
-            self.get_logger().warning(f'gait {gait!r} cannot run; starting {fallback!r}')
-            gait = fallback
-            self.set_parameters([Parameter('gait', Parameter.Type.STRING, gait)])
+        ready = self.supply.ready
+        gaits = {n: j.gait for n, j in self.supply.jobs.items() if isinstance(j, CycleJob)}
+        gaits.update({n: g for n, (g, _) in ready.items()})
+        cycles = {n: c for n, (_, c) in ready.items()}
         self.source = self._make_source(gaits, cycles, gait)
         self.lookahead = Lookahead(self.source, self._period_ns(), theta=self.generator.theta)
+        self.lookahead.rehearse()    # the first switch's first-use work, now
         self.topics = SetpointTopics(self, self.leg_names, self.joints,
                                      per_leg=self.per_leg_topics, phases=bool(self.profile))
         self._publish_gait()
@@ -224,7 +184,8 @@ class CpgNode(LifecycleNode):
             self.setpoints = SetpointMap(self.legs, *(self.get_parameter(p).value
                                                       for p in FIELDS))
             return SignalSource(self.generator, self.setpoints)
-        loco = Locomotion(self.profile, gait, f, library=self.library, cycles=cycles)
+        loco = Locomotion(self.profile, gait, f, library=self.library, gaits=gaits,
+                          cycles=cycles)
         loco.set_overrides(**{p: self.get_parameter(p).value for p in OVERRIDE_PARAMS})
         self.generator = loco.generator
         return RobotSource(loco)
@@ -234,6 +195,11 @@ class CpgNode(LifecycleNode):
         self.lookahead.reanchor()
         self._make_timer()
         self.active = True
+        gc.freeze()   # what exists now is never collected: no long collections in ticks
+        if self.later.warming is None:
+            self.later.warming = warm_logging()   # the first log line's cost, between ticks
+        self.later.info(f'active: {self.generator.gait}; limit cycles ready: '
+                        f'{", ".join(self.supply.ready)}')
         return super().on_activate(state)
 
     def on_deactivate(self, state):
@@ -259,6 +225,12 @@ class CpgNode(LifecycleNode):
         if self.timer is not None:
             self.destroy_timer(self.timer)
             self.timer = None
+        self.later.ticking = False
+        self.later.run_all()
+
+    def destroy_node(self):
+        self.supply.close()         # the worker process, if any
+        return super().destroy_node()
 
     def _teardown(self):
         self.active = False
@@ -271,7 +243,7 @@ class CpgNode(LifecycleNode):
     def _tick_clock(self):
         if self.get_parameter('use_sim_time').value:
             return self.get_clock()
-        return self.steady_clock
+        return self._steady
 
     def _period_ns(self):
         return round(1e9 / float(self.get_parameter('rate_hz').value))
@@ -282,7 +254,10 @@ class CpgNode(LifecycleNode):
         self._last_ns = self._refreshed = None
         self._clk = self._tick_clock()
         self.lookahead.set_period(self._period_ns())
+        origin = self._clk.now().nanoseconds   # the timer's schedule: origin + k period
         self.timer = self.create_timer(self._period, self._tick, clock=self._clk)
+        self.lookahead.anchor(origin)
+        self.later.ticking = True
 
     # -- the hot path ----------------------------------------------------------------
 
@@ -313,6 +288,8 @@ class CpgNode(LifecycleNode):
                 count['limited'] += 1
         count['ticks'] += 1
         la.prefetch()               # the next ticks' samples, once this batch is out
+        if self.later:
+            self.later.run_one()    # what a callback left for after a tick
 
     def _refresh(self):
         """At a new batch, at most every ``REFRESH_NS`` (see ``lookahead``): the node
@@ -320,14 +297,12 @@ class CpgNode(LifecycleNode):
         new subscriber is served within 25 ms)."""
         ros_clock = self.get_clock()
         offset = 0
-        if self._clk is not ros_clock:
-            # the node clock between two reads of the tick clock: if the thread was held up
-            # in between (a loaded machine), the reading is poor and the last one is kept
-            a = self._clk.now().nanoseconds
-            r = ros_clock.now().nanoseconds
-            b = self._clk.now().nanoseconds
-            offset = r - (a + b) // 2
-            if b - a > OFFSET_BRACKET_NS and self.topics.offset_ns:
+        if self._clk is not ros_clock:   # read between two reads of the tick clock: a
+            before = self._clk.now().nanoseconds      # read interrupted by more than
+            offset = ros_clock.now().nanoseconds      # 20 us keeps the last offset
+            after = self._clk.now().nanoseconds
+            offset -= (before + after) // 2
+            if after - before > OFFSET_READ_NS and self.topics.offset_ns:
                 offset = self.topics.offset_ns
         self.topics.refresh(offset)
 
@@ -378,6 +353,8 @@ def generator_status(node, rate, late, measured, now):
         'clock_resets': str(node.counters['clock_resets']),
         'skipped_periods': str(gen.skipped_periods if gen else 0),
         'unavailable_gaits': ', '.join(sorted(node.unavailable)) or 'none',
+        'waiting_for_gait': node.pending or 'none',
+        'limit_cycles_ready': f'{len(node.supply.ready)} of {len(node.supply.jobs)}',
     }
     if node.profile is not None:
         values['robot'] = node.profile.name
