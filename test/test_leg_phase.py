@@ -37,10 +37,11 @@ def test_phase_on_the_limit_cycle_is_the_time_phase_of_each_cell(name):
     assert np.max(np.abs(circ(ph - expect))) < 1e-4
     # phase 0 is where the cell's x rises through its mid level
     x = value[:, 0, :]
+    x = np.vstack([x, x[:1]])          # the cycle closes: a crossing may fall at its seam
     for j in range(4):
         up = np.nonzero((x[:-1, j] < 0.0) & (x[1:, j] >= 0.0))[0]
         assert up.size == 1
-        assert abs(circ(ph[up[0], j])) < 2.0 / cyc.samples
+        assert abs(circ(ph[up[0] % cyc.samples, j])) < 2.0 / cyc.samples
 
 
 def test_the_map_is_a_function_of_the_gait():

@@ -250,9 +250,10 @@ def test_rehearsing_a_switch_changes_nothing():
     for k in range(1, 120):
         pa, va, ta = served(a, k * PERIOD_NS)
         pb, vb, tb = served(b, k * PERIOD_NS)
-        # equal but for rounding: the batch sizes adapt to the time a batch took
-        assert ta == tb and np.allclose(pa, pb, rtol=0, atol=1e-9)
-        assert np.allclose(va, vb, rtol=0, atol=1e-8)
+        # equal but for the integration: the batch sizes (so the batched RK4's steps)
+        # adapt to the time a batch took; a switch left in effect would be 0.1 rad off
+        assert ta == tb and np.allclose(pa, pb, rtol=0, atol=1e-6)
+        assert np.allclose(va, vb, rtol=0, atol=1e-5)
 
 
 def test_rehearsing_on_the_robot_source_changes_nothing():
@@ -271,6 +272,7 @@ def test_rehearsing_on_the_robot_source_changes_nothing():
     for k in range(1, 120):
         pa, va, ta = served(a, k * PERIOD_NS)
         pb, vb, tb = served(b, k * PERIOD_NS)
-        # equal but for rounding: the batch sizes adapt to the time a batch took
-        assert ta == tb and np.allclose(pa, pb, rtol=0, atol=1e-9)
-        assert np.allclose(va, vb, rtol=0, atol=1e-8)
+        # equal but for the integration: the batch sizes (so the batched RK4's steps)
+        # adapt to the time a batch took; a switch left in effect would be 0.1 rad off
+        assert ta == tb and np.allclose(pa, pb, rtol=0, atol=1e-6)
+        assert np.allclose(va, vb, rtol=0, atol=1e-5)
