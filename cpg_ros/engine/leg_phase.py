@@ -18,7 +18,6 @@ switch from it) holds its phase with rate 0: no NaN.
 """
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 TWO_PI = 2.0 * np.pi
 
@@ -49,6 +48,7 @@ class PhaseMap:
             raise ValueError('the cell angle does not grow monotonically over the cycle')
         # phase - angle / 2 pi is periodic in the angle: a periodic spline, closed
         excess = phases - angles / TWO_PI
+        from scipy.interpolate import CubicSpline   # here: a node without a robot needs none
         spline = CubicSpline(np.append(angles, angles[0] + TWO_PI),
                              np.append(excess, excess[0]), bc_type='periodic',
                              extrapolate='periodic')
