@@ -9,10 +9,12 @@ STAMP := $(VENV)/.cpg_ros-installed
 
 venv: $(STAMP)
 
-$(STAMP): requirements.txt setup.py setup.cfg package.xml
+$(STAMP): requirements.txt setup.py setup.cfg package.xml Makefile
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -r requirements.txt
+	# gymnasium only for its ant.xml (the gym_ant profile): without its dependencies
+	$(BIN)/python -m pip install --quiet --no-deps gymnasium==1.4.0
 	$(BIN)/python -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
 
