@@ -65,6 +65,15 @@ def _two_link(l1, l2, knee, d):
     return knee * np.arccos(np.clip(cos2, -1.0, 1.0))
 
 
+def _knee(knee, knee_range, legs):
+    """The knee's bend direction per leg (+1 or -1) and its (smallest, largest) bend."""
+    sign = np.sign(_legs(knee, legs, 'knee'))
+    if np.any(sign == 0.0):
+        raise ValueError('knee: the bend direction must be +1 or -1')
+    return sign, (_legs(knee_range[0], legs, 'knee_range'),
+                  _legs(knee_range[1], legs, 'knee_range'))
+
+
 def _reach_range(l1, l2, knee_range):
     """Reach (hip to foot distance) at the smallest and largest knee bend."""
     lo, hi = (np.asarray(k, dtype=float) for k in knee_range)
@@ -113,11 +122,7 @@ class MammalLeg(LegKind):
         self.lateral = _legs(lateral, legs, 'lateral')
         self.thigh = _legs(thigh, legs, 'thigh')
         self.calf = _legs(calf, legs, 'calf')
-        self.knee = np.sign(_legs(knee, legs, 'knee'))
-        if np.any(self.knee == 0.0):
-            raise ValueError('knee: the bend direction must be +1 or -1')
-        self.knee_range = (_legs(knee_range[0], legs, 'knee_range'),
-                           _legs(knee_range[1], legs, 'knee_range'))
+        self.knee, self.knee_range = _knee(knee, knee_range, legs)
         self.d_min, self.d_max = _reach_range(self.thigh, self.calf, self.knee_range)
 
     def fk(self, q):
@@ -198,11 +203,7 @@ class InsectLeg(LegKind):
         self.coxa = _legs(coxa, legs, 'coxa')
         self.femur = _legs(femur, legs, 'femur')
         self.tibia = _legs(tibia, legs, 'tibia')
-        self.knee = np.sign(_legs(knee, legs, 'knee'))
-        if np.any(self.knee == 0.0):
-            raise ValueError('knee: the bend direction must be +1 or -1')
-        self.knee_range = (_legs(knee_range[0], legs, 'knee_range'),
-                           _legs(knee_range[1], legs, 'knee_range'))
+        self.knee, self.knee_range = _knee(knee, knee_range, legs)
         self.d_min, self.d_max = _reach_range(self.femur, self.tibia, self.knee_range)
 
     def _planar(self, q1, q2):
