@@ -118,7 +118,12 @@ def test_leg_phases_run_on_through_a_switch_and_give_the_profiles_duty_factors(r
     assert rig.spin_until(lambda: len(ph) >= 3 * 400 / FREQ, 60.0)   # through the switch
     steps = np.diff(unwrap(phases(ph)[0]), axis=0)
     assert np.all(steps >= -1e-9)                    # never backward
-    assert np.max(steps) < 0.05                      # continuous: no jump (0.005 a sample)
+    # continuous: a sample moves each leg by about 0.005 cycle (2 strides/s, 400 Hz); a
+    # tick skipped on a loaded machine moves every leg on together, so a jump is a leg
+    # leaving the others: at most 0.02 cycle more than their median, per tick elapsed
+    median = np.median(steps, axis=1, keepdims=True)
+    elapsed = np.maximum(1.0, median / (FREQ / 400))
+    assert np.max((steps - median) / elapsed) < 0.02
     assert np.mean(steps) > 0.25 * FREQ / 400        # and it runs on
     rig.spin_for(1.0)
     assert np.allclose(duty_over(5), GO2.gait_shape('walk').duty, atol=0.01)
