@@ -46,6 +46,13 @@ def _legs(value, legs, name):
     return a
 
 
+def _positions(value, name):
+    a = np.asarray(value, dtype=float)
+    if a.ndim != 2 or a.shape[1] != 3:
+        raise ValueError(f'{name}: expected (legs, 3) positions, got shape {a.shape}')
+    return a
+
+
 def _clamp_planar(a, b, d_min, d_max, down):
     """Scale the planar vectors (a, b) to a length within [d_min, d_max]; a zero vector
     becomes ``down`` (a unit direction) times d_min. Returns (a, b, clamped)."""
@@ -115,9 +122,7 @@ class MammalLeg(LegKind):
     kind = 'mammal'
 
     def __init__(self, hip, lateral, thigh, calf, knee=-1.0, knee_range=(0.0, np.pi)):
-        self.hip = np.asarray(hip, dtype=float)
-        if self.hip.ndim != 2 or self.hip.shape[1] != 3:
-            raise ValueError(f'hip: expected (legs, 3) positions, got shape {self.hip.shape}')
+        self.hip = _positions(hip, 'hip')
         self.legs = legs = self.hip.shape[0]
         self.lateral = _legs(lateral, legs, 'lateral')
         self.thigh = _legs(thigh, legs, 'thigh')
@@ -194,10 +199,7 @@ class InsectLeg(LegKind):
 
     def __init__(self, mount, mount_yaw, coxa, femur, tibia, knee=-1.0,
                  knee_range=(0.0, np.pi)):
-        self.mount = np.asarray(mount, dtype=float)
-        if self.mount.ndim != 2 or self.mount.shape[1] != 3:
-            raise ValueError(f'mount: expected (legs, 3) positions, got shape '
-                             f'{self.mount.shape}')
+        self.mount = _positions(mount, 'mount')
         self.legs = legs = self.mount.shape[0]
         self.mount_yaw = _legs(mount_yaw, legs, 'mount_yaw')
         self.coxa = _legs(coxa, legs, 'coxa')
@@ -279,10 +281,7 @@ class YawPitchLeg(LegKind):
     joints = 2
 
     def __init__(self, mount, mount_yaw, coxa, tibia):
-        self.mount = np.asarray(mount, dtype=float)
-        if self.mount.ndim != 2 or self.mount.shape[1] != 3:
-            raise ValueError(f'mount: expected (legs, 3) positions, got shape '
-                             f'{self.mount.shape}')
+        self.mount = _positions(mount, 'mount')
         self.legs = legs = self.mount.shape[0]
         self.mount_yaw = _legs(mount_yaw, legs, 'mount_yaw')
         self.coxa = _legs(coxa, legs, 'coxa')
