@@ -27,7 +27,7 @@ def main():
     os.close(fd)
     try:
         synthetic.write_library(legs, path)
-        from cpg_ros.engine import cycle_supply
+        from cpg_ros.cycles import cycle_supply
         cycle_supply.CycleJob.cached = lambda job, cache: (job.gait,
                                                            synthetic.synthetic_cycle(job.gait))
         sys.argv = ['cpg_node'] + ros + ['-p', f'legs:={legs}', '-p', f'gaits_file:={path}']

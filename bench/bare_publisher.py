@@ -76,12 +76,12 @@ def main(argv=None):
     clock = node.get_clock()
     if args.compute:
         from cpg_ros.model.gaits import load_library
-        from cpg_ros.engine.limit_cycle import for_gait
-        from cpg_ros.engine.pattern_generator import PatternGenerator
-        from cpg_ros.engine.setpoints import SetpointMap
+        from cpg_ros.rhythm.limit_cycle import for_gait
+        from cpg_ros.rhythm.pattern_generator import PatternGenerator
+        from cpg_ros.rhythm.setpoints import SetpointMap
         gaits = load_library().gaits(args.legs)
-        from cpg_ros.engine.lookahead import Lookahead
-        from cpg_ros.engine.sources import SignalSource
+        from cpg_ros.scheduling.lookahead import Lookahead
+        from cpg_ros.scheduling.sources import SignalSource
         gen = PatternGenerator(gaits, {'walk': for_gait(gaits['walk'])}, 'walk')
         sp = SetpointMap(args.legs)
         pos, vel = sp.position, sp.velocity

@@ -26,7 +26,7 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument('--legs', default='4,6,20')
     args = p.parse_args(argv)
-    from cpg_ros.engine import limit_cycle as lc
+    from cpg_ros.rhythm import limit_cycle as lc
     from cpg_ros.model.gaits import load_library
     from cpg_ros.model.stability import eigenvector_seed
     print(f'# limit_cycles; {benchlib.machine()}', flush=True)

@@ -46,9 +46,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from cpg_ros.engine import batching  # noqa: E402
-from cpg_ros.engine.locomotion import Locomotion  # noqa: E402
-from cpg_ros.engine.robot_profile import load_profile  # noqa: E402
+from cpg_ros.rhythm import batching  # noqa: E402
+from cpg_ros.body.locomotion import Locomotion  # noqa: E402
+from cpg_ros.body.robot_profile import load_profile  # noqa: E402
 from cpg_ros.model.gaits import load_library  # noqa: E402
 from cpg_ros.sim.model import ModelError  # noqa: E402
 from cpg_ros.sim.world import simulate  # noqa: E402

@@ -34,9 +34,9 @@ import synthetic  # noqa: E402
 def compute_cost(legs, ticks):
     """The node's computation per tick at 1 kHz (``Lookahead``: batches of
     ``PatternGenerator.run`` and ``SetpointMap.run``, a tick picks its sample)."""
-    from cpg_ros.engine.lookahead import Lookahead
-    from cpg_ros.engine.sources import SignalSource
-    from cpg_ros.engine.setpoints import SetpointMap
+    from cpg_ros.scheduling.lookahead import Lookahead
+    from cpg_ros.scheduling.sources import SignalSource
+    from cpg_ros.rhythm.setpoints import SetpointMap
     pg = synthetic.generator(legs)
     sp = SetpointMap(legs)
     la = Lookahead(SignalSource(pg, sp), 1_000_000)

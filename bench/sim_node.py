@@ -86,7 +86,7 @@ def run(args, rtf, script):
         raise RuntimeError('the watcher gave no result')
     span = t1 - t0
     odom = result['odom']
-    from cpg_ros.engine.robot_profile import load_profile
+    from cpg_ros.body.robot_profile import load_profile
     profile = load_profile(args.robot)
     dt_sim = odom[-1][0] - odom[0][0]
     speed = (odom[-1][1] - odom[0][1]) / dt_sim if dt_sim > 0 else float('nan')

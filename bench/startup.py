@@ -88,7 +88,7 @@ def node_argv(legs, extra=()):
 
 
 def gait_count(legs):
-    from cpg_ros.engine.cycle_supply import gait_jobs
+    from cpg_ros.cycles.cycle_supply import gait_jobs
     from cpg_ros.model.gaits import load_library
     return len(gait_jobs(load_library(), legs)[0])
 
@@ -166,9 +166,9 @@ def startup_rows(args, env):
 def check_designs(legs, cache, n_random):
     """What ``cpg design --check`` measures, for every set designed at start."""
     from cpg_ros.analysis.design import verify
-    from cpg_ros.engine.cycle_cache import CycleCache
-    from cpg_ros.engine.cycle_supply import gait_jobs
-    from cpg_ros.engine.limit_cycle import pattern_error
+    from cpg_ros.cycles.cycle_cache import CycleCache
+    from cpg_ros.cycles.cycle_supply import gait_jobs
+    from cpg_ros.rhythm.limit_cycle import pattern_error
     from cpg_ros.model.gaits import load_library
     rows = []
     for job in gait_jobs(load_library(), legs)[0]:
@@ -199,9 +199,9 @@ def design_rows(args, env):
 
         def hold(child, cache=cache, n=n, info=info):
             t = time.monotonic()
-            from cpg_ros.engine.cycle_supply import gait_jobs
+            from cpg_ros.cycles.cycle_supply import gait_jobs
             from cpg_ros.model.gaits import load_library
-            from cpg_ros.engine.cycle_cache import CycleCache
+            from cpg_ros.cycles.cycle_cache import CycleCache
             jobs = gait_jobs(load_library(), legs)[0]
             end = t + args.design_timeout
             while time.monotonic() < end and child.alive():

@@ -16,8 +16,8 @@ CHILD = r'''
 import sys, time
 try:
     from cpg_ros.model.gaits import load_library
-    from cpg_ros.engine.limit_cycle import for_gait
-    from cpg_ros.engine.pattern_generator import PatternGenerator
+    from cpg_ros.rhythm.limit_cycle import for_gait
+    from cpg_ros.rhythm.pattern_generator import PatternGenerator
 except ImportError:   # a baseline tree from before the layers
     from cpg_ros.gaits import load_library
     from cpg_ros.limit_cycle import for_gait

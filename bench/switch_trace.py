@@ -58,13 +58,13 @@ from rclpy.node import Node
 wrap(Node, 'set_parameters')
 from rclpy.impl.rcutils_logger import RcutilsLogger
 wrap(RcutilsLogger, 'info', 'log line')
-for mod in ('cpg_ros.engine.lookahead', 'cpg_ros.lookahead'):
+for mod in ('cpg_ros.scheduling.lookahead', 'cpg_ros.lookahead'):
     try:
         wrap(__import__(mod, fromlist=['Lookahead']).Lookahead, '_fill', 'batch (_fill)')
         break
     except ImportError:
         pass
-import cpg_ros.engine.pattern_generator as pg
+import cpg_ros.rhythm.pattern_generator as pg
 wrap(pg.PatternGenerator, 'switch', 'generator.switch')
 gs = m.CpgNode._gait_service
 def gait_service(self, name):

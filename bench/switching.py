@@ -21,8 +21,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import benchlib  # noqa: E402
 
 from cpg_ros.model.gaits import load_library  # noqa: E402
-from cpg_ros.engine.limit_cycle import for_gait  # noqa: E402
-from cpg_ros.engine.pattern_generator import PatternGenerator  # noqa: E402
+from cpg_ros.rhythm.limit_cycle import for_gait  # noqa: E402
+from cpg_ros.rhythm.pattern_generator import PatternGenerator  # noqa: E402
 from cpg_ros.analysis.switch_metrics import run_switch  # noqa: E402
 
 

@@ -11,7 +11,7 @@ import numpy as np
 import yaml
 
 from cpg_ros.model.gaits import load_library
-from cpg_ros.engine.limit_cycle import LimitCycle, for_gait
+from cpg_ros.rhythm.limit_cycle import LimitCycle, for_gait
 from cpg_ros.model.symmetry import Pattern
 
 LIB = load_library()
@@ -53,7 +53,7 @@ def generator(legs, stride_frequency=1.0):
     """A PatternGenerator for ``legs`` legs: the library's gaits where it has them, else the
     synthetic walk."""
     from cpg_ros.model.gaits import parse_library
-    from cpg_ros.engine.pattern_generator import PatternGenerator
+    from cpg_ros.rhythm.pattern_generator import PatternGenerator
     if legs in LIB.leg_counts():
         gaits = LIB.gaits(legs)
         cycles = {n: for_gait(g) for n, g in gaits.items()}

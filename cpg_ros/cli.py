@@ -546,7 +546,7 @@ def _gain_text(values):
 def _sim_inputs(args):
     """The profile, the library and the checked switches of ``cpg sim``."""
     import importlib.util
-    from cpg_ros.engine.robot_profile import ProfileError, load_profile
+    from cpg_ros.body.robot_profile import ProfileError, load_profile
     if importlib.util.find_spec('mujoco') is None:
         raise CliError('cpg sim needs MuJoCo: pip install mujoco (see requirements.txt)')
     try:

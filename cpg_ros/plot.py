@@ -22,8 +22,8 @@ import numpy as np
 
 from cpg_ros.analysis.phases import estimate
 from cpg_ros.analysis.switch_metrics import run_switch
-from cpg_ros.engine.limit_cycle import for_gait
-from cpg_ros.engine.pattern_generator import PatternGenerator
+from cpg_ros.rhythm.limit_cycle import for_gait
+from cpg_ros.rhythm.pattern_generator import PatternGenerator
 from cpg_ros.model.gaits import STAND
 from cpg_ros.model.legs import leg_names, short_name
 from cpg_ros.model.symmetry import circular_distance

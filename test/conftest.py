@@ -12,7 +12,7 @@ os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 @pytest.fixture(scope='session', autouse=True)
 def cycle_cache_dir(tmp_path_factory):
-    """``CPG_ROS_CACHE_DIR`` (``cpg_ros.engine.cycle_cache``) in this run's temporary
+    """``CPG_ROS_CACHE_DIR`` (``cpg_ros.cycles.cycle_cache``) in this run's temporary
     directory, for the nodes in this process and the processes the tests start."""
     path = tmp_path_factory.mktemp('cycle_cache')
     old = os.environ.get('CPG_ROS_CACHE_DIR')

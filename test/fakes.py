@@ -16,7 +16,7 @@ class HeldWorker:
         self.order.insert(0, key)
 
     def release(self, key):
-        from cpg_ros.engine.cycle_supply import run_job
+        from cpg_ros.cycles.cycle_supply import run_job
         job, cache_dir = self.jobs.pop(key)
         self.order.remove(key)
         try:

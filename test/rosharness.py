@@ -10,7 +10,7 @@ from rclpy.executors import SingleThreadedExecutor
 from sensor_msgs.msg import JointState
 from std_msgs.msg import String
 
-from cpg_ros.analysis.phases import upward_crossings
+from cpg_ros.model.crossings import upward_crossings
 from cpg_ros.ros.qos import LATCHED
 
 

@@ -11,7 +11,7 @@ from rclpy.parameter import Parameter
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Trigger
 
-from cpg_ros.engine.robot_profile import load_profile
+from cpg_ros.body.robot_profile import load_profile
 from cpg_ros.ros.cpg_node import CpgNode
 from cpg_ros.ros.parameters import ConfigError
 from rosharness import JointState, started

@@ -10,8 +10,8 @@ from rclpy.lifecycle import TransitionCallbackReturn
 from rclpy.parameter import Parameter
 from std_srvs.srv import Trigger
 
-from cpg_ros.engine.cycle_cache import CycleCache
-from cpg_ros.engine.cycle_supply import CycleSupply, first, gait_jobs
+from cpg_ros.cycles.cycle_cache import CycleCache
+from cpg_ros.cycles.cycle_supply import CycleSupply, first, gait_jobs
 from cpg_ros.model.gaits import load_library
 from cpg_ros.model.symmetry import circular_distance
 from cpg_ros.ros.cpg_node import CpgNode

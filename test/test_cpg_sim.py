@@ -21,7 +21,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray
 from std_srvs.srv import Trigger
 
-from cpg_ros.engine.robot_profile import load_profile
+from cpg_ros.body.robot_profile import load_profile
 from cpg_ros.ros.cpg_sim import CpgSim
 from rosharness import Harness
 

@@ -7,9 +7,9 @@ import os
 import numpy as np
 import pytest
 
-from cpg_ros.engine import cycle_cache
-from cpg_ros.engine.cycle_cache import CycleCache, cycle_key, default_dir
-from cpg_ros.engine.limit_cycle import compute
+from cpg_ros.cycles import cycle_cache
+from cpg_ros.cycles.cycle_cache import CycleCache, cycle_key, default_dir
+from cpg_ros.rhythm.limit_cycle import compute
 from cpg_ros.model.gaits import load_library
 
 LIB = load_library()

@@ -7,11 +7,11 @@ import time
 
 import numpy as np
 
-from cpg_ros.engine import gait_design
-from cpg_ros.engine.cycle_cache import CycleCache
-from cpg_ros.engine.cycle_supply import CycleJob, CycleSupply, first, gait_jobs
-from cpg_ros.engine.limit_cycle import pattern_error
-from cpg_ros.engine.worker import Worker
+from cpg_ros.cycles import gait_design
+from cpg_ros.cycles.cycle_cache import CycleCache
+from cpg_ros.cycles.cycle_supply import CycleJob, CycleSupply, first, gait_jobs
+from cpg_ros.rhythm.limit_cycle import pattern_error
+from cpg_ros.cycles.worker import Worker
 from cpg_ros.model.gaits import load_library, parse_library
 from cpg_ros.model.symmetry import circular_distance
 from fakes import HeldWorker
@@ -35,7 +35,7 @@ def test_the_worker_runs_calls_in_a_child_process_in_queue_order():
     try:
         w.submit('a', 'os:getpid')
         w.submit('b', 'os:getcwd')
-        w.submit('c', 'cpg_ros.engine.worker:resolve', 'no_such_module_x:f')
+        w.submit('c', 'cpg_ros.cycles.worker:resolve', 'no_such_module_x:f')
         w.prioritize('c')     # queued behind the running one: now next
         got = answers(w, 3)
         assert woke.is_set()
@@ -57,7 +57,7 @@ def test_the_worker_imports_this_package_whatever_the_working_directory(tmp_path
     w = Worker()
     try:
         w.submit('where', 'os.path:dirname', cpg_ros.__file__)
-        w.submit('imp', 'cpg_ros.engine.worker:resolve', 'cpg_ros:__file__')
+        w.submit('imp', 'cpg_ros.cycles.worker:resolve', 'cpg_ros:__file__')
         got = dict((k, (ok, v)) for k, ok, v in answers(w, 2))
         assert got['imp'] == (True, cpg_ros.__file__)
     finally:

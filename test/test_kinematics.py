@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from cpg_ros.engine.kinematics import InsectLeg, MammalLeg
-from cpg_ros.engine.robot_profile import load_profile
+from cpg_ros.body.kinematics import InsectLeg, MammalLeg
+from cpg_ros.body.robot_profile import load_profile
 
 L = 0.213
 GO2 = load_profile('unitree_go2')
@@ -172,7 +172,7 @@ def test_joint_velocity_inverts_the_jacobian(make):
 
 
 def ant_leg():
-    from cpg_ros.engine.kinematics import YawPitchLeg
+    from cpg_ros.body.kinematics import YawPitchLeg
     mount = np.array([[-0.2, 0.2, 0.0], [-0.2, -0.2, 0.0], [0.2, 0.2, 0.0], [0.2, -0.2, 0.0]])
     return YawPitchLeg(mount, [2.356, -2.356, 0.785, -0.785], 0.283, 0.566)
 

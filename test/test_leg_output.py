@@ -6,9 +6,9 @@ import itertools
 import numpy as np
 import pytest
 
-from cpg_ros.engine.leg_output import LegOutput
-from cpg_ros.engine.locomotion import Locomotion
-from cpg_ros.engine.robot_profile import load_profile
+from cpg_ros.body.leg_output import LegOutput
+from cpg_ros.body.locomotion import Locomotion
+from cpg_ros.body.robot_profile import load_profile
 from cpg_ros.model.gaits import load_library
 
 GO2 = load_profile('unitree_go2')

@@ -6,13 +6,13 @@ import itertools
 import numpy as np
 import pytest
 
-from cpg_ros.engine import batching
-from cpg_ros.engine.leg_phase import LegPhase, PhaseMap, maps_for, normalise
-from cpg_ros.engine.locomotion import Locomotion
-from cpg_ros.engine.robot_profile import load_profile
+from cpg_ros.rhythm import batching
+from cpg_ros.body.leg_phase import LegPhase, PhaseMap, maps_for, normalise
+from cpg_ros.body.locomotion import Locomotion
+from cpg_ros.body.robot_profile import load_profile
 from cpg_ros.model.gaits import load_library
-from cpg_ros.engine.limit_cycle import for_gait
-from cpg_ros.engine.pattern_generator import PatternGenerator
+from cpg_ros.rhythm.limit_cycle import for_gait
+from cpg_ros.rhythm.pattern_generator import PatternGenerator
 
 LIB = load_library()
 GAITS = LIB.gaits(4)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from cpg_ros.model.gaits import load_library
-from cpg_ros.engine.limit_cycle import (SEED_AMPLITUDE, NoLimitCycle, _stable, compute, newton,
+from cpg_ros.rhythm.limit_cycle import (SEED_AMPLITUDE, NoLimitCycle, _stable, compute, newton,
                                         pattern_error, settle)
 from cpg_ros.analysis import simulation
 from cpg_ros.model.stability import eigenvector_seed
@@ -78,7 +78,7 @@ def test_an_orbit_with_a_multiplier_outside_the_unit_circle_is_not_stable():
 def test_a_small_gait_cycle_needs_no_scipy():
     """What a node computes at start for a small gait does not import scipy (0.4 s)."""
     code = ('import sys; from cpg_ros.model.gaits import load_library; '
-            'from cpg_ros.engine.limit_cycle import compute; '
+            'from cpg_ros.rhythm.limit_cycle import compute; '
             'g = load_library().get(4, "walk"); compute(g.network(), g.pattern); '
             'print(sorted(m for m in sys.modules if m.startswith("scipy")))')
     out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,

@@ -5,13 +5,13 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from cpg_ros.analysis.phases import upward_crossings
-from cpg_ros.engine import batching
-from cpg_ros.engine.limit_cycle import compute
-from cpg_ros.engine.lookahead import Lookahead
-from cpg_ros.engine.pattern_generator import PatternGenerator
-from cpg_ros.engine.setpoints import SetpointMap
-from cpg_ros.engine.sources import SignalSource
+from cpg_ros.model.crossings import upward_crossings
+from cpg_ros.rhythm import batching
+from cpg_ros.rhythm.limit_cycle import compute
+from cpg_ros.scheduling.lookahead import Lookahead
+from cpg_ros.rhythm.pattern_generator import PatternGenerator
+from cpg_ros.rhythm.setpoints import SetpointMap
+from cpg_ros.scheduling.sources import SignalSource
 from cpg_ros.model.gaits import load_library
 
 LIB = load_library()
@@ -259,9 +259,9 @@ def test_rehearsing_a_switch_changes_nothing():
 def test_rehearsing_on_the_robot_source_changes_nothing():
     """The same for a robot's joint targets (``RobotSource``: the whole chain to the Go2's
     joints)."""
-    from cpg_ros.engine.locomotion import Locomotion
-    from cpg_ros.engine.robot_profile import load_profile
-    from cpg_ros.engine.sources import RobotSource
+    from cpg_ros.body.locomotion import Locomotion
+    from cpg_ros.body.robot_profile import load_profile
+    from cpg_ros.scheduling.sources import RobotSource
     go2 = load_profile('unitree_go2')
 
     def source():

@@ -20,7 +20,7 @@ from std_msgs.msg import Float64MultiArray, String
 from std_srvs.srv import Trigger
 
 from cpg_ros.model.gaits import load_library
-from cpg_ros.analysis.phases import upward_crossings
+from cpg_ros.model.crossings import upward_crossings
 from cpg_ros.model.symmetry import circular_distance
 
 from cpg_ros.ros import cpg_node

@@ -84,42 +84,143 @@ def test_pip_only_modules_are_pinned_and_imported_lazily():
     assert not eager
 
 
-LAYERS = ('model', 'engine', 'analysis', 'sim', 'ros')
+# The layers, each a folder (or a top-level module) of cpg_ros, and what each may import
+# of the package: a layer never imports one above it. ``errors`` and ``share`` are the
+# ground every layer stands on.
+GROUND = ('errors', 'share')
+ALLOWED = {
+    'model': (),                                      # the paper
+    'analysis': ('model',),                           # offline estimates and searches
+    'rhythm': ('model',),                             # the network in real time
+    'cycles': ('model', 'rhythm', 'analysis'),        # the limit-cycle supply
+    'body': ('model', 'rhythm'),                      # the robot output stage
+    'scheduling': ('model', 'rhythm', 'cycles', 'body'),   # the node's ticks, no ROS
+    'sim': ('model', 'rhythm', 'body'),               # MuJoCo
+    'plot': ('model', 'analysis', 'rhythm', 'body'),
+    'ros': ('model', 'analysis', 'rhythm', 'cycles', 'body', 'scheduling', 'sim'),
+    'cli': ('model', 'analysis', 'rhythm', 'cycles', 'body', 'sim', 'plot', 'ros'),
+}
+CORE = ('model', 'analysis', 'rhythm', 'cycles', 'body', 'scheduling', 'sim', 'plot')
+ROS_MODULES = ('rclpy', 'sensor_msgs', 'std_msgs', 'std_srvs', 'diagnostic_msgs',
+               'rcl_interfaces', 'lifecycle_msgs', 'builtin_interfaces', 'rosgraph_msgs',
+               'nav_msgs', 'geometry_msgs', 'trajectory_msgs')
 
 
-def layer_imports(layer):
-    """(module, imported name) for every import in cpg_ros/<layer>/."""
-    for path in (PACKAGE / layer).rglob('*.py'):
-        for name in imports(path):
-            yield path.relative_to(REPO), name
+def layer_of(module):
+    """``cpg_ros.body.kinematics`` -> ``body``; ``cpg_ros.plot`` -> ``plot``."""
+    parts = module.split('.')
+    return parts[1] if len(parts) > 1 else None
 
 
-@pytest.mark.parametrize('layer', ['model', 'engine', 'analysis', 'sim'])
-def test_the_core_imports_no_ros(layer):
-    """The maths, the engine, the offline tools and the physics are plain Python: no
-    rclpy, no ROS messages, nothing of cpg_ros.ros."""
-    ros = ('rclpy', 'cpg_ros.ros', 'sensor_msgs', 'std_msgs', 'std_srvs', 'diagnostic_msgs',
-           'rcl_interfaces', 'lifecycle_msgs', 'builtin_interfaces', 'rosgraph_msgs')
-    bad = [(str(p), n) for p, n in layer_imports(layer)
-           if n.split('.')[0] in ros or n.startswith('cpg_ros.ros')]
-    assert not bad
+def package_modules():
+    """Module name -> path for every module of cpg_ros."""
+    out = {}
+    for path in PACKAGE.rglob('*.py'):
+        rel = path.relative_to(REPO).with_suffix('')
+        parts = list(rel.parts)
+        if parts[-1] == '__init__':
+            parts.pop()
+        out['.'.join(parts)] = path
+    return out
 
 
-def test_the_paper_imports_nothing_from_the_engine_or_analysis():
-    bad = [(str(p), n) for p, n in layer_imports('model')
-           if n.startswith(('cpg_ros.engine', 'cpg_ros.analysis', 'cpg_ros.cli',
-                            'cpg_ros.plot'))]
-    assert not bad
-
-
-def test_the_engine_imports_no_physics():
-    bad = [(str(p), n) for p, n in layer_imports('engine')
-           if n.startswith(('cpg_ros.sim', 'mujoco'))]
-    assert not bad
+def package_imports(path, modules):
+    """The package modules that the module at ``path`` imports (``from a import b``: the
+    module ``a.b`` where there is one, else ``a``)."""
+    out = set()
+    for name in imports(path):
+        if not name.startswith('cpg_ros.'):
+            continue
+        while name not in modules and '.' in name:
+            name = name.rsplit('.', 1)[0]
+        if name in modules:
+            out.add(name)
+    return out
 
 
 def test_the_layout_has_the_layers():
-    for layer in LAYERS:
-        assert (PACKAGE / layer / '__init__.py').is_file(), layer
-    top = sorted(p.name for p in PACKAGE.glob('*.py'))
-    assert top == ['__init__.py', 'cli.py', 'errors.py', 'plot.py', 'share.py']
+    for layer in ALLOWED:
+        folder, module = PACKAGE / layer, PACKAGE / f'{layer}.py'
+        assert (folder / '__init__.py').is_file() or module.is_file(), layer
+    top = sorted(p.stem for p in PACKAGE.glob('*.py'))
+    assert top == sorted(('__init__',) + GROUND + tuple(
+        k for k in ALLOWED if (PACKAGE / f'{k}.py').is_file()))
+    folders = sorted(p.name for p in PACKAGE.iterdir()
+                     if p.is_dir() and (p / '__init__.py').is_file())
+    assert folders == sorted(k for k in ALLOWED if (PACKAGE / k).is_dir())
+
+
+def test_every_layer_imports_only_the_layers_below_it():
+    modules = package_modules()
+    bad = []
+    for name, path in modules.items():
+        here = layer_of(name)
+        if here is None or here in GROUND:
+            continue
+        for dep in package_imports(path, modules):
+            there = layer_of(dep)
+            if there is not None and there != here and there not in GROUND + ALLOWED[here]:
+                bad.append(f'{name} -> {dep}')
+    assert not bad
+
+
+def test_the_ground_imports_no_layer():
+    modules = package_modules()
+    bad = [f'{g} -> {d}' for g in GROUND
+           for d in package_imports(modules[f'cpg_ros.{g}'], modules)
+           if layer_of(d) not in GROUND]
+    assert not bad
+
+
+def test_no_import_circle_among_the_modules():
+    """No module imports (directly or through others) one that imports it back, a lazy
+    import inside a function included."""
+    modules = package_modules()
+    graph = {name: package_imports(path, modules) - {name} for name, path in modules.items()}
+    # a package's __init__ importing its own modules is its face, not a circle
+    for name in graph:
+        graph[name] = {d for d in graph[name] if not name.startswith(d + '.')}
+    index, low, stack, on, circles = {}, {}, [], set(), []
+
+    def visit(v):       # Tarjan's strongly connected components
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                circles.append(sorted(comp))
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    assert not circles
+
+
+@pytest.mark.parametrize('layer', CORE)
+def test_the_core_imports_no_ros(layer):
+    """The maths, the rhythm, the cycles, the body, the scheduling, the offline tools and
+    the physics are plain Python: no rclpy, no ROS messages."""
+    modules = package_modules()
+    bad = [(name, n) for name, path in modules.items() if layer_of(name) == layer
+           for n in imports(path) if n.split('.')[0] in ROS_MODULES]
+    assert not bad
+
+
+def test_only_sim_imports_the_physics():
+    modules = package_modules()
+    bad = [(name, n) for name, path in modules.items()
+           if layer_of(name) not in ('sim', 'ros', 'cli')
+           for n in imports(path) if n.split('.')[0] == 'mujoco']
+    assert not bad

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from cpg_ros.analysis.phase_tracking import PhaseTracker, period_from_crossings
-from cpg_ros.analysis.phases import upward_crossings
+from cpg_ros.model.crossings import upward_crossings
 from cpg_ros.model.symmetry import circular_distance, primary_patterns
 
 

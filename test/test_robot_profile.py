@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import yaml
 
-from cpg_ros.engine.robot_profile import (ProfileError, available, load_profile,
-                                          parse_profile, profiles_dir)
+from cpg_ros.body.robot_profile import (ProfileError, available, load_profile,
+                                        parse_profile, profiles_dir)
 
 GO2 = load_profile('unitree_go2')
 with open(profiles_dir() / 'unitree_go2.yaml', encoding='utf-8') as fh:

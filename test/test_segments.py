@@ -1,4 +1,4 @@
-"""The many-legged body generated for any number of legs (``engine/segments.py``)."""
+"""The many-legged body generated for any number of legs (``body/segments.py``)."""
 
 import copy
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import yaml
 
-from cpg_ros.engine.robot_profile import ProfileError, load_profile, parse_profile, profiles_dir
+from cpg_ros.body.robot_profile import ProfileError, load_profile, parse_profile, profiles_dir
 
 with open(profiles_dir() / 'millipede.yaml', encoding='utf-8') as fh:
     RAW = yaml.safe_load(fh)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from cpg_ros.engine.robot_profile import load_profile
+from cpg_ros.body.robot_profile import load_profile
 
 mujoco = pytest.importorskip('mujoco')
 
@@ -68,7 +68,7 @@ def test_short_trot_moves_forward_without_falling():
 
 
 def hexapod_profile():
-    from cpg_ros.engine.robot_profile import parse_profile
+    from cpg_ros.body.robot_profile import parse_profile
     legs = []
     for k, x in enumerate((-0.12, 0.0, 0.12)):
         for side, name in ((1, 'L'), (-1, 'R')):

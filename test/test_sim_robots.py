@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from cpg_ros.engine.robot_profile import load_profile
+from cpg_ros.body.robot_profile import load_profile
 
 mujoco = pytest.importorskip('mujoco')
 
@@ -124,7 +124,7 @@ def test_gym_ant_trots_forward():
 
 def test_a_missing_model_package_is_one_clear_error(tmp_path):
     import yaml
-    from cpg_ros.engine.robot_profile import parse_profile, profiles_dir
+    from cpg_ros.body.robot_profile import parse_profile, profiles_dir
     with open(profiles_dir() / 'gym_ant.yaml', encoding='utf-8') as fh:
         data = yaml.safe_load(fh)
     data['mjcf']['package'] = 'no_such_package_here'

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from cpg_ros.model.gaits import load_library
-from cpg_ros.analysis.phases import estimate, upward_crossings
+from cpg_ros.analysis.phases import estimate
+from cpg_ros.model.crossings import upward_crossings
 from cpg_ros.analysis.simulation import paper_initial_condition, settle
 from cpg_ros.model.symmetry import circular_distance
 

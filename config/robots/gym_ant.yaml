@@ -18,7 +18,7 @@
 # `right_back_leg` (aux_4) the right fore. In cell order (pair 1 rearmost, left first):
 # hip_2/ankle_2, hip_3/ankle_3, hip_1/ankle_1, hip_4/ankle_4.
 #
-# Conventions against cpg_ros.engine.kinematics.YawPitchLeg (q_robot = sign * q_kin +
+# Conventions against cpg_ros.body.kinematics.YawPitchLeg (q_robot = sign * q_kin +
 # zero): the hips turn about +z on every leg (sign 1, zero 0: the mount direction is the
 # leg's diagonal, 45, 135, -135, -45 deg). The ankle axes are -x+y (legs 1 and 3) and +x+y
 # (2 and 4): a positive ankle angle lowers the foot of the fore legs (1, 4; sign -1, range

@@ -1,6 +1,6 @@
 # Robot profile: the project's hexapod, coxa-femur-tibia legs (18 joints, 4.1 kg). Its own
 # design (no real robot): a servo hexapod of the size of the 8 N m smart-servo kits. Read
-# by cpg_ros.engine.robot_profile; the MuJoCo model of cpg_ros.sim.model is generated from
+# by cpg_ros.body.robot_profile; the MuJoCo model of cpg_ros.sim.model is generated from
 # it.
 #
 # Body frame: x forward, y left, z up, origin at the trunk's centre. Design:
@@ -17,7 +17,7 @@
 #   total: 2.0 + 6 x 0.35 = 4.1 kg; body length (hind to fore mount) 0.30 m.
 #
 # Joint angles are the robot's (q_robot = sign * q_kinematic + zero; the kinematic
-# convention is cpg_ros.engine.kinematics.InsectLeg's):
+# convention is cpg_ros.body.kinematics.InsectLeg's):
 #   coxa: positive swings the foot forward on both sides (mirrored servos: sign -1 on the
 #     left, where the kinematic yaw, counter-clockwise seen from above, swings it back);
 #   femur: positive raises the femur (as the kinematic convention);

@@ -1,5 +1,5 @@
 # Robot profile: the project's many-legged body, generated for any even number of legs
-# (cpg_ros.engine.segments): a rigid trunk of segments, one pair of coxa-femur-tibia legs
+# (cpg_ros.body.segments): a rigid trunk of segments, one pair of coxa-femur-tibia legs
 # per segment. `millipede` alone has 20 legs; `millipede_<legs>` (e.g. millipede_8,
 # millipede_40) any other count: the library has gaits for 8, 10, 12, 20 and 40 legs.
 #
@@ -16,7 +16,7 @@
 #     n x (0.12 + 2 x 0.037) kg: 8 legs 0.18 m, 0.78 kg; 20 legs 0.54 m, 1.94 kg;
 #     40 legs 1.14 m, 3.88 kg.
 #
-# Joint angles are the kinematic convention's (cpg_ros.engine.kinematics.InsectLeg: every
+# Joint angles are the kinematic convention's (cpg_ros.body.kinematics.InsectLeg: every
 # sign 1, zero 0): coxa yaw counter-clockwise seen from above, femur and tibia positive
 # raising the link, the tibia angle negative when bent down.
 name: millipede

@@ -1,9 +1,9 @@
 # Robot profile: Unitree Go2 (numbers from its public model: joint names, axes, link
-# lengths, ranges, torque limits, standing pose, mass). Read by cpg_ros.engine.robot_profile;
+# lengths, ranges, torque limits, standing pose, mass). Read by cpg_ros.body.robot_profile;
 # the MuJoCo model of cpg_ros.sim.model is generated from it.
 #
 # Body frame: x forward, y left, z up, origin at the trunk's centre. Joint angles are the
-# robot's: q_robot = sign * q_kinematic + zero (see cpg_ros.engine.kinematics for the
+# robot's: q_robot = sign * q_kinematic + zero (see cpg_ros.body.kinematics for the
 # kinematic convention; the Go2's joints follow it, so every sign is 1 and every zero 0).
 name: unitree_go2
 description: Unitree Go2 quadruped (12 joints, 15.2 kg)

@@ -25,6 +25,7 @@ import numpy as np
 
 from cpg_ros.analysis.gait_monitor import GaitMonitor
 from cpg_ros.errors import CpgError
+from cpg_ros.model.crossings import circular_mean
 from cpg_ros.model.legs import short_name
 from cpg_ros.model.symmetry import circular_distance
 
@@ -84,11 +85,6 @@ class Timeline:
                 'skipped_or_handled': dict(self.counts), 'first_stamp': self.first_stamp,
                 'last_stamp': self.last_stamp,
                 'segments': [s.as_dict() for s in self.segments]}
-
-
-def _circular_mean(rows):
-    z = np.mean(np.exp(2j * np.pi * np.asarray(rows, dtype=float)), axis=0)
-    return np.mod(np.angle(z) / (2 * np.pi), 1.0)
 
 
 def _reorder(names, positions, wanted):
@@ -197,7 +193,7 @@ def _segments(ticks, last):
             period = 1.0 / float(np.median([e.frequency for _, e in timed]))
             est_rows = [e for t, e in timed if t >= head.t + period] or [e for _, e in timed]
             rows = np.array([e.phases for e in est_rows])
-            mean = _circular_mean(rows)
+            mean = circular_mean(rows, axis=0)
             mean[0] = 0.0
             seg.phases = [float(v) for v in mean]
             seg.spread = float(np.max(circular_distance(rows, mean[None, :])))

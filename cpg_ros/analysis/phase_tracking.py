@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cpg_ros.analysis.phases import upward_crossings
+from cpg_ros.model.crossings import upward_crossings
 
 HYSTERESIS = 0.25  # Schmitt thresholds at mid level ± this fraction of the half swing
 

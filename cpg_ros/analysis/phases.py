@@ -2,7 +2,7 @@
 
 Convention of Table 4: the phase of signal j relative to signal 1 is phi_j with
 x_j(t) = x_1(t + phi_j T), in cycles in [0, 1). Times of upward crossings of each signal's
-mid level are located with linear interpolation between samples; if signal 1 crosses at
+mid level are located by ``model.crossings.upward_crossings``; if signal 1 crosses at
 t_1, signal j crosses at t_1 - phi_j T (its crossing nearest t_1 is used).
 """
 
@@ -10,50 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-
-def upward_crossings(t, x, level, band=0.0):
-    """Times where ``x`` (sampled at ``t``) rises through ``level``.
-
-    With ``band`` 0: every sample pair that goes from below the level to at or above it,
-    located by linear interpolation. With ``band`` > 0 (a Schmitt trigger, for noisy
-    signals): rises from below ``level - band`` to above ``level + band``, each located at
-    the zero of a least-squares line through the samples from the last one below the lower
-    threshold to the first one above the upper one (sub-sample, and averaging the noise of
-    the samples on the way).
-    """
-    t = np.asarray(t, dtype=float)
-    s = np.asarray(x, dtype=float) - level
-    if band <= 0.0:
-        idx = np.nonzero((s[:-1] < 0.0) & (s[1:] >= 0.0))[0]
-        frac = s[idx] / (s[idx] - s[idx + 1])
-        return t[idx] + frac * (t[idx + 1] - t[idx])
-    n = s.size
-    if n < 2:
-        return np.empty(0)
-    mark = np.zeros(n, dtype=np.int8)
-    mark[s < -band] = -1
-    mark[s > band] = 1
-    nz = np.nonzero(mark)[0]
-    if nz.size < 2:
-        return np.empty(0)
-    m = mark[nz]
-    up = np.nonzero((m[:-1] < 0) & (m[1:] > 0))[0]
-    out = np.empty(up.size)
-    for i, u in enumerate(up):
-        a, b = nz[u], nz[u + 1]  # last sample below, first above
-        tt = t[a:b + 1]
-        ss = s[a:b + 1]
-        if b - a == 1:
-            out[i] = tt[0] + ss[0] / (ss[0] - ss[1]) * (tt[1] - tt[0])
-            continue
-        tc = tt - tt.mean()
-        var = float(np.dot(tc, tc))
-        slope = float(np.dot(tc, ss - ss.mean())) / var if var > 0 else 0.0
-        if slope <= 0:
-            out[i] = tt[0] + 0.5 * (tt[-1] - tt[0])
-        else:
-            out[i] = min(max(tt.mean() - ss.mean() / slope, tt[0]), tt[-1])
-    return out
+from cpg_ros.model.crossings import circular_mean, upward_crossings
 
 
 @dataclass
@@ -79,12 +36,6 @@ def lags(ref, crossings, period):
     after = crossings[np.minimum(pos, crossings.size - 1)]
     nearest = np.where(np.abs(after - ref) < np.abs(ref - before), after, before)
     return np.mod((ref - nearest) / period, 1.0)
-
-
-def circular_mean(phases):
-    """Mean of phases in cycles, in [0, 1)."""
-    ang = 2.0 * np.pi * np.asarray(phases)
-    return float(np.mod(np.angle(np.mean(np.exp(1j * ang))) / (2.0 * np.pi), 1.0))
 
 
 def estimate(t, signals, min_amplitude=1e-6):

@@ -12,7 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cpg_ros.analysis.phases import lags, upward_crossings
+from cpg_ros.analysis.phases import lags
+from cpg_ros.model.crossings import upward_crossings
 from cpg_ros.model.symmetry import circular_distance
 
 

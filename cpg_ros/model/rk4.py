@@ -1,5 +1,5 @@
 """Classical fourth-order Runge–Kutta steps for any vector field: the one RK4 of the package
-(``Network.rk4`` on eq. 15, the steering of ``cpg_ros.engine.steering``)."""
+(``Network.rk4`` on eq. 15, the steering of ``cpg_ros.rhythm.steering``)."""
 
 
 def rk4(f, z, h, steps=1, k1=None):
@@ -7,7 +7,7 @@ def rk4(f, z, h, steps=1, k1=None):
 
     ``f(i, stage, v)``: the field at state ``v`` in step ``i``, at stage 0 (the step's
     start), 1 (its middle) or 2 (its end), so that a field that changes in time (the
-    steering of ``cpg_ros.engine.steering``) can be looked up per stage. ``h``: the step
+    steering of ``cpg_ros.rhythm.steering``) can be looked up per stage. ``h``: the step
     size, or a sequence of one per step. ``k1``: the field at ``z``, if known.
     """
     sizes = h if hasattr(h, '__len__') else [h] * steps

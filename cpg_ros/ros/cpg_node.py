@@ -1,6 +1,6 @@
 """cpg_node: integrates the CPG network in real time and publishes per-leg setpoints.
 
-A thin ROS 2 shell (a managed, lifecycle node) around the engine (``cpg_ros.engine``):
+A thin ROS 2 shell (a managed, lifecycle node) around the rhythm and the body:
 parameters in, ``sensor_msgs/JointState`` out (with a robot profile, the robot's joint
 targets). See the README for the interface. With ``autostart`` the node configures and
 activates itself from a one-shot timer, once the executor spins, as soon as the limit cycle
@@ -19,13 +19,13 @@ from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
-from cpg_ros.engine.cycle_supply import CycleJob, CycleSupply, first, gait_jobs
-from cpg_ros.engine.locomotion import Locomotion
-from cpg_ros.engine.lookahead import Lookahead
-from cpg_ros.engine.pattern_generator import PatternGenerator
-from cpg_ros.engine.robot_profile import ProfileError, load_profile
-from cpg_ros.engine.setpoints import FIELDS, SetpointMap
-from cpg_ros.engine.sources import RobotSource, SignalSource
+from cpg_ros.cycles.cycle_supply import CycleJob, CycleSupply, first, gait_jobs
+from cpg_ros.body.locomotion import Locomotion
+from cpg_ros.scheduling.lookahead import Lookahead
+from cpg_ros.rhythm.pattern_generator import PatternGenerator
+from cpg_ros.body.robot_profile import ProfileError, load_profile
+from cpg_ros.rhythm.setpoints import FIELDS, SetpointMap
+from cpg_ros.scheduling.sources import RobotSource, SignalSource
 from cpg_ros.model.gaits import STAND, GaitFileError, load_library
 from cpg_ros.ros.deferred import Deferred, warm_logging
 from cpg_ros.ros.executor import run_node

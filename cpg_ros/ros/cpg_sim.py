@@ -25,7 +25,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 from std_srvs.srv import Trigger
 
-from cpg_ros.engine.robot_profile import ProfileError, load_profile
+from cpg_ros.body.robot_profile import ProfileError, load_profile
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
 from cpg_ros.sim.targets import REASONS, JointTargets

@@ -1,6 +1,6 @@
 """The gaits of ``cpg_node``: their limit cycles arriving, and switching to them.
 
-A mixin of ``CpgNode`` (the ROS side of ``cpg_ros.engine.cycle_supply``), kept apart from
+A mixin of ``CpgNode`` (the ROS side of ``cpg_ros.cycles.cycle_supply``), kept apart from
 the node's lifecycle and hot path:
 
 - start-up: the gait to start with gets its cycle first (from the cache, computed in the
@@ -21,7 +21,7 @@ import time
 from rclpy.lifecycle import TransitionCallbackReturn
 from rclpy.parameter import Parameter
 
-from cpg_ros.engine.gait_design import command
+from cpg_ros.cycles.gait_design import command
 from cpg_ros.model.gaits import STAND
 from cpg_ros.ros.parameters import ConfigError
 

@@ -6,7 +6,7 @@ and which parameters exist (with a robot: ``step_length``, ``swing_height``,
 the library decides the gaits.
 """
 
-from cpg_ros.engine.setpoints import FIELDS
+from cpg_ros.rhythm.setpoints import FIELDS
 from cpg_ros.model.legs import leg_names as default_leg_names
 from cpg_ros.ros.parameters import Spec
 from cpg_ros.ros.robot_io import robot_specs

@@ -36,7 +36,7 @@ import time
 
 import numpy as np
 
-from cpg_ros.engine.locomotion import Locomotion
+from cpg_ros.body.locomotion import Locomotion
 from cpg_ros.sim import model as sim_model
 
 KP, KD = 100.0, 2.0

@@ -4,8 +4,8 @@ This is the node's engine, free of ROS. ``PatternGenerator.advance(dt)`` integra
 active gait's network (eq. 15) over ``dt`` seconds of the clock, where one period of the
 gait's limit cycle takes ``1 / stride_frequency`` seconds; ``output()`` gives each leg's
 normalised x and y (and their time derivatives, from the vector field) for the setpoints.
-``cpg_ros.engine.batching.run`` does many ticks at once for the node's lookahead; a switch
-steers the network into the new pattern (``cpg_ros.engine.steering``).
+``cpg_ros.rhythm.batching.run`` does many ticks at once for the node's lookahead; a switch
+steers the network into the new pattern (``cpg_ros.rhythm.steering``).
 """
 
 import math
@@ -14,7 +14,7 @@ from typing import Optional, Tuple
 
 import numpy as np
 
-from cpg_ros.engine.steering import Shape, Transition, cycle_shape, stand_shape
+from cpg_ros.rhythm.steering import Shape, Transition, cycle_shape, stand_shape
 from cpg_ros.model.gaits import STAND
 
 

@@ -33,9 +33,9 @@ import numpy as np
 
 from cpg_ros.model.gaits import STAND
 
-from cpg_ros.engine.foot_path import foot_path
-from cpg_ros.engine.robot_profile import GaitShape
-from cpg_ros.engine.steering import smoothstep
+from cpg_ros.body.foot_path import foot_path
+from cpg_ros.body.robot_profile import GaitShape
+from cpg_ros.rhythm.steering import smoothstep
 
 PARAMS = ('duty', 'swing_height', 'body_height', 'stance_width', 'foot_forward', 'reach_x',
           'reach_y', 'max_yaw_step', 'step_length', 'moving', 'swing_apex', 'body_pitch')

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cpg_ros.analysis.phases import upward_crossings
+from cpg_ros.model.crossings import upward_crossings
 from cpg_ros.model.rk4 import rk4
 from cpg_ros.model.stability import eigenvector_seed
 from cpg_ros.model.symmetry import circular_distance

@@ -17,7 +17,7 @@ numbers (6.5 MB at 200 legs), and a design with its cycle takes about 10 s there
 
 from dataclasses import dataclass
 
-from cpg_ros.engine.cycle_cache import code_version, cycle_key, digest
+from cpg_ros.cycles.cycle_cache import code_version, cycle_key, digest
 from cpg_ros.model.gaits import Gait, ParameterSet
 from cpg_ros.model.symmetry import Pattern
 
@@ -86,7 +86,7 @@ class DesignJob:
     def run(self, cache):
         """Design (``DesignError`` if no candidate verifies), compute the cycle, cache both."""
         from cpg_ros.analysis import design as design_mod   # scipy.optimize: here only
-        from cpg_ros.engine.limit_cycle import compute
+        from cpg_ros.rhythm.limit_cycle import compute
         doc = cache.load_json(self.key())
         if doc is None:
             res = design_mod.design(self.pattern.n_pairs, self.pattern, seed=SEED,

@@ -14,10 +14,10 @@ without autostart). The worker writes what it computes into the cache.
 import time
 from dataclasses import dataclass
 
-from cpg_ros.engine.cycle_cache import CycleCache, cycle_key
-from cpg_ros.engine.gait_design import DesignJob, candidates
-from cpg_ros.engine.limit_cycle import NEWTON_MAX, NoLimitCycle, compute
-from cpg_ros.engine.worker import Worker
+from cpg_ros.cycles.cycle_cache import CycleCache, cycle_key
+from cpg_ros.cycles.gait_design import DesignJob, candidates
+from cpg_ros.rhythm.limit_cycle import NEWTON_MAX, NoLimitCycle, compute
+from cpg_ros.cycles.worker import Worker
 from cpg_ros.errors import CpgError
 
 
@@ -94,7 +94,7 @@ class CycleSupply:
                 self._fail(first, str(exc))
         for name in names:
             if not self.settled(name):
-                self.worker.submit(name, 'cpg_ros.engine.cycle_supply:run_job',
+                self.worker.submit(name, 'cpg_ros.cycles.cycle_supply:run_job',
                                    self.jobs[name], str(self.cache.directory))
 
     def settled(self, name):

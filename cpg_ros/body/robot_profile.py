@@ -24,7 +24,7 @@ File format (see ``config/robots/unitree_go2.yaml``)::
                 insect, yaw_pitch: mount: [x, y, z], mount_yaw: <rad>;
                 optional: any kinematics dimension, foot: [x, y] (stance foot, body frame),
                 foot_geom: <the foot's geom in an external ``mjcf`` model>}
-    segments: {...}                   (a many-legged body: see ``engine/segments.py``)
+    segments: {...}                   (a many-legged body: see ``body/segments.py``)
     mjcf: {package: <Python package>, file: <path inside it>} | {path: <file>}
           (optional: the robot's own MJCF instead of the generated model; ``path``
            relative to the profile's folder), plus optional ``trunk: <body name>``
@@ -51,14 +51,11 @@ from typing import Optional, Tuple
 
 import numpy as np
 
-from cpg_ros.engine import segments as segments_mod
-from cpg_ros.engine.kinematics import InsectLeg, MammalLeg, YawPitchLeg
+from cpg_ros.body import segments as segments_mod
+from cpg_ros.body.kinematics import InsectLeg, MammalLeg, YawPitchLeg
+from cpg_ros.body.schema import ProfileError
 from cpg_ros.errors import CpgError
 from cpg_ros.share import config_path, read_yaml
-
-
-class ProfileError(CpgError, ValueError):
-    """A robot profile that cannot be used; the message names the file, field and value."""
 
 
 DIMENSIONS = {'mammal': ('thigh', 'calf'), 'insect': ('coxa', 'femur', 'tibia'),

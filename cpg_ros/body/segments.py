@@ -28,6 +28,8 @@ import re
 from dataclasses import dataclass
 from typing import Tuple
 
+from cpg_ros.body.schema import ProfileError
+
 FIELDS = ('pairs', 'spacing', 'mount', 'mount_yaw', 'names', 'joints', 'joint_overrides',
           'size', 'mass')
 MAX_PAIRS = 100                # cpg_node takes up to 200 legs
@@ -57,7 +59,6 @@ def split_name(text):
 
 
 def _fail(path, where, msg):
-    from cpg_ros.engine.robot_profile import ProfileError
     raise ProfileError(f'{path}: {where}: {msg}')
 
 

@@ -15,7 +15,7 @@ from typing import NamedTuple, Optional
 
 import numpy as np
 
-from cpg_ros.engine import batching
+from cpg_ros.rhythm import batching
 
 
 class Block(NamedTuple):

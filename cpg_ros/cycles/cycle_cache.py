@@ -21,14 +21,14 @@ from pathlib import Path
 import numpy as np
 
 import cpg_ros
-from cpg_ros.engine.limit_cycle import LimitCycle
+from cpg_ros.rhythm.limit_cycle import LimitCycle
 
 ENV = 'CPG_ROS_CACHE_DIR'
 FORMAT = 1   # of the files; part of every key
 # the modules whose code decides a cycle's numbers (their source is part of the key)
 CODE = ('model/cells.py', 'model/network.py', 'model/rk4.py',
-        'model/stability.py', 'model/symmetry.py', 'engine/limit_cycle.py',
-        'analysis/phases.py')
+        'model/stability.py', 'model/symmetry.py', 'rhythm/limit_cycle.py',
+        'model/crossings.py')
 
 
 def default_dir():

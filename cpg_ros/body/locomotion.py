@@ -13,11 +13,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cpg_ros.engine import batching
-from cpg_ros.engine.leg_output import LegOutput
-from cpg_ros.engine.leg_phase import LegPhase, maps_for
-from cpg_ros.engine.limit_cycle import for_gait
-from cpg_ros.engine.pattern_generator import PatternGenerator
+from cpg_ros.rhythm import batching
+from cpg_ros.body.leg_output import LegOutput
+from cpg_ros.body.leg_phase import LegPhase, maps_for
+from cpg_ros.rhythm.limit_cycle import for_gait
+from cpg_ros.rhythm.pattern_generator import PatternGenerator
 from cpg_ros.model.gaits import STAND, load_library
 
 # A steered switch over two strides (the generator's default is one): on the soft-PD Go2 in

@@ -3,7 +3,7 @@
 A 1 kHz process pays for every distinct piece of code it runs in a tick: between ticks it
 sleeps and its caches go cold, so a few microseconds of numpy in a tight loop cost several
 times that in the live node. ``Lookahead`` therefore computes the setpoints of the next
-``depth`` ticks in one go (a source of ``cpg_ros.engine.sources``: the network's signals
+``depth`` ticks in one go (a source of ``cpg_ros.scheduling.sources``: the network's signals
 through the setpoint map, or a robot's joint targets), right after a tick has published,
 and a tick only picks its sample.
 

@@ -24,7 +24,7 @@ import traceback
 import weakref
 
 BOOT = ('import sys; sys.path[0] = sys.argv[1]; '
-        'from cpg_ros.engine.worker import serve; serve()')
+        'from cpg_ros.cycles.worker import serve; serve()')
 
 
 def _package_parent():
