@@ -50,7 +50,7 @@ for n in ('_tick', '_on_set_parameters', '_after_set_parameters', '_apply_gait',
           '_refresh'):
     wrap(m.CpgNode, n)
 try:
-    import cpg_ros.ros.deferred as d
+    import cpg_ros.scheduling.deferred as d
     wrap(d.Deferred, 'run_one', 'deferred item')
 except ImportError:
     pass

@@ -97,8 +97,8 @@ def spinning(*nodes, active=True):
 
 def all_cycles(node):
     """Every limit cycle of a cpg_node has arrived (those behind the first included)."""
-    supply = getattr(node, 'supply', None)
-    return supply is None or supply.done
+    gaits = getattr(node, 'gaits', None)
+    return gaits is None or gaits.supply.done
 
 
 def started(node):

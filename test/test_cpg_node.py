@@ -46,7 +46,7 @@ def rig(request):
     if params.get('autostart', True):     # it configures and activates once spun
         assert h.spin_until(lambda: node.active, 60.0)
         # and every limit cycle has arrived (test_cycle_supply.py: before they have)
-        assert h.spin_until(lambda: node.supply.done, 120.0)
+        assert h.spin_until(lambda: node.gaits.supply.done, 120.0)
     yield h
     h.close()
 
@@ -317,7 +317,7 @@ def test_gait_without_oscillation_cannot_be_selected(tmp_path):
         assert h.spin_until(lambda: node.active, 60.0)
         assert node.generator.gait == 'trot'
         # its limit cycle is computed behind trot's, and found not to exist
-        assert h.spin_until(lambda: 'dead' in node.unavailable, 120.0)
+        assert h.spin_until(lambda: 'dead' in node.gaits.unavailable, 120.0)
         res = h.call(Trigger, f'/{node.get_name()}/set_gait/dead')
         assert not res.success and 'cannot run' in res.message
     finally:

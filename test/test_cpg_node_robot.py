@@ -26,7 +26,7 @@ _count = [0]
 def make(**params):
     _count[0] += 1
     params = {'robot': 'unitree_go2', 'stride_frequency_hz': FREQ, 'gait': 'trot', **params}
-    return CpgNode(node_name=f'cpg_robot_{_count[0]}',
+    return CpgNode(node_name='cpg_node', namespace=f'/robot_{_count[0]}',
                    parameter_overrides=[Parameter(k, value=v) for k, v in params.items()])
 
 
@@ -34,7 +34,8 @@ def make(**params):
 def rig(request):
     node = make(**getattr(request, 'param', {}))
     h = started(node)
-    h.node, h.ns = node, '/' + node.get_name()
+    # ns: the node's private names; space: its namespace (cmd_vel, as teleop sends it)
+    h.node, h.ns, h.space = node, node.get_fully_qualified_name(), node.get_namespace()
     yield h
     h.close()
 
@@ -136,7 +137,7 @@ def test_cmd_vel_steers_ramps_and_times_out(rig):
     cmd_vel_timeout steps in place again."""
     sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
     ph = rig.collect(Float64MultiArray, rig.ns + '/leg_phases', 1000)
-    pub = rig.probe.create_publisher(Twist, rig.ns + '/cmd_vel', 10)
+    pub = rig.probe.create_publisher(Twist, rig.space + '/cmd_vel', 10)
     rig.spin_for(2.0)
 
     def stride(before=None):
@@ -175,7 +176,7 @@ def test_cmd_vel_steers_ramps_and_times_out(rig):
 
 
 def test_bad_commands_are_dropped(rig):
-    pub = rig.probe.create_publisher(Twist, rig.ns + '/cmd_vel', 10)
+    pub = rig.probe.create_publisher(Twist, rig.space + '/cmd_vel', 10)
     rig.spin_for(0.5)
     for vx, wz in ((math.nan, 0.0), (100.0, 0.0), (0.1, math.inf), (0.0, 50.0)):
         m = Twist()
@@ -206,18 +207,50 @@ def test_shaping_parameters_ramp_and_are_bounded_by_the_profile(rig):
     assert np.ptp(thigh(sp)) < 0.6 * before     # a third of the step: a smaller sweep
 
 
+def stance_of(gait):
+    """Where the profile says the feet stand in ``gait``'s shape (body frame): its stance
+    points, on the ground as drawn from the body, at the body height and rising toward the
+    front by the body pitch (README: the profile format)."""
+    shape = GO2.gait_shape(gait)
+    feet = GO2.stance_feet(shape)
+    feet[:, 2] += np.tan(shape.body_pitch) * feet[:, 0]
+    return feet
+
+
+def feet_of(q):
+    """The feet (legs, 3) where the robot's joint angles ``q`` (flat) put them."""
+    return GO2.kinematics().fk(GO2.to_kinematic(np.reshape(q, (4, 3))))
+
+
 @pytest.mark.parametrize('rig', [{'gait': 'walk'}], indirect=True)
 def test_stand_holds_the_stance_pose(rig):
     sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    rig.spin_for(1.5)                     # past the standing start's blend (two strides)
     assert rig.call(Trigger, f'{rig.ns}/set_gait/stand').success
     rig.spin_for(2.5)                     # the switch: two strides at 2 strides/s
     del sp[:]
     assert rig.spin_until(lambda: len(sp) > 50, 30.0)
     q = np.array([m.position for m in sp])
     assert np.ptp(q, axis=0).max() < 1e-6                  # it holds
-    pose = GO2.stance_pose(GO2.gait_shape('walk'))          # at the walk's height
-    assert np.allclose(q[-1], pose.reshape(-1), atol=2e-3)
+    assert np.allclose(feet_of(q[-1]), stance_of('walk'), atol=1e-3)
     assert np.allclose([m.velocity for m in sp], 0.0, atol=1e-9)
+
+
+def test_a_divergence_puts_the_whole_robot_in_the_stand(rig):
+    """The network diverges (its state made infinite): the node resets it to the stand,
+    and the output stage follows: no foot stays lifted or swept by the trot's stride, the
+    targets come to rest in the trot's stance pose, as a commanded stand does."""
+    sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    assert rig.spin_until(lambda: len(sp) > 50, 30.0)
+    rig.spin_for(1.5)                     # past the standing start's blend (two strides)
+    rig.node.generator.z[:] = np.inf
+    assert rig.spin_until(lambda: rig.node.get_parameter('gait').value == 'stand', 30.0)
+    rig.spin_for(2.5)                     # the switch: two strides at 2 strides/s
+    del sp[:]
+    assert rig.spin_until(lambda: len(sp) > 50, 30.0)
+    q = np.array([m.position for m in sp])
+    assert np.all(np.isfinite(q)) and np.ptp(q, axis=0).max() < 1e-6
+    assert np.allclose(feet_of(q[-1]), stance_of('trot'), atol=1e-3)
 
 
 @pytest.mark.parametrize('params,words', [

@@ -37,8 +37,7 @@ def held(tmp_path):
     node = make_node(autostart=False)
     worker = HeldWorker()
     jobs, _ = gait_jobs(LIB, 4)
-    node.supply = CycleSupply(first(jobs, 'walk'), CycleCache(tmp_path), worker=worker)
-    node.unavailable = node.supply.failed
+    node.gaits.supply = CycleSupply(first(jobs, 'walk'), CycleCache(tmp_path), worker=worker)
     h = Harness(node)
     assert node.trigger_configure() == TransitionCallbackReturn.SUCCESS
     node.trigger_activate()
@@ -51,7 +50,7 @@ def test_it_starts_on_the_first_gait_while_the_others_are_computed(held):
     node = held.node
     msgs = held.collect(JointState, held.ns + '/joint_setpoints')
     assert held.spin_until(lambda: len(msgs) > 20)
-    assert node.generator.gait == 'walk' and list(node.supply.ready) == ['walk']
+    assert node.generator.gait == 'walk' and list(node.gaits.supply.ready) == ['walk']
     assert sorted(held.worker.order) == ['bound', 'jump', 'pace', 'pronk', 'trot']
 
 
@@ -61,14 +60,14 @@ def test_a_switch_to_a_gait_not_ready_waits_for_it_and_says_so(held):
     res = held.call(Trigger, f'{held.ns}/set_gait/trot')
     assert res.success
     assert res.message == 'walk -> trot: waiting for its limit cycle (queued); walk until then'
-    assert node.generator.gait == 'walk' and node.pending == 'trot'
+    assert node.generator.gait == 'walk' and node.gaits.pending == 'trot'
     assert held.worker.order[0] == 'trot'          # computed next
     again = held.call(Trigger, f'{held.ns}/set_gait/trot')
     assert again.success and again.message == 'already trot'
     held.worker.release('trot')
     assert held.spin_until(lambda: node.generator.gait == 'trot')
     assert held.spin_until(lambda: gait and gait[-1].data == 'trot')
-    assert node.pending is None and node.get_parameter('gait').value == 'trot'
+    assert node.gaits.pending is None and node.get_parameter('gait').value == 'trot'
 
 
 def test_a_gait_that_fails_after_a_switch_waited_for_it_is_dropped(held):
@@ -77,16 +76,17 @@ def test_a_gait_that_fails_after_a_switch_waited_for_it_is_dropped(held):
     res = held.call(Trigger, f'{held.ns}/set_gait/pace')
     assert res.success and 'waiting' in res.message
     held.worker.release('pace')       # fails: the cache directory cannot be opened
-    assert held.spin_until(lambda: 'pace' in node.unavailable)
+    assert held.spin_until(lambda: 'pace' in node.gaits.unavailable)
     assert held.spin_until(lambda: node.get_parameter('gait').value == 'walk')
-    assert node.pending is None and node.generator.gait == 'walk'
+    assert node.gaits.pending is None and node.generator.gait == 'walk'
     res = held.call(Trigger, f'{held.ns}/set_gait/pace')
     assert not res.success and 'cannot run' in res.message
 
 
 def test_a_service_call_leaves_log_status_and_parameter_for_after_the_tick(held):
     """The callback switches the engine and answers; the parameter's update (its event),
-    the log line and ~/gait are queued, and each tick runs one after publishing."""
+    the log line and ~/gait are left for after the ticks, one a tick (the parameter's
+    update queues ~/gait behind it)."""
     node = held.node
     held.worker.release('trot')
     assert held.spin_until(lambda: 'trot' in node.generator.cycles)
@@ -95,9 +95,9 @@ def test_a_service_call_leaves_log_status_and_parameter_for_after_the_tick(held)
     res = node._gait_service('trot')(Trigger.Request(), Trigger.Response())
     assert res.success and res.message == 'walk -> trot'
     assert node.generator.gait == 'trot' and node.generator.switching
-    assert node.get_parameter('gait').value == 'walk' and len(node.later) == 3
+    assert node.get_parameter('gait').value == 'walk' and len(node.later) == 2
     for left in (2, 1, 0):
-        node._tick()
+        node.ticker.tick()
         assert len(node.later) == left
     assert node.get_parameter('gait').value == 'trot'
 
@@ -108,7 +108,7 @@ def test_first_use_work_is_done_before_the_first_tick_or_beside_the_ticks(held):
     assert gc.get_freeze_count() > 0
     node.later.warming.join(60.0)      # inspect's module map, for rclpy's log calls
     import inspect
-    import cpg_ros.ros.deferred as deferred
+    import cpg_ros.scheduling.deferred as deferred
     assert deferred.__file__ in inspect.modulesbyfile
 
 
@@ -121,7 +121,7 @@ def test_a_leg_count_without_stored_gaits_is_designed_at_start(legs):
     try:
         msgs = h.collect(JointState, f'/{node.get_name()}/joint_setpoints', 1000)
         assert h.spin_until(lambda: node.active, 300.0)
-        assert node.designed and node.generator.gait == 'wave_1'
+        assert node.gaits.designed and node.generator.gait == 'wave_1'
         services = sorted(n.rsplit('/', 1)[1] for n, _ in h.probe.get_service_names_and_types()
                           if n.startswith(f'/{node.get_name()}/set_gait/'))
         names = [f'wave_{j}' for j in range(1, 7)] + ['pronk', 'pace', 'stand']
@@ -149,7 +149,7 @@ def test_without_autostart_a_design_that_cannot_finish_is_refused(tmp_path, monk
 
 
 def test_deferred_items_wait_for_a_tick_and_run_at_once_without_ticks():
-    from cpg_ros.ros.deferred import Deferred
+    from cpg_ros.scheduling.deferred import Deferred
 
     class Log:
         def __init__(self):

@@ -1,44 +1,51 @@
 """cpg_node: integrates the CPG network in real time and publishes per-leg setpoints.
 
-A thin ROS 2 shell (a managed, lifecycle node) around the rhythm and the body:
-parameters in, ``sensor_msgs/JointState`` out (with a robot profile, the robot's joint
+A thin ROS 2 shell (a managed, lifecycle node) around plain objects it owns: the limit-cycle
+supply (``cycles.cycle_supply``), the gait controller (``scheduling.gait_control``: which
+gait runs, which is waited for), the engine and its lookahead (``scheduling.sources``,
+``scheduling.lookahead``) and the ticker (``scheduling.ticker``: the timer's hot path).
+Parameters in, ``sensor_msgs/JointState`` out (with a robot profile, the robot's joint
 targets). See the README for the interface. With ``autostart`` the node configures and
-activates itself from a one-shot timer, once the executor spins, as soon as the limit cycle
-of the gait to start with is there (``gait_control``): construction does not block and the
+activates itself from a one-shot timer, once the executor spins, as soon as the limit
+cycle of the gait to start with is there: construction does not block and the
 transitions can be observed.
 """
 
 import gc
 import sys
-import time
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
+from rclpy.parameter import Parameter
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
-from cpg_ros.cycles.cycle_supply import CycleJob, CycleSupply, first, gait_jobs
 from cpg_ros.body.locomotion import Locomotion
-from cpg_ros.scheduling.lookahead import Lookahead
-from cpg_ros.rhythm.pattern_generator import PatternGenerator
 from cpg_ros.body.robot_profile import ProfileError, load_profile
-from cpg_ros.rhythm.setpoints import FIELDS, SetpointMap
-from cpg_ros.scheduling.sources import RobotSource, SignalSource
+from cpg_ros.cycles.cycle_supply import CycleJob, CycleSupply, first, gait_jobs
 from cpg_ros.model.gaits import STAND, GaitFileError, load_library
-from cpg_ros.ros.deferred import Deferred, warm_logging
+from cpg_ros.rhythm.pattern_generator import PatternGenerator
+from cpg_ros.rhythm.setpoints import FIELDS, SetpointMap
+from cpg_ros.scheduling.deferred import Deferred, warm_logging
+from cpg_ros.scheduling.gait_control import GaitController
+from cpg_ros.scheduling.lookahead import Lookahead
+from cpg_ros.scheduling.sources import RobotSource, SignalSource
+from cpg_ros.scheduling.ticker import TickCounters, Ticker
 from cpg_ros.ros.executor import run_node
-from cpg_ros.ros.gait_control import GaitControl
 from cpg_ros.ros.node_parameters import BASE, default_gait, legs_spec, node_specs
+from cpg_ros.ros.node_status import generator_status
 from cpg_ros.ros.parameters import ConfigError, declare, refusal
 from cpg_ros.ros.qos import LATCHED
 from cpg_ros.ros.robot_io import OVERRIDE_PARAMS, CommandInput
 from cpg_ros.ros.setpoint_topics import SetpointTopics
-from cpg_ros.ros.ticking import Ticking
+
+POLL_S = 0.05     # how often arrived limit cycles are taken over while some are missing
+OFFSET_READ_NS = 20_000  # a clock offset read taking longer is not trusted
 
 
-class CpgNode(GaitControl, Ticking, LifecycleNode):
+class CpgNode(LifecycleNode):
 
     def __init__(self, node_name='cpg_node', **kwargs):
         super().__init__(node_name, **kwargs)
@@ -55,12 +62,12 @@ class CpgNode(GaitControl, Ticking, LifecycleNode):
             raise ConfigError(f'parameter legs={self.legs}: robot {self.profile.name!r} has '
                               f'{self.profile.n_legs} legs')
         try:
-            self.library = load_library(base['gaits_file'] or None)
+            library = load_library(base['gaits_file'] or None)
         except GaitFileError as exc:
             raise ConfigError(str(exc)) from None
-        jobs, self.designed = gait_jobs(self.library, self.legs)
+        jobs, designed = gait_jobs(library, self.legs)
         self.gait_names = [job.name for job in jobs] + [STAND]
-        default = jobs[0].name if self.designed else default_gait(self.library, self.legs)
+        default = jobs[0].name if designed else default_gait(library, self.legs)
         self.specs = BASE + [legs] + node_specs(self.legs, self.gait_names, default,
                                                 self.profile)
         values = declare(self, self.specs[len(BASE) + 1:])
@@ -72,71 +79,73 @@ class CpgNode(GaitControl, Ticking, LifecycleNode):
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._after_set_parameters)
 
-        self.design_timeout = float(values['design_timeout'])
         start = values['gait'] if values['gait'] != STAND else default
-        self.supply = CycleSupply(first(jobs, start))   # limit cycles, that one first
-        self.unavailable = self.supply.failed  # gait -> why it cannot run (no limit cycle)
         self.later = Deferred(self.get_logger())    # what callbacks leave for after a tick
-        if self.designed:
+        self.gaits = GaitController(
+            CycleSupply(first(jobs, start)), library, self.legs, designed, values['gait'],
+            values['design_timeout'], self.later, self._gait_changed,
+            gaits_file_given=bool(base['gaits_file']))
+        if designed:
             self.get_logger().info(
-                f'the gait library {self.library.path} has no gaits for {self.legs} legs: '
+                f'the gait library {library.path} has no gaits for {self.legs} legs: '
                 f'designing {", ".join(self.gait_names[:-1])} at start ({start} first)')
-        self.generator = self.setpoints = self.source = self.lookahead = None
-        self.timer = None
+        self.source = self.lookahead = self.ticker = self.topics = self.timer = None
         self.active = False
-        self.topics = None      # SetpointTopics, while configured
-        self._steady = self.steady_clock = Clock(clock_type=ClockType.STEADY_TIME)
-        self._clk = self._steady
-        self._period = 1.0 / float(values['rate_hz'])
-        self._last_ns = self._refreshed = None
-        self.counters = {'ticks': 0, 'late': 0, 'late_total': 0, 'clock_resets': 0,
-                         'limited': 0}
-        self._window_start = None
-        self.last_error = None
+        self.refusal = None     # why the node could not configure (autostart exits with it)
+        self.steady_clock = Clock(clock_type=ClockType.STEADY_TIME)
+        self.counters = TickCounters()
         self.gait_pub = self.create_publisher(String, '~/gait', LATCHED)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.diag_timer = self.create_timer(1.0, self._publish_diagnostics,
-                                            clock=self._steady)
+                                            clock=self.steady_clock)
         self.gait_services = [
             self.create_service(Trigger, f'~/set_gait/{name}', self._gait_service(name))
             for name in self.gait_names]
         self.commands = (CommandInput(self, self._command, values['cmd_vel_timeout'])
                          if self.profile else None)
-        self._autostart = None
+        self._poll_timer = None
+        self._autostart, self._autostarting = None, False
         if values['autostart']:
-            self._autostart = self.create_timer(0.0, self._start, clock=self._steady)
+            self._autostart = self.create_timer(0.0, self._start, clock=self.steady_clock)
+
+    @property
+    def generator(self):
+        """The engine's pattern generator while configured (None otherwise)."""
+        return self.source.generator if self.source is not None else None
 
     # -- parameters ------------------------------------------------------------------
 
     def _on_set_parameters(self, params):
         reason = refusal(self.specs, params)
         for p in params:
-            if not reason and p.name == 'gait' and p.value in self.unavailable:
-                reason = f'gait {p.value!r} cannot run: {self.unavailable[p.value]}'
+            if not reason and p.name == 'gait':
+                reason = self.gaits.refusal(p.value)
         return SetParametersResult(successful=not reason, reason=reason)
 
     def _after_set_parameters(self, params):
         for p in params:
             if p.name == 'gait':
-                self._apply_gait(p.value)
+                if self.source is None:
+                    self.gaits.asked = p.value
+                elif p.value != self.gaits.target:
+                    self.gaits.request(p.value)
             elif p.name == 'rate_hz' and self.timer is not None:
                 self._make_timer()
             elif p.name == 'stride_frequency_hz' and self.source is not None:
                 self._rewind()
                 self.source.set_stride_frequency(float(p.value))
-            elif p.name in FIELDS and self.setpoints is not None:
+            elif p.name in FIELDS and self.source is not None:
                 self._rewind()
-                self.setpoints.set(p.name, p.value, self.stride_frequency())
+                self.source.setpoints.set(p.name, p.value, self.stride_frequency())
             elif p.name in OVERRIDE_PARAMS and self.source is not None:
                 self._rewind()
                 self.source.set_overrides(**{p.name: float(p.value)})
             elif p.name == 'cmd_vel_timeout':
                 self.commands.timeout = float(p.value)
-            elif p.name == 'use_sim_time':
-                self._clk = self._tick_clock()
-                self._last_ns = self._refreshed = None
-                if self.lookahead is not None:
-                    self.lookahead.reanchor()
+            elif p.name == 'use_sim_time' and self.ticker is not None:
+                self.ticker.clock = self._tick_clock()
+                self.ticker.restart()
+                self.lookahead.reanchor()
 
     def _rewind(self):
         """Before the engine changes: back to the last sample published (see
@@ -148,54 +157,110 @@ class CpgNode(GaitControl, Ticking, LifecycleNode):
         return float(self.get_parameter('stride_frequency_hz').value)
 
     def _command(self, vx, vy, wz):
-        """A body velocity from ``~/cmd_vel`` (or its time-out): from the last sample."""
+        """A body velocity from ``cmd_vel`` (or its time-out): from the last sample."""
         if self.source is not None:
             self._rewind()
             self.source.set_command(vx, vy, wz)
 
+    def _gait_changed(self):
+        """(Deferred) the gait's target may have changed: the ``gait`` parameter follows
+        it (its event), then ``~/gait`` (one more item for after a tick)."""
+        target = self.gaits.target
+        if self.get_parameter('gait').value != target:
+            self.set_parameters([Parameter('gait', Parameter.Type.STRING, target)])
+        self.later.call(self._publish_gait)
+
+    def _publish_gait(self):
+        self.gait_pub.publish(String(data=self.gaits.running or self.gaits.target))
+
+    def _gait_service(self, name):
+        def callback(request, response):
+            if not self.active:
+                response.success = False
+                response.message = f'{self.get_name()} is not active'
+                return response
+            why = self.gaits.refusal(name) if name != self.gaits.target else ''
+            response.success = not why
+            response.message = why or self.gaits.request(name)
+            return response
+        return callback
+
+    # -- start-up --------------------------------------------------------------------
+
+    def _start(self):
+        """The one-shot autostart: configure and activate once the gait to start with has
+        its limit cycle (the EventsExecutor may still deliver an event of the timer after
+        it is cancelled)."""
+        if self._autostart is None:
+            return
+        self._autostart.cancel()
+        self.destroy_timer(self._autostart)
+        self._autostart = None
+        self._autostarting = True
+        self._begin()
+        self._poll()
+
+    def _begin(self):
+        if self.gaits.begin() and self._poll_timer is None:
+            self._poll_timer = self.create_timer(POLL_S, self._poll, clock=self.steady_clock)
+
+    def _poll(self):
+        missing = self.gaits.poll()
+        if self._autostarting and self.gaits.startable():
+            self._autostarting = False
+            if self.trigger_configure() == TransitionCallbackReturn.SUCCESS:
+                self.trigger_activate()
+            elif self.refusal:
+                raise ConfigError(self.refusal)    # run_node: one line, exit status 2
+        if not missing and self._poll_timer is not None:
+            self.destroy_timer(self._poll_timer)
+            self._poll_timer = None
+
     # -- lifecycle -------------------------------------------------------------------
 
     def on_configure(self, state):
-        gait = self._start_gait()    # its limit cycle is there (gait_control)
+        self._begin()
+        gait, self.refusal = self.gaits.start_gait()
         if gait is None:
+            self.get_logger().error(self.refusal)
             return TransitionCallbackReturn.FAILURE
-        ready = self.supply.ready
-        gaits = {n: j.gait for n, j in self.supply.jobs.items() if isinstance(j, CycleJob)}
-        gaits.update({n: g for n, (g, _) in ready.items()})
-        cycles = {n: c for n, (_, c) in ready.items()}
+        supply = self.gaits.supply
+        gaits = {n: j.gait for n, j in supply.jobs.items() if isinstance(j, CycleJob)}
+        gaits.update({n: g for n, (g, _) in supply.ready.items()})
+        cycles = {n: c for n, (_, c) in supply.ready.items()}
         self.source = self._make_source(gaits, cycles, gait)
         self.lookahead = Lookahead(self.source, self._period_ns(), theta=self.generator.theta)
         self.lookahead.rehearse()    # the first switch's first-use work, now
+        self.gaits.attach(self.source, self.lookahead.rewind)
         self.topics = SetpointTopics(self, self.leg_names, self.joints,
                                      per_leg=self.per_leg_topics, phases=bool(self.profile))
+        self.ticker = Ticker(self._tick_clock(), self.lookahead, self.topics.publish,
+                             self.gaits, self._refresh, self.later, robot=bool(self.profile),
+                             counters=self.counters)
         self._publish_gait()
         return TransitionCallbackReturn.SUCCESS
 
     def _make_source(self, gaits, cycles, gait):
         """The engine: the network's signals through the setpoint map, or (with a robot)
-        the whole chain to the robot's joints; ``generator`` is its pattern generator."""
+        the whole chain to the robot's joints."""
         f = self.stride_frequency()
         if self.profile is None:
-            self.generator = PatternGenerator(gaits, cycles, gait, stride_frequency=f)
-            self.setpoints = SetpointMap(self.legs, *(self.get_parameter(p).value
-                                                      for p in FIELDS))
-            return SignalSource(self.generator, self.setpoints)
-        loco = Locomotion(self.profile, gait, f, library=self.library, gaits=gaits,
-                          cycles=cycles)
+            generator = PatternGenerator(gaits, cycles, gait, stride_frequency=f)
+            setpoints = SetpointMap(self.legs, *(self.get_parameter(p).value for p in FIELDS))
+            return SignalSource(generator, setpoints)
+        loco = Locomotion(self.profile, gait, f, gaits=gaits, cycles=cycles)
         loco.set_overrides(**{p: self.get_parameter(p).value for p in OVERRIDE_PARAMS})
-        self.generator = loco.generator
         return RobotSource(loco)
 
     def on_activate(self, state):
-        self._last_ns = None
         self.lookahead.reanchor()
         self._make_timer()
         self.active = True
         gc.freeze()   # what exists now is never collected: no long collections in ticks
         if self.later.warming is None:
             self.later.warming = warm_logging()   # the first log line's cost, between ticks
-        self.later.info(f'active: {self.generator.gait}; limit cycles ready: '
-                        f'{", ".join(self.supply.ready)}')
+        self.later.info(f'active: {self.gaits.running}; limit cycles ready: '
+                        f'{", ".join(self.gaits.supply.ready)}')
         return super().on_activate(state)
 
     def on_deactivate(self, state):
@@ -218,7 +283,7 @@ class CpgNode(GaitControl, Ticking, LifecycleNode):
         return TransitionCallbackReturn.SUCCESS
 
     def destroy_node(self):
-        self.supply.close()         # the worker process, if any
+        self.gaits.supply.close()         # the worker process, if any
         return super().destroy_node()
 
     def _teardown(self):
@@ -227,70 +292,54 @@ class CpgNode(GaitControl, Ticking, LifecycleNode):
         if self.topics is not None:
             self.topics.destroy()
             self.topics = None
-        self.generator = self.setpoints = self.source = self.lookahead = None
+        self.gaits.detach()
+        self.source = self.lookahead = self.ticker = None
 
-    # -- status ----------------------------------------------------------------------
+    # -- the timer -------------------------------------------------------------------
 
-    def _publish_gait(self):
-        gait = self.generator.gait if self.generator is not None else self.get_parameter(
-            'gait').value
-        self.gait_pub.publish(String(data=gait))
+    def _tick_clock(self):
+        return self.get_clock() if self.get_parameter('use_sim_time').value else (
+            self.steady_clock)
+
+    def _period_ns(self):
+        return round(1e9 / float(self.get_parameter('rate_hz').value))
+
+    def _make_timer(self):
+        self._stop_timer()
+        clock = self.ticker.clock = self._tick_clock()
+        self.ticker.restart()
+        self.lookahead.set_period(self._period_ns())
+        origin = clock.now().nanoseconds      # the timer's schedule: origin + k period
+        self.timer = self.create_timer(1.0 / float(self.get_parameter('rate_hz').value),
+                                       self.ticker.tick, clock=clock)
+        self.lookahead.anchor(origin)
+        self.later.ticking = True
+
+    def _stop_timer(self):
+        if self.timer is not None:
+            self.destroy_timer(self.timer)
+            self.timer = None
+        self.later.ticking = False
+        self.later.run_all()
+
+    def _refresh(self, now_ns):
+        """At a new batch, at most every 25 ms (the ticker): the node clock's offset from
+        the tick clock, and which setpoint topics have subscribers."""
+        tick_clock, ros_clock = self.ticker.clock, self.get_clock()
+        offset = 0
+        if tick_clock is not ros_clock:   # read between two reads of the tick clock: a
+            before = tick_clock.now().nanoseconds     # read interrupted by more than
+            offset = ros_clock.now().nanoseconds      # 20 us keeps the last offset
+            after = tick_clock.now().nanoseconds
+            offset -= (before + after) // 2
+            if after - before > OFFSET_READ_NS and self.topics.offset_ns:
+                offset = self.topics.offset_ns
+        self.topics.refresh(offset)
 
     def _publish_diagnostics(self):
-        now = time.monotonic()
-        start, self._window_start = self._window_start, now
-        count = self.counters
-        ticks, late = count['ticks'], count['late']
-        count['ticks'] = count['late'] = 0
-        count['late_total'] += late
-        rate = ticks / (now - start) if start is not None and now > start else 0.0
-        arr = DiagnosticArray(status=[generator_status(self, rate, late, start is not None,
-                                                       now)])
+        arr = DiagnosticArray(status=[generator_status(self)])
         arr.header.stamp = self.get_clock().now().to_msg()
         self.diag_pub.publish(arr)
-
-
-def generator_status(node, rate, late, measured, now):
-    """The ``<node>: pattern generator`` status of ``node`` (a cpg_node) for one second of
-    ``rate`` and ``late`` ticks (``measured``: a whole window lies behind it)."""
-    gen = node.generator
-    nominal = float(node.get_parameter('rate_hz').value)
-    values = {
-        'gait': gen.gait if gen else node.get_parameter('gait').value,
-        'active': str(node.active).lower(),
-        'legs': str(node.legs),
-        'rate_hz': f'{nominal:g}',
-        'achieved_rate_hz': f'{rate:.1f}',
-        'late_ticks': str(late),
-        'late_ticks_total': str(node.counters['late_total']),
-        'transition_in_progress': str(bool(gen and gen.switching)).lower(),
-        'stride_frequency_hz': f'{node.stride_frequency():g}',
-        'divergence_resets': str(gen.resets if gen else 0),
-        'clock_resets': str(node.counters['clock_resets']),
-        'skipped_periods': str(gen.skipped_periods if gen else 0),
-        'unavailable_gaits': ', '.join(sorted(node.unavailable)) or 'none',
-        'waiting_for_gait': node.pending or 'none',
-        'limit_cycles_ready': f'{len(node.supply.ready)} of {len(node.supply.jobs)}',
-    }
-    if node.profile is not None:
-        values['robot'] = node.profile.name
-        values['limited_ticks_total'] = str(node.counters['limited'])
-        values.update(node.commands.status())
-    status = DiagnosticStatus(name=f'{node.get_name()}: pattern generator',
-                              hardware_id=node.get_fully_qualified_name(),
-                              values=[KeyValue(key=k, value=v) for k, v in values.items()])
-    if node.last_error and now - node.last_error[0] < 10.0:
-        status.level, status.message = DiagnosticStatus.ERROR, node.last_error[1]
-    elif not node.active:
-        status.level, status.message = DiagnosticStatus.OK, 'inactive'
-    elif measured and rate < 0.9 * nominal:
-        status.level = DiagnosticStatus.WARN
-        status.message = f'publishing at {rate:.1f} Hz of {nominal:g} Hz'
-    elif late:
-        status.level, status.message = DiagnosticStatus.WARN, f'{late} late ticks'
-    else:
-        status.level, status.message = DiagnosticStatus.OK, 'running'
-    return status
 
 
 def main(args=None):

@@ -51,7 +51,7 @@ class CommandInput:
         self.command = None       # (vx, vy, wz) of the last accepted one
         self.timed_out = False
         self.dropped = 0
-        self.sub = node.create_subscription(Twist, '~/cmd_vel', self._on_twist, 10)
+        self.sub = node.create_subscription(Twist, 'cmd_vel', self._on_twist, 10)
         self.timer = node.create_timer(0.05, self._check, clock=node.steady_clock)
 
     def _on_twist(self, msg):

@@ -30,7 +30,27 @@ class Block(NamedTuple):
     state: object
 
 
-class SignalSource:
+class _Source:
+    """What both sources tell of their pattern generator (``generator``)."""
+
+    generator = None
+
+    @property
+    def gait(self):
+        """The gait played (the target of a switch in progress)."""
+        return self.generator.gait
+
+    @property
+    def cycles(self):
+        """Gait -> limit cycle of the gaits that can be switched to."""
+        return self.generator.cycles
+
+    def take_divergence(self):
+        """True once after the network diverged and reset itself to the stand."""
+        return self.generator.take_divergence()
+
+
+class SignalSource(_Source):
     """The normalised cell signals through the setpoint map (hip, knee per leg)."""
 
     def __init__(self, generator, setpoints):
@@ -91,7 +111,7 @@ class SignalSource:
         gen.resets, gen.skipped_periods, gen.diverged = counters
 
 
-class RobotSource:
+class RobotSource(_Source):
     """A robot's joint targets from ``Locomotion``. ``extra`` per sample: every leg's phase
     in [0, 1) (0 = touch-down) and stance flag (1.0 in stance), interleaved, then 1.0 if a
     target of that sample was clamped to a joint limit or its foot was out of reach."""
@@ -100,6 +120,7 @@ class RobotSource:
 
     def __init__(self, locomotion):
         self.locomotion = locomotion
+        self.generator = locomotion.generator
         self.legs = locomotion.profile.n_legs
 
     def save(self):
