@@ -15,8 +15,10 @@ from std_srvs.srv import Trigger
 
 from cpg_ros.ros.cpg_node import CpgNode
 from cpg_ros.ros.parameters import ConfigError
+from cpg_ros.body.leg_phase import PhaseMap, cell_angle
 from cpg_ros.model.gaits import load_library
 from cpg_ros.model.symmetry import circular_distance
+from cpg_ros.rhythm.limit_cycle import for_gait
 from rosharness import LATCHED, Harness, JointState, String, joint_series, \
     measured_leg_phases
 
@@ -69,11 +71,26 @@ def test_defaults_publish_all_legs_at_once(rig):
     lh = legs['left_hind'][-1]
     assert list(lh.name) == ['left_hind_hip', 'left_hind_knee']
     assert gait and gait[-1].data == 'walk'
-    # the first stride already has the walk's pattern at full amplitude
     t, pos = joint_series(msgs)
-    assert np.ptp(pos[0, :200]) > 0.59  # swing 2 x 0.3 within the first stride (200 ticks)
     ph, period = measured_leg_phases(t, pos)
     assert period == pytest.approx(1.0, rel=0.02)
+    assert np.max(circular_distance(ph, LIB.get(4, 'walk').pattern.leg_phases)) < 0.02
+
+
+@pytest.mark.parametrize('rig', [{'autostart': False}], indirect=True)
+def test_the_first_stride_has_the_walks_pattern_at_full_amplitude(rig):
+    """Heard from the first sample on (the subscriber matched before the node activates):
+    the start is on the limit cycle, so the first stride swings the whole amplitude and
+    the legs keep the walk's phases from it."""
+    node = rig.node
+    msgs = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    assert node.trigger_configure() == TransitionCallbackReturn.SUCCESS
+    assert rig.spin_until(lambda: node.topics.all.get_subscription_count() > 0)
+    node.trigger_activate()
+    assert rig.spin_until(lambda: len(msgs) >= 400, 30.0)
+    t, pos = joint_series(msgs[:200])          # the first stride: 200 ticks at 1 stride/s
+    assert np.ptp(pos[0]) > 0.59               # swing 2 x 0.3 (the amplitude)
+    ph, _ = measured_leg_phases(*joint_series(msgs[:400]))
     assert np.max(circular_distance(ph, LIB.get(4, 'walk').pattern.leg_phases)) < 0.02
 
 
@@ -272,16 +289,27 @@ def test_diagnostics_report_rate_and_gait(rig):
 
 def test_stall_lands_where_the_clock_says(rig):
     """After the executor stalls for 0.5 s, the next sample is the one of its tick's time:
-    its phase has moved on by the time between the two samples' stamps (1 stride a
-    second), which spans the stall."""
-    la = rig.node.lookahead          # the phase and stamp of the last sample published
-    assert rig.spin_until(lambda: la.theta > 0.2)
-    th0, s0 = la.theta, la.stamp_ns
+    the walk's phase read from the setpoints themselves (leg 1's hip and knee, the cell's
+    x and y, through the walk's limit cycle) has moved on by the time between the two
+    samples' stamps (1 stride a second), which spans the stall."""
+    pmap = PhaseMap.from_cycle(for_gait(LIB.get(4, 'walk')))
+
+    def phase(m):                 # amplitude 0.3, offset 0: the normalised cell state
+        u, v = np.array([m.position[0]]) / 0.3, np.array([m.position[1]]) / 0.3
+        return float(pmap.lookup(cell_angle(u, v))[0][0])
+
+    def stamp(m):
+        return m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
+    msgs = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
+    assert rig.spin_until(lambda: len(msgs) > 40)
+    before = msgs[-1]
     time.sleep(0.5)                  # the executor stalls
-    assert rig.spin_until(lambda: la.stamp_ns > s0)
-    elapsed = (la.stamp_ns - s0) * 1e-9
+    assert rig.spin_until(lambda: stamp(msgs[-1]) > stamp(before))
+    after = next(m for m in msgs if stamp(m) > stamp(before))
+    elapsed = (stamp(after) - stamp(before)) * 1e-9
     assert elapsed >= 0.5 - 0.005        # the grid point nearest to the late tick
-    assert la.theta - th0 == pytest.approx(elapsed, abs=1e-6)
+    moved = phase(after) - phase(before)
+    assert circular_distance(np.array([moved]), np.array([elapsed]))[0] < 0.005
 
 
 @pytest.mark.parametrize('params,words', [

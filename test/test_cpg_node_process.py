@@ -62,11 +62,17 @@ def test_console_script_publishes_and_stops_on_signal(sig):
 
 
 def test_remapping_and_namespace():
+    """In a namespace the node's names resolve under it (its private ones under the
+    namespace and its name), and a relative remap lands in the namespace too."""
     proc = start([BIN / 'cpg_node', '--ros-args', '-r', '__ns:=/robot', '-r',
-                  '__node:=cpg_ns', '-r', '~/joint_setpoints:=/robot/setpoints'])
+                  '__node:=cpg_ns', '-r', '~/legs/left_fore:=left_fore_setpoints'])
     try:
-        msgs = receive('/robot/setpoints')
+        msgs = receive('/robot/cpg_ns/joint_setpoints')
         assert len(msgs) >= 50
+        remapped = receive('/robot/left_fore_setpoints')
+        assert len(remapped) >= 50
+        assert list(remapped[0].name) == ['left_fore_hip', 'left_fore_knee']
+        assert receive('/cpg_ns/joint_setpoints', seconds=1.0, count=1) == []
     finally:
         stop(proc)
 

@@ -18,7 +18,6 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.validate_topic_name import validate_topic_name
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64, Float64MultiArray, MultiArrayDimension, String
@@ -29,7 +28,7 @@ from cpg_ros.analysis.joint_stream import HANDLED, REASONS
 from cpg_ros.model import gaits as gait_mod
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
-from cpg_ros.ros.qos import LATCHED
+from cpg_ros.ros.qos import LATCHED, sensor_data
 
 NODE_NAME = 'cpg_monitor'
 
@@ -102,11 +101,9 @@ class CpgMonitor(Node):
         self.pub_freq = self.create_publisher(Float64, '~/frequency', 10)
         self.pub_gait = self.create_publisher(String, '~/gait', LATCHED)
         self.pub_diag = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
-        # best effort receives from reliable and best-effort publishers alike
-        in_qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.BEST_EFFORT,
-                            history=HistoryPolicy.KEEP_LAST)
+        # a 1 kHz stream: up to 100 messages wait for the callback
         self.sub = self.create_subscription(JointState, self.input_topic, self.on_joint_state,
-                                            in_qos)
+                                            sensor_data(depth=100))
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.timer = self.create_timer(1.0 / self.publish_rate, self.on_timer)
         self.diag_timer = self.create_timer(1.0, self.on_diagnostics, clock=self._steady)

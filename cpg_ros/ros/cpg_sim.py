@@ -19,7 +19,6 @@ from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
@@ -28,6 +27,7 @@ from std_srvs.srv import Trigger
 from cpg_ros.body.robot_profile import ProfileError, load_profile
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
+from cpg_ros.ros.qos import sensor_data
 from cpg_ros.sim.targets import REASONS, JointTargets
 
 WALL_PERIOD = 0.005       # s of wall time between stepping callbacks
@@ -47,7 +47,7 @@ PARAMS = [
     Spec('kd', 0.0, 'PD damping of every joint, N m s/rad; 0 = the profile\'s', 0.0, 1e3),
     Spec('setpoint_timeout', 0.5, 'simulated seconds without setpoints after which the '
          'stance is held', 0.01, 60.0),
-    Spec('state_rate_hz', 200.0, 'rate of /joint_states, ~/odom and ~/contacts, Hz of '
+    Spec('state_rate_hz', 200.0, 'rate of joint_states, ~/odom and ~/contacts, Hz of '
          'simulated time', 1.0, 1000.0),
 ]
 
@@ -82,13 +82,11 @@ class CpgSim(Node):
         self._wall_anchor = self._sim_anchor = None
         self._diag = (time.monotonic(), 0.0)        # wall and sim time at the last status
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
-        best_effort = QoSProfile(depth=10, reliability=ReliabilityPolicy.BEST_EFFORT,
-                                 history=HistoryPolicy.KEEP_LAST)
         self.sub = self.create_subscription(JointState, v['setpoint_topic'], self._setpoint,
-                                            best_effort)
+                                            sensor_data(depth=10))
         self.clock_pub = (self.create_publisher(ClockMsg, '/clock', 10)
                           if v['publish_clock'] else None)
-        self.state_pub = self.create_publisher(JointState, '/joint_states', 10)
+        self.state_pub = self.create_publisher(JointState, 'joint_states', 10)
         self.odom_pub = self.create_publisher(Odometry, '~/odom', 10)
         self.contact_pub = self.create_publisher(Float64MultiArray, '~/contacts', 10)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
