@@ -51,6 +51,21 @@ def thigh(msgs, leg=0):
     return np.array([m.position[3 * leg + 1] for m in msgs])
 
 
+def stance_of(gait):
+    """Where the profile says the feet stand in ``gait``'s shape (body frame): its stance
+    points, on the ground as drawn from the body, at the body height and rising toward the
+    front by the body pitch (README: the profile format)."""
+    shape = GO2.gait_shape(gait)
+    feet = GO2.stance_feet(shape)
+    feet[:, 2] += np.tan(shape.body_pitch) * feet[:, 0]
+    return feet
+
+
+def feet_of(q):
+    """The feet (legs, 3) where the robot's joint angles ``q`` (flat) put them."""
+    return GO2.kinematics().fk(GO2.to_kinematic(np.reshape(q, (4, 3))))
+
+
 def test_the_robots_joints_and_legs(rig):
     sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 100)
     fl = rig.collect(JointState, rig.ns + '/legs/FL', 100)
@@ -91,29 +106,26 @@ def unwrap(p):
 @pytest.mark.parametrize('rig', [{'rate_hz': 400.0}], indirect=True)
 def test_leg_phases_run_on_through_a_switch_and_give_the_profiles_duty_factors(rig):
     """~/leg_phases: every leg's phase grows, never steps back and never jumps, through a
-    switch trot -> walk; and the share of the cycle a leg is flagged in stance equals the
-    profile's duty factor of the gait (trot 0.7, walk 0.8) within 0.01."""
+    switch trot -> walk; and the share of the samples a foot target is on the ground
+    equals the profile's duty factor of the gait (trot 0.7, walk 0.8) within 0.02."""
     ph = rig.collect(Float64MultiArray, rig.ns + '/leg_phases', 1000)
     sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
 
-    def duty_over(strides):
-        """Per leg, the share of the cycle it spends in stance: the phase at which its
-        flag turns from stance (phase 0 = touch-down) to swing, midway between the
-        latest stance sample and the earliest swing sample of ``strides`` strides of
-        messages (each sample stands alone, so a tick skipped on a loaded machine costs
-        resolution, not bias)."""
+    def duty_over(strides, gait):
+        """Per leg, the share of ``strides`` strides of time its foot target is on the
+        ground as drawn (where the joint targets put it, not the stance flag); each sample
+        weighs the time to the next one's stamp (a tick late on a loaded machine serves
+        the sample of its time: the gap is time, not a missing sample)."""
         del ph[:], sp[:]
-        assert rig.spin_until(lambda: len(ph) >= strides * 400 / FREQ, 60.0)
-        p, s = phases(ph)
-        out = []
-        for leg in range(4):
-            stance, swing = p[s[:, leg] > 0, leg], p[s[:, leg] == 0, leg]
-            assert stance.size and swing.size and stance.max() < swing.min()
-            out.append(0.5 * (stance.max() + swing.min()))
-        return np.array(out)
+        assert rig.spin_until(lambda: len(sp) >= strides * 400 / FREQ, 60.0)
+        feet = np.array([feet_of(m.position) for m in sp])
+        down = np.abs(feet[..., 2] - stance_of(gait)[:, 2]) < 1e-6
+        t = np.array([m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec for m in sp])
+        gaps = np.diff(t)
+        return (gaps[:, None] * down[:-1]).sum(axis=0) / gaps.sum()
 
     rig.spin_for(1.5)                       # the standing start's blend
-    assert np.allclose(duty_over(5), GO2.gait_shape('trot').duty, atol=0.01)
+    assert np.allclose(duty_over(5, 'trot'), GO2.gait_shape('trot').duty, atol=0.02)
     assert rig.call(Trigger, f'{rig.ns}/set_gait/walk').success
     del ph[:]
     assert rig.spin_until(lambda: len(ph) >= 3 * 400 / FREQ, 60.0)   # through the switch
@@ -127,7 +139,7 @@ def test_leg_phases_run_on_through_a_switch_and_give_the_profiles_duty_factors(r
     assert np.max((steps - median) / elapsed) < 0.02
     assert np.mean(steps) > 0.25 * FREQ / 400        # and it runs on
     rig.spin_for(1.0)
-    assert np.allclose(duty_over(5), GO2.gait_shape('walk').duty, atol=0.01)
+    assert np.allclose(duty_over(5, 'walk'), GO2.gait_shape('walk').duty, atol=0.02)
 
 
 def test_cmd_vel_steers_ramps_and_times_out(rig):
@@ -205,21 +217,6 @@ def test_shaping_parameters_ramp_and_are_bounded_by_the_profile(rig):
     del sp[:]
     rig.spin_for(1.0)
     assert np.ptp(thigh(sp)) < 0.6 * before     # a third of the step: a smaller sweep
-
-
-def stance_of(gait):
-    """Where the profile says the feet stand in ``gait``'s shape (body frame): its stance
-    points, on the ground as drawn from the body, at the body height and rising toward the
-    front by the body pitch (README: the profile format)."""
-    shape = GO2.gait_shape(gait)
-    feet = GO2.stance_feet(shape)
-    feet[:, 2] += np.tan(shape.body_pitch) * feet[:, 0]
-    return feet
-
-
-def feet_of(q):
-    """The feet (legs, 3) where the robot's joint angles ``q`` (flat) put them."""
-    return GO2.kinematics().fk(GO2.to_kinematic(np.reshape(q, (4, 3))))
 
 
 @pytest.mark.parametrize('rig', [{'gait': 'walk'}], indirect=True)

@@ -10,6 +10,7 @@ from cpg_ros.body.leg_output import LegOutput
 from cpg_ros.body.locomotion import Locomotion
 from cpg_ros.body.robot_profile import load_profile
 from cpg_ros.model.gaits import load_library
+from cpg_ros.sim.world import World
 
 GO2 = load_profile('unitree_go2')
 NAMES = list(load_library().gaits(4))
@@ -24,12 +25,39 @@ def synthetic(out, f, dt, n, offsets=OFFSETS, t0=0.0):
 
 
 @pytest.mark.parametrize('name', NAMES)
-def test_measured_duty_factor_is_the_profiles(name):
+def test_the_feet_are_down_for_the_profiles_duty_factor(name):
+    """Measured from the foot targets, not from the stance flags: the share of the stride
+    a foot is on the ground as drawn (at the body height, tilted by the body pitch)."""
     f, dt = 1.5, 1.0 / 1.5 / 400             # 400 samples a stride
     loco = Locomotion(GO2, name, f, start='gait')
-    stance = np.concatenate([loco.run(dt, 400).targets.stance for _ in range(4)])
-    duty = stance.mean(axis=0)
-    assert np.all(np.abs(duty - GO2.gait_shape(name).duty) < 0.01)
+    shape = GO2.gait_shape(name)
+    feet = np.concatenate([loco.run(dt, 400).targets.foot for _ in range(4)])
+    stance = GO2.stance_feet(shape)
+    ground = stance[:, 2] + np.tan(shape.body_pitch) * stance[:, 0]
+    down = np.abs(feet[..., 2] - ground) < 1e-6
+    assert np.all(np.abs(down.mean(axis=0) - shape.duty) < 0.01)
+
+
+@pytest.mark.parametrize('name,f', [('trot', 2.0), ('walk', 1.5), ('pace', 2.0)])
+def test_in_physics_the_feet_touch_the_ground_about_the_duty_factor(name, f):
+    """The Go2 in MuJoCo under the profile's PD: each foot's share of time in contact with
+    the floor (World.contacts) over 4 strides after the start is the profile's duty factor
+    to within 0.1 (the soft PD lets stance legs sag: feet land a little early)."""
+    world = World(GO2, kp='profile', kd='profile')
+    loco = Locomotion(GO2, name, f, start='gait')
+    world.reset(loco.output.stance_pose())
+    n = int(round(1.0 / f / world.dt))        # control steps a stride
+    touching = []
+    for stride in range(6):
+        b = loco.run(world.dt, n)
+        q, qd = b.targets.flat()
+        for k in range(n):
+            world.step(q[k], qd[k])
+            if stride >= 2:
+                touching.append(world.contacts())
+    assert not world.fallen()
+    duty = np.mean(touching, axis=0)
+    assert np.all(np.abs(duty - GO2.gait_shape(name).duty) < 0.1), duty
 
 
 def test_stance_is_a_straight_line_back_at_constant_speed_and_swing_lifts():
@@ -62,9 +90,11 @@ def test_swing_meets_the_ground_with_the_grounds_velocity():
     v = tg.foot_velocity
     change = tg.stance[1:] != tg.stance[:-1]
     assert change.sum() >= 8
-    jump = np.abs(v[1:] - v[:-1])[change]
-    typical = np.abs(np.diff(v, axis=0)).max()
-    assert jump.max() <= typical + 1e-9
+    # continuous, not smooth: across a change a sample's velocity step is at most the
+    # largest step elsewhere on each side (the two paths' accelerations times dt), where a
+    # discontinuity would step by a share of the stride's speed
+    step = np.abs(v[1:] - v[:-1])
+    assert step[change].max() <= 2.0 * step[~change].max()
     assert np.abs(v[1:][change][:, 2]).max() < 1e-3      # no vertical speed at the ground
     p = tg.foot
     assert np.abs(p[1:] - p[:-1]).max() < 0.002          # and no position step
