@@ -191,8 +191,7 @@ class PhaseTracker:
     def estimate(self):
         """Frequency and phases from the buffer (``TrackEstimate``; ``ok`` False with a
         ``reason`` when there is not enough to go on)."""
-        n = self.legs
-        zeros = np.zeros(n)
+        zeros = np.zeros(self.legs)
         t, x = self.data()
 
         def fail(reason, swings=zeros, leg_f=zeros):
@@ -205,41 +204,14 @@ class PhaseTracker:
         if t.size < 4:
             return fail('waiting for samples')
         t_end = float(t[-1])
-        if self.period is not None and self.locked:
-            # the crossings and levels use the window only
-            start = np.searchsorted(t, t_end - self.window_strides * self.period)
-            tw, xw = t[start:], x[start:]
-            if tw.size < 4:
-                tw, xw = t, x
-        else:
-            tw, xw = t, x
-        hi, lo = xw.max(axis=0), xw.min(axis=0)
-        level, half = 0.5 * (hi + lo), 0.5 * (hi - lo)
-        crossings = []
-        for j in range(n):
-            if half[j] > 0:
-                crossings.append(upward_crossings(tw, xw[:, j], level[j],
-                                                  HYSTERESIS * half[j]))
-            else:
-                crossings.append(np.empty(0))
-        # the typical interval pooled over the legs, robust to a few irregular ones
-        diffs = np.concatenate([np.diff(c) for c in crossings if c.size >= 2]
-                               or [np.empty(0)])
-        med = float(np.median(diffs)) if diffs.size else 0.0
-        leg_periods = np.zeros(n)
-        if med > 0:
-            for j in range(n):
-                p = period_from_crossings(crossings[j], med=med)
-                if p is not None and p > 0:
-                    leg_periods[j] = p
-        leg_f = np.where(leg_periods > 0, 1.0 / np.where(leg_periods > 0, leg_periods, 1.0),
-                         0.0)
+        crossings, med, half = self._crossings(*self._window(t, x))
+        leg_f = _leg_frequencies(crossings, med)
         # swing over the newest stride (or the window while the period is unknown)
+        swings = 2 * half
         if self.period is not None:
             rs = np.searchsorted(t, t_end - self.period)
-            swings = x[rs:].max(axis=0) - x[rs:].min(axis=0) if t.size - rs >= 2 else 2 * half
-        else:
-            swings = 2 * half
+            if t.size - rs >= 2:
+                swings = x[rs:].max(axis=0) - x[rs:].min(axis=0)
         if any(c.size == 0 for c in crossings):
             return fail('no rhythm on every leg' if any(c.size for c in crossings)
                         else 'no rhythm', swings, leg_f)
@@ -255,13 +227,43 @@ class PhaseTracker:
         z = fourier_blocks(t, x, t_end, period, blocks, t_ref=t_end)
         if np.any(np.abs(z[0]) == 0) or not np.all(np.isfinite(z)):
             return fail('no fundamental', swings, leg_f)
+        phases, spread, used = self._phases(z, blocks)
+        newest = {'t': t, 'x': x, 'period': period, 't_end': t_end}
+        return TrackEstimate(t=t_end, frequency=_refined_frequency(z, used, period),
+                             phases=phases, leg_frequencies=leg_f, swings=swings,
+                             strides=used, spread=spread, ok=True, samples=int(t.size),
+                             waveform=newest)
+
+    def _window(self, t, x):
+        """The samples the crossings and levels use: the window once locked, else all."""
+        if self.period is not None and self.locked:
+            start = np.searchsorted(t, float(t[-1]) - self.window_strides * self.period)
+            if t.size - start >= 4:
+                return t[start:], x[start:]
+        return t, x
+
+    def _crossings(self, tw, xw):
+        """Every leg's upward crossings of its mid level (with hysteresis), the typical
+        interval pooled over the legs (robust to a few irregular ones) and the legs'
+        half swings."""
+        hi, lo = xw.max(axis=0), xw.min(axis=0)
+        level, half = 0.5 * (hi + lo), 0.5 * (hi - lo)
+        crossings = [upward_crossings(tw, xw[:, j], level[j], HYSTERESIS * half[j])
+                     if half[j] > 0 else np.empty(0) for j in range(self.legs)]
+        diffs = np.concatenate([np.diff(c) for c in crossings if c.size >= 2]
+                               or [np.empty(0)])
+        return crossings, float(np.median(diffs)) if diffs.size else 0.0, half
+
+    def _phases(self, z, blocks):
+        """Phases relative to leg 1 from the strides' Fourier coefficients ``z`` (newest
+        first), accumulated while the strides agree within ``consistency``: (phases,
+        spread, strides used)."""
         rel = z * np.conj(z[:, :1])
         acc = rel[0].copy()
         used = 1
         for b in range(1, blocks):
-            ph_b = np.angle(rel[b])
-            ph_acc = np.angle(acc)
-            dev = np.abs(np.angle(np.exp(1j * (ph_b - ph_acc)))) / (2 * np.pi)
+            dev = np.abs(np.angle(np.exp(1j * (np.angle(rel[b]) - np.angle(acc))))) / (
+                2 * np.pi)
             if np.max(dev) > self.consistency or np.any(np.abs(rel[b]) == 0):
                 break
             acc += rel[b]
@@ -269,19 +271,31 @@ class PhaseTracker:
         phases = np.mod(np.angle(acc) / (2 * np.pi), 1.0)
         phases[0] = 0.0
         phases[np.isclose(phases, 1.0, rtol=0, atol=1e-12)] = 0.0
-        spread = np.zeros(n)
+        spread = np.zeros(self.legs)
         for b in range(used):
-            d = np.abs(np.angle(rel[b] * np.conj(acc))) / (2 * np.pi)
-            spread = np.maximum(spread, d)
-        freq = 1.0 / period
-        if used >= 2:
-            # rotation of the coefficients from one stride to the next (older -> newer)
-            rot = np.sum(z[:used - 1] * np.conj(z[1:used]))
-            if abs(rot) > 0:
-                f_ref = freq + np.angle(rot) / (2 * np.pi * period)
-                if np.isfinite(f_ref) and abs(f_ref - freq) < 0.1 * freq:
-                    freq = float(f_ref)
-        newest = {'t': t, 'x': x, 'period': period, 't_end': t_end}
-        return TrackEstimate(t=t_end, frequency=float(freq), phases=phases,
-                             leg_frequencies=leg_f, swings=swings, strides=used,
-                             spread=spread, ok=True, samples=int(t.size), waveform=newest)
+            spread = np.maximum(spread, np.abs(np.angle(rel[b] * np.conj(acc))) / (2 * np.pi))
+        return phases, spread, used
+
+
+def _leg_frequencies(crossings, med):
+    """Each leg's own frequency from its crossings (0 where it has none)."""
+    out = np.zeros(len(crossings))
+    if med > 0:
+        for j, c in enumerate(crossings):
+            p = period_from_crossings(c, med=med)
+            if p is not None and p > 0:
+                out[j] = 1.0 / p
+    return out
+
+
+def _refined_frequency(z, used, period):
+    """1 / period, refined by the rotation of the coefficients from one stride to the next
+    (older -> newer) when several strides agree."""
+    freq = 1.0 / period
+    if used >= 2:
+        rot = np.sum(z[:used - 1] * np.conj(z[1:used]))
+        if abs(rot) > 0:
+            f_ref = freq + np.angle(rot) / (2 * np.pi * period)
+            if np.isfinite(f_ref) and abs(f_ref - freq) < 0.1 * freq:
+                return float(f_ref)
+    return float(freq)
