@@ -224,3 +224,10 @@ def test_only_sim_imports_the_physics():
            if layer_of(name) not in ('sim', 'ros', 'cli')
            for n in imports(path) if n.split('.')[0] == 'mujoco']
     assert not bad
+
+
+def test_the_license_package_xml_promises_is_there():
+    root = ET.parse(REPO / 'package.xml').getroot()
+    assert root.find('license').text.strip() == 'Apache-2.0'
+    text = (REPO / 'LICENSE').read_text(encoding='utf-8')
+    assert 'Apache License' in text and 'Version 2.0, January 2004' in text
