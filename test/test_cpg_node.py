@@ -85,7 +85,7 @@ def test_the_first_stride_has_the_walks_pattern_at_full_amplitude(rig):
     node = rig.node
     msgs = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
     assert node.trigger_configure() == TransitionCallbackReturn.SUCCESS
-    assert rig.spin_until(lambda: node.topics.all.get_subscription_count() > 0)
+    assert rig.spin_until(lambda: node.outputs.topics.all.get_subscription_count() > 0)
     node.trigger_activate()
     assert rig.spin_until(lambda: len(msgs) >= 400, 30.0)
     t, pos = joint_series(msgs[:200])          # the first stride: 200 ticks at 1 stride/s

@@ -276,3 +276,28 @@ def test_rehearsing_on_the_robot_source_changes_nothing():
         # adapt to the time a batch took; a switch left in effect would be 0.1 rad off
         assert ta == tb and np.allclose(pa, pb, rtol=0, atol=1e-6)
         assert np.allclose(va, vb, rtol=0, atol=1e-5)
+
+
+@pytest.mark.parametrize('switch', [False, True])
+def test_a_preview_is_what_the_ticks_then_serve_and_changes_nothing(switch):
+    """``preview(every, n)``: the samples of the ticks ``every``, ..., ``n every`` after the
+    last one served equal what those ticks serve afterwards (a steady gait and a switch),
+    stamped with their times, and the ticks in between are served as without it."""
+    a = Lookahead(SignalSource(engine(), SetpointMap(4)), PERIOD_NS)
+    b = Lookahead(SignalSource(engine(), SetpointMap(4)), PERIOD_NS)
+    for k in range(1, 38):
+        served(a, k * PERIOD_NS)
+        served(b, k * PERIOD_NS)
+    if switch:
+        for la in (a, b):
+            la.rewind()
+            la.source.switch('trot')
+    pos, vel, times = a.preview(10, 6)
+    assert times == [(37 + 10 * j) * PERIOD_NS for j in range(1, 7)]
+    for k in range(38, 98):
+        pa, va, _ = served(a, k * PERIOD_NS)
+        pb, vb, _ = served(b, k * PERIOD_NS)
+        assert np.allclose(pa, pb, atol=TOL) and np.allclose(va, vb, atol=VTOL)
+        if (k - 37) % 10 == 0:
+            j = (k - 37) // 10 - 1
+            assert np.allclose(pos[j], pa, atol=TOL) and np.allclose(vel[j], va, atol=VTOL)

@@ -20,7 +20,7 @@ def test_per_leg_topics(per_leg):
         assert h.spin_until(lambda: len(msgs) > 20)
         topics = {name for name, _ in node.get_topic_names_and_types()
                   if name.startswith(ns + '/legs/')}
-        assert len(node.topics.legs) == (4 if per_leg else 0)
+        assert len(node.outputs.topics.legs) == (4 if per_leg else 0)
         assert (len(topics) == 4) == per_leg
         assert len(msgs[-1].position) == 8
         assert node.get_parameter('per_leg_topics').value is per_leg
@@ -38,10 +38,11 @@ def test_only_topics_with_subscribers_are_sent_and_a_late_subscriber_is_served()
         ns = '/' + node.get_name()
         allm = h.collect(JointState, ns + '/joint_setpoints')
         assert h.spin_until(lambda: len(allm) > 20)
-        assert node.topics.legs_heard == []            # no subscriber on ~/legs/*: nothing sent
+        topics = node.outputs.topics
+        assert topics.legs_heard == []          # no subscriber on ~/legs/*: nothing sent
         fore = h.collect(JointState, ns + '/legs/left_fore')
         assert h.spin_until(lambda: len(fore) > 20, 30.0)
-        assert [p for p, _, _ in node.topics.legs_heard] == [node.topics.legs[2]]
+        assert [p for p, _, _ in topics.legs_heard] == [topics.legs[2]]
         m = fore[-1]
         assert list(m.name) == ['left_fore_hip', 'left_fore_knee']
         same = [a for a in allm if a.header.stamp == m.header.stamp]

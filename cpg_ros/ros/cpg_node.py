@@ -33,13 +33,13 @@ from cpg_ros.scheduling.gait_control import GaitController
 from cpg_ros.scheduling.lookahead import Lookahead
 from cpg_ros.scheduling.sources import RobotSource, SignalSource
 from cpg_ros.scheduling.ticker import TickCounters, Ticker
+from cpg_ros.ros.controller_outputs import Outputs, command_index
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.node_parameters import BASE, default_gait, legs_spec, node_specs
 from cpg_ros.ros.node_status import generator_status
 from cpg_ros.ros.parameters import ConfigError, declare, refusal
 from cpg_ros.ros.qos import LATCHED
 from cpg_ros.ros.robot_io import OVERRIDE_PARAMS, CommandInput
-from cpg_ros.ros.setpoint_topics import SetpointTopics
 
 POLL_S = 0.05     # how often arrived limit cycles are taken over while some are missing
 OFFSET_READ_NS = 20_000  # a clock offset read taking longer is not trusted
@@ -71,11 +71,15 @@ class CpgNode(LifecycleNode):
         self.specs = BASE + [legs] + node_specs(self.legs, self.gait_names, default,
                                                 self.profile)
         values = declare(self, self.specs[len(BASE) + 1:])
+        self.values = values      # the read-only ones are read at configure
         self.leg_names = list(values['leg_names'])
-        self.per_leg_topics = values['per_leg_topics']
         self.joints = ([[j.name for j in leg.joints] for leg in self.profile.legs]
                        if self.profile else [[f'{leg}_hip', f'{leg}_knee']
                                              for leg in self.leg_names])
+        self.command, why = command_index([j for leg in self.joints for j in leg],
+                                          values['command_joints'])
+        if why:
+            raise ConfigError(why)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._after_set_parameters)
 
@@ -89,7 +93,7 @@ class CpgNode(LifecycleNode):
             self.get_logger().info(
                 f'the gait library {library.path} has no gaits for {self.legs} legs: '
                 f'designing {", ".join(self.gait_names[:-1])} at start ({start} first)')
-        self.source = self.lookahead = self.ticker = self.topics = self.timer = None
+        self.source = self.lookahead = self.ticker = self.outputs = self.timer = None
         self.active = False
         self.refusal = None     # why the node could not configure (autostart exits with it)
         self.steady_clock = Clock(clock_type=ClockType.STEADY_TIME)
@@ -149,9 +153,11 @@ class CpgNode(LifecycleNode):
 
     def _rewind(self):
         """Before the engine changes: back to the last sample published (see
-        ``lookahead``), so that the change takes effect from there."""
+        ``lookahead``), so that the change takes effect from there (and a trajectory
+        output sends the new future at the next tick)."""
         if self.lookahead is not None:
             self.lookahead.rewind()
+            self.outputs.changed()
 
     def stride_frequency(self):
         return float(self.get_parameter('stride_frequency_hz').value)
@@ -231,12 +237,12 @@ class CpgNode(LifecycleNode):
         self.source = self._make_source(gaits, cycles, gait)
         self.lookahead = Lookahead(self.source, self._period_ns(), theta=self.generator.theta)
         self.lookahead.rehearse()    # the first switch's first-use work, now
-        self.gaits.attach(self.source, self.lookahead.rewind)
-        self.topics = SetpointTopics(self, self.leg_names, self.joints,
-                                     per_leg=self.per_leg_topics, phases=bool(self.profile))
-        self.ticker = Ticker(self._tick_clock(), self.lookahead, self.topics.publish,
+        self.gaits.attach(self.source, self._rewind)
+        self.outputs = Outputs(self, self.values, self.leg_names, self.joints, self.lookahead,
+                               bool(self.profile), self.command)
+        self.ticker = Ticker(self._tick_clock(), self.lookahead, self.outputs.publish,
                              self.gaits, self._refresh, self.later, robot=bool(self.profile),
-                             counters=self.counters)
+                             counters=self.counters, after=self.outputs.after)
         self._publish_gait()
         return TransitionCallbackReturn.SUCCESS
 
@@ -289,9 +295,9 @@ class CpgNode(LifecycleNode):
     def _teardown(self):
         self.active = False
         self._stop_timer()
-        if self.topics is not None:
-            self.topics.destroy()
-            self.topics = None
+        if self.outputs is not None:
+            self.outputs.destroy()
+            self.outputs = None
         self.gaits.detach()
         self.source = self.lookahead = self.ticker = None
 
@@ -309,6 +315,8 @@ class CpgNode(LifecycleNode):
         clock = self.ticker.clock = self._tick_clock()
         self.ticker.restart()
         self.lookahead.set_period(self._period_ns())
+        if self.outputs.trajectory is not None:
+            self.outputs.trajectory.set_period(self._period_ns())
         origin = clock.now().nanoseconds      # the timer's schedule: origin + k period
         self.timer = self.create_timer(1.0 / float(self.get_parameter('rate_hz').value),
                                        self.ticker.tick, clock=clock)
@@ -326,15 +334,16 @@ class CpgNode(LifecycleNode):
         """At a new batch, at most every 25 ms (the ticker): the node clock's offset from
         the tick clock, and which setpoint topics have subscribers."""
         tick_clock, ros_clock = self.ticker.clock, self.get_clock()
+        topics = self.outputs.topics
         offset = 0
         if tick_clock is not ros_clock:   # read between two reads of the tick clock: a
             before = tick_clock.now().nanoseconds     # read interrupted by more than
             offset = ros_clock.now().nanoseconds      # 20 us keeps the last offset
             after = tick_clock.now().nanoseconds
             offset -= (before + after) // 2
-            if after - before > OFFSET_READ_NS and self.topics.offset_ns:
-                offset = self.topics.offset_ns
-        self.topics.refresh(offset)
+            if after - before > OFFSET_READ_NS and topics.offset_ns:
+                offset = topics.offset_ns
+        topics.refresh(offset)
 
     def _publish_diagnostics(self):
         arr = DiagnosticArray(status=[generator_status(self)])

@@ -8,6 +8,7 @@ the library decides the gaits.
 
 from cpg_ros.rhythm.setpoints import FIELDS
 from cpg_ros.model.legs import leg_names as default_leg_names
+from cpg_ros.ros.controller_outputs import OUTPUTS
 from cpg_ros.ros.parameters import Spec
 from cpg_ros.ros.robot_io import robot_specs
 
@@ -71,6 +72,7 @@ def node_specs(legs, gait_names, default, profile=None):
             lo = 0.0 if field.endswith('amplitude') else -ANGLE
             specs.append(Spec(field, value, f'{field.replace("_", " ")} of the setpoints, rad',
                               lo, ANGLE))
+    specs += output_specs()
     specs += [
         Spec('per_leg_topics', True, 'also publish ~/legs/<leg> (one message per leg per '
              'tick)', read_only=True),
@@ -80,3 +82,31 @@ def node_specs(legs, gait_names, default, profile=None):
              'from the cache or computed in the node', 0.0, 3600.0, read_only=True),
     ]
     return specs
+
+
+def output_specs():
+    """The outputs for leg controllers (README: On a real robot)."""
+    def outputs_check(value):
+        bad = [v for v in value if v not in OUTPUTS]
+        if bad or not value or len(set(value)) != len(value):
+            return (f'parameter outputs={list(value)!r} must list some of '
+                    f'{", ".join(OUTPUTS)}, each once')
+        return ''
+    return [
+        Spec('outputs', ['joint_state'], 'what the node publishes the setpoints as: '
+             'joint_state (~/joint_setpoints, ~/legs/<leg>), forward_command '
+             '(Float64MultiArray for forward_command_controller), joint_trajectory '
+             '(JointTrajectory for joint_trajectory_controller)', read_only=True,
+             constraints='some of: ' + ', '.join(OUTPUTS), check=outputs_check),
+        Spec('command_joints', [''], 'joint order of forward_command and joint_trajectory '
+             '(the controller\'s joints parameter); [\'\'] = every joint in the node\'s '
+             'order', read_only=True),
+        Spec('forward_command_topic', 'forward_position_controller/commands',
+             'topic of the forward_command output', read_only=True),
+        Spec('trajectory_topic', 'joint_trajectory_controller/joint_trajectory',
+             'topic of the joint_trajectory output', read_only=True),
+        Spec('trajectory_rate_hz', 50.0, 'how often the joint_trajectory output is sent '
+             '(and at once after a switch or a command)', 1.0, 500.0),
+        Spec('trajectory_horizon_s', 0.1, 'how far ahead a trajectory reaches, s (points '
+             'every 10 ms)', 0.01, 2.0),
+    ]

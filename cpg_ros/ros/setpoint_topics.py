@@ -13,16 +13,18 @@ from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 
 class SetpointTopics:
     """The lifecycle publishers of one node's setpoints: legs ``leg_names`` with the joints
-    ``joints[k]`` (names, chain order) of leg k; ``per_leg``: also ``~/legs/<leg>``;
-    ``phases``: also ``~/leg_phases`` (one row per leg: phase, stance flag)."""
+    ``joints[k]`` (names, chain order) of leg k; ``states``: ``~/joint_setpoints`` and,
+    with ``per_leg``, ``~/legs/<leg>``; ``phases``: also ``~/leg_phases`` (one row per leg:
+    phase, stance flag)."""
 
-    def __init__(self, node, leg_names, joints, per_leg=True, phases=False):
+    def __init__(self, node, leg_names, joints, per_leg=True, phases=False, states=True):
         self.node = node
         self.width = len(joints[0])
         names = [j for leg in joints for j in leg]
-        self.all = node.create_lifecycle_publisher(JointState, '~/joint_setpoints', 10)
+        self.all = (node.create_lifecycle_publisher(JointState, '~/joint_setpoints', 10)
+                    if states else None)
         self.legs = [node.create_lifecycle_publisher(JointState, f'~/legs/{leg}', 10)
-                     for leg in leg_names] if per_leg else []
+                     for leg in leg_names] if per_leg and states else []
         self.msg = JointState(name=names)
         self.leg_msgs = [JointState(name=list(leg)) for leg in joints]
         self.phases = None
@@ -41,7 +43,7 @@ class SetpointTopics:
     def refresh(self, offset_ns):
         """Which topics have subscribers now, and the clock offset of the stamps."""
         self.offset_ns = offset_ns
-        self.heard = self.all.get_subscription_count() > 0
+        self.heard = self.all is not None and self.all.get_subscription_count() > 0
         self.phases_heard = bool(self.phases and self.phases.get_subscription_count())
         w = self.width
         self.legs_heard = [(pub, m, w * k) for k, (pub, m) in enumerate(
@@ -70,6 +72,6 @@ class SetpointTopics:
             self.phases.publish(m)
 
     def destroy(self):
-        for pub in [self.all] + self.legs + ([self.phases] if self.phases else []):
+        for pub in [p for p in [self.all, self.phases] if p is not None] + self.legs:
             self.node.destroy_lifecycle_publisher(pub)
         self.legs = []

@@ -141,6 +141,23 @@ class Lookahead:
         steering code and of numpy's functions on it, each network's first steps)."""
         self.source.rehearse(self.dt)
 
+    def preview(self, every, n):
+        """The samples ``every``, 2 ``every``, ... ``n every`` ticks after the last one
+        served, on its grid: (positions, velocities) each (n, width), and their times (ns).
+        Computed from the engine at that sample and undone: the batch ahead is dropped
+        (the next tick computes its own), the generator's counters are kept."""
+        self.rewind()
+        src = self.source
+        gen = src.generator
+        counters = (gen.resets, gen.skipped_periods, gen.diverged)
+        saved = src.save()
+        block = src.compute(every * self.dt, n)
+        src.resume(saved, block, 0)
+        gen.resets, gen.skipped_periods, gen.diverged = counters
+        t0 = self._served_ns if self._served_ns is not None else self.base
+        times = [t0 + k * every * self.period_ns for k in range(1, n + 1)]
+        return block.pos, block.vel, times
+
     # -- computing -------------------------------------------------------------------
 
     def _skip(self, j):

@@ -39,13 +39,14 @@ class Ticker:
     tick's messages (``extra`` None without a robot); ``gaits``: a ``GaitController``;
     ``refresh(now_ns)``; ``later``: a ``Deferred``; ``robot``: the samples carry the robot
     source's extra row (its last value: a target limited); ``counters``: the
-    ``TickCounters`` to count in (the node's, kept across configurations)."""
+    ``TickCounters`` to count in (the node's, kept across configurations); ``after``:
+    called with the tick's time after publishing, or None (a trajectory output's turn)."""
 
     def __init__(self, clock, lookahead, publish, gaits, refresh, later, robot=False,
-                 counters=None):
+                 counters=None, after=None):
         self.clock, self.lookahead = clock, lookahead
         self.publish, self.gaits, self.refresh, self.later = publish, gaits, refresh, later
-        self.robot = robot
+        self.robot, self.after = robot, after
         self.counters = counters if counters is not None else TickCounters()
         self.restart()
 
@@ -76,6 +77,8 @@ class Ticker:
         if extra is not None and extra[-1]:
             count.limited += 1
         count.ticks += 1
+        if self.after is not None:
+            self.after(now)
         la.prefetch()               # the next ticks' samples, once this batch is out
         if self.later:
             self.later.run_one()    # what a callback left for after a tick
