@@ -1,6 +1,7 @@
-"""Declared parameters of both nodes, after ``joint_state_publisher``: every parameter with a
-``ParameterDescriptor`` (description, type, range, read-only), and one check that names the
-offending value, used at start and for every change at run time."""
+"""Declared parameters of the nodes, after ``joint_state_publisher``: every parameter with a
+``ParameterDescriptor`` (description, type, range, read-only), which rclpy enforces itself at
+start and for every change at run time, and an extra ``check`` for what a descriptor cannot
+say (a gait the library has, distinct leg names)."""
 
 import math
 from dataclasses import dataclass
@@ -58,8 +59,14 @@ class Spec:
         d.additional_constraints = text
         return d
 
+    def __post_init__(self):
+        # a number's range is what makes rclpy refuse NaN and the infinities
+        if self.kind in (int, float) and (self.lo is None or self.hi is None):
+            raise ValueError(f'parameter {self.name}: a number needs its range [lo, hi]')
+
     def reason(self, value):
-        """Why ``value`` is refused, naming it, or ''."""
+        """Why ``value`` is refused, naming it, or '': the descriptor's rules said in words
+        (rclpy's own refusal does not name an override), then the ``check``."""
         kind = self.kind
         if kind in (int, float):
             if isinstance(value, bool) or not isinstance(value, (int, float)) or (
@@ -67,7 +74,7 @@ class Spec:
                 return f'parameter {self.name}={value!r} must be {_KIND[kind]}'
             if not math.isfinite(value):
                 return f'parameter {self.name}={value!r} must be finite'
-            if self.lo is not None and not self.lo <= value <= self.hi:
+            if not self.lo <= value <= self.hi:
                 return f'parameter {self.name}={value!r} is outside {self.lo:g}..{self.hi:g}'
         elif kind is list:
             if not isinstance(value, (list, tuple)) or not all(isinstance(v, str)
@@ -75,7 +82,18 @@ class Spec:
                 return f'parameter {self.name}={value!r} must be {_KIND[kind]}'
         elif not isinstance(value, kind):
             return f'parameter {self.name}={value!r} must be {_KIND[kind]}'
+        return self.checked(value)
+
+    def checked(self, value):
+        """The ``check`` of a value that passed the descriptor: the reason, or ''."""
         return self.check(value) if self.check is not None else ''
+
+
+def _override(node, name):
+    """The start value given for ``name``, whose declaration rclpy refused (leaving it
+    undeclared): declared again, dynamically typed and without a range, it is taken as it
+    is."""
+    return node.declare_parameter(name, None, ParameterDescriptor(dynamic_typing=True)).value
 
 
 def declare(node, specs):
@@ -87,28 +105,24 @@ def declare(node, specs):
         try:
             values[spec.name] = node.declare_parameter(spec.name, spec.default,
                                                        spec.descriptor()).value
-        except (InvalidParameterTypeException, InvalidParameterValueException):
-            p = node._parameter_overrides.get(spec.name)
-            value = p.value if p is not None else None
-            raise ConfigError(spec.reason(value) or f'parameter {spec.name}={value!r} is '
-                              f'out of range or of the wrong type ({_KIND[spec.kind]})') from None
-        reason = spec.reason(values[spec.name])
+        except (InvalidParameterTypeException, InvalidParameterValueException) as exc:
+            value = _override(node, spec.name)
+            raise ConfigError(spec.reason(value) or f'parameter {spec.name}={value!r}: '
+                              f'{exc}') from None
+        reason = spec.checked(values[spec.name])
         if reason:
             raise ConfigError(reason)
     return values
 
 
 def refusal(specs, params):
-    """For a parameter change: the reason to refuse it (read-only, wrong type, out of
-    range, refused by a check), or '' to accept."""
+    """For a parameter change: the reason to refuse it, or '' to accept. rclpy has already
+    refused a change of a read-only parameter, of the wrong type or outside its range (the
+    callback is not called for those): what is left are the checks."""
     by_name = {s.name: s for s in specs}
     for p in params:
         spec = by_name.get(p.name)
-        if spec is None:
-            continue
-        if spec.read_only:
-            return f'{p.name} is read-only'
-        reason = spec.reason(p.value)
+        reason = spec.checked(p.value) if spec is not None else ''
         if reason:
             return reason
     return ''
