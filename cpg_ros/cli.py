@@ -12,8 +12,10 @@ import sys
 
 import numpy as np
 
+from cpg_ros.body import command
 from cpg_ros.errors import CpgError
 from cpg_ros.model import gaits as gait_mod
+from cpg_ros.model.legs import MAX_LEGS, MIN_LEGS
 from cpg_ros.analysis.simulation import paper_initial_condition, settle
 from cpg_ros.model.stability import modes
 from cpg_ros.model.symmetry import circular_distance, format_fraction, primary_patterns
@@ -60,9 +62,10 @@ def _threshold(value):
 
 
 def _legs(value):
-    legs = _number(int, 2)(value)
-    if legs % 2 or legs > 400:
-        raise argparse.ArgumentTypeError(f'legs must be even and in 2..400, got {legs}')
+    legs = _number(int, MIN_LEGS)(value)
+    if legs % 2 or legs > MAX_LEGS:
+        raise argparse.ArgumentTypeError(f'legs must be even and in {MIN_LEGS}..{MAX_LEGS}, '
+                                         f'got {legs}')
     return legs
 
 
@@ -465,7 +468,8 @@ def _switch_at(value):
 
 
 def _cmd_vel(value):
-    """``--cmd-vel vx,vy,wz``: three finite numbers (m/s, m/s, rad/s)."""
+    """``--cmd-vel vx,vy,wz``: three numbers (m/s, m/s, rad/s) that ``cpg_node``'s
+    ``~/cmd_vel`` would take (``body.command``)."""
     parts = value.split(',')
     if len(parts) != 3:
         raise argparse.ArgumentTypeError(f'expected VX,VY,WZ (three numbers: m/s, m/s, '
@@ -477,10 +481,12 @@ def _cmd_vel(value):
         except ValueError:
             raise argparse.ArgumentTypeError(f'expected VX,VY,WZ (three numbers), got '
                                              f'{value!r}') from None
-        if not np.isfinite(v) or abs(v) > 10.0:
-            raise argparse.ArgumentTypeError(f'expected finite numbers within +-10, got '
-                                             f'{value!r}')
         out.append(v)
+    reason = command.refusal(*out)
+    if reason:
+        raise argparse.ArgumentTypeError(f'expected a command of at most {command.MAX_SPEED:g} '
+                                         f'm/s and {command.MAX_TURN:g} rad/s, got {value!r} '
+                                         f'({reason})')
     return tuple(out)
 
 

@@ -56,6 +56,7 @@ def test_analyze_marks_intended_mode_first(capsys):
     (['simulate', '--gait', 'gallop'], "no gait 'gallop'"),
     (['simulate', '--gait', 'stand'], 'stand has no oscillation'),
     (['gaits', '--legs', '5'], 'legs must be even'),
+    (['gaits', '--legs', '202'], 'in 2..200, got 202'),
     (['simulate', '--gait', 'walk', '--duration', '-1'], 'positive'),
     (['analyze'], 'required'),
     (['bogus'], 'invalid choice'),

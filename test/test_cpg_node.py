@@ -286,6 +286,7 @@ def test_stall_lands_where_the_clock_says(rig):
 
 @pytest.mark.parametrize('params,words', [
     ({'legs': 5}, 'legs'),
+    ({'legs': 202}, 'legs=202 is outside 2..200'),
     ({'leg_names': ['a', 'b']}, 'leg_names'),
     ({'gait': 'gallop'}, 'gallop'),
     ({'legs': 14, 'gait': 'trot'}, 'not available for 14 legs'),

@@ -87,6 +87,13 @@ def test_validation_names_file_field_and_value(path, value, words):
         assert w in msg
 
 
+def test_more_legs_than_the_package_runs_are_refused():
+    data = copy.deepcopy(RAW)
+    data['legs'] = RAW['legs'] * 51                                   # 204 legs
+    with pytest.raises(ProfileError, match=r"field 'legs': must list an even number \(2..200\)"):
+        parse_profile(data, 'x.yaml')
+
+
 def test_legs_out_of_cell_order_are_refused():
     data = copy.deepcopy(RAW)
     data['legs'][0], data['legs'][1] = data['legs'][1], data['legs'][0]   # right first

@@ -55,6 +55,7 @@ from cpg_ros.body import segments as segments_mod
 from cpg_ros.body.kinematics import InsectLeg, MammalLeg, YawPitchLeg
 from cpg_ros.body.schema import ProfileError
 from cpg_ros.errors import CpgError
+from cpg_ros.model.legs import MAX_LEGS, MIN_LEGS
 from cpg_ros.share import config_path, read_yaml
 
 
@@ -396,9 +397,10 @@ def parse_profile(data, path='<data>', pairs=None):
         base_joints.append(_joint_fields(path, where, entry, {}))
 
     legs_data = data['legs']
-    if not isinstance(legs_data, list) or len(legs_data) < 2 or len(legs_data) % 2:
-        _fail(path, "field 'legs'", f'must list an even number (>= 2) of legs, got '
-              f'{legs_data!r}')
+    if not isinstance(legs_data, list) or len(legs_data) % 2 or not (
+            MIN_LEGS <= len(legs_data) <= MAX_LEGS):
+        _fail(path, "field 'legs'", f'must list an even number ({MIN_LEGS}..{MAX_LEGS}) of '
+              f'legs, got {legs_data!r}')
     origin_key = 'hip' if kind == 'mammal' else 'mount'
     leg_fields = ('name', 'joints', 'foot', 'foot_geom', origin_key) + dims + (
         ('lateral',) if kind == 'mammal' else ('mount_yaw',))

@@ -29,10 +29,10 @@ from dataclasses import dataclass
 from typing import Tuple
 
 from cpg_ros.body.schema import ProfileError
+from cpg_ros.model.legs import MAX_LEGS, MIN_LEGS
 
 FIELDS = ('pairs', 'spacing', 'mount', 'mount_yaw', 'names', 'joints', 'joint_overrides',
           'size', 'mass')
-MAX_PAIRS = 100                # cpg_node takes up to 200 legs
 NAME_RE = re.compile(r'^(?P<base>[A-Za-z_][A-Za-z0-9_]*?)_(?P<legs>[0-9]+)$')
 
 
@@ -102,11 +102,12 @@ def expand(data, path, pairs=None):
         _fail(path, "field 'legs'", 'a profile with segments generates its legs: give one '
               'or the other')
     count = seg.get('pairs', 1) if pairs is None else pairs
-    if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= MAX_PAIRS:
+    if isinstance(count, bool) or not isinstance(count, int) or not (
+            MIN_LEGS <= 2 * count <= MAX_LEGS):
         what = 'segments: field \'pairs\'' if pairs is None else 'legs'
         shown = count if pairs is None else 2 * count
-        _fail(path, what, f'must be a whole number of pairs in 1..{MAX_PAIRS} (2..'
-              f'{2 * MAX_PAIRS} legs), got {shown!r}')
+        _fail(path, what, f'must be a whole number of pairs in {MIN_LEGS // 2}..'
+              f'{MAX_LEGS // 2} ({MIN_LEGS}..{MAX_LEGS} legs), got {shown!r}')
     spacing = _number(path, "segments: field 'spacing'", seg['spacing'], positive=True)
     mount = _vector(path, "segments: field 'mount'", seg['mount'])
     if mount[1] <= 0.0:

@@ -5,6 +5,10 @@ rear (§4.2: cell 1 left rear, 2 right rear, 3 left front, 4 right front), so th
 listed left, right for pair 1, then pair 2, and so on to the front.
 """
 
+# The leg counts the package runs (the command, the node, a generated body): even, 2 to 200;
+# 200 legs is the largest count the benchmarks tried (BENCHMARKS.md, 2. Scaling)
+MIN_LEGS, MAX_LEGS = 2, 200
+
 QUADRUPED = ['left_hind', 'right_hind', 'left_fore', 'right_fore']
 HEXAPOD = ['left_hind', 'right_hind', 'left_middle', 'right_middle', 'left_fore', 'right_fore']
 

@@ -7,7 +7,7 @@ the library decides the gaits.
 """
 
 from cpg_ros.rhythm.setpoints import FIELDS
-from cpg_ros.model.legs import leg_names as default_leg_names
+from cpg_ros.model.legs import MAX_LEGS, MIN_LEGS, leg_names as default_leg_names
 from cpg_ros.ros.parameters import Spec
 from cpg_ros.ros.robot_io import robot_specs
 
@@ -33,7 +33,8 @@ def legs_spec(default):
     def check(value):
         return '' if value % 2 == 0 else f'parameter legs={value} must be even'
     return Spec('legs', default, 'number of legs; the network has 2 x legs cells (with a '
-                'robot: the profile\'s)', 2, 200, read_only=True, check=check, step=2)
+                'robot: the profile\'s)', MIN_LEGS, MAX_LEGS, read_only=True, check=check,
+                step=2)
 
 
 def node_specs(legs, gait_names, default, profile=None):

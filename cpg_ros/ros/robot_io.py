@@ -6,18 +6,16 @@ linear.x forward, linear.y sideways, angular.z the turn rate; the other fields a
 legged robot's to follow and are ignored). A command ramps in over a stride (the output
 stage's ramp). After ``cmd_vel_timeout`` seconds without a command the robot steps in
 place; before any command it walks at its gait's step (``step_length``). A command that
-is not finite, or absurd (beyond ``MAX_SPEED`` or ``MAX_TURN``), is dropped with a WARN.
+is not finite, or absurd (``body.command``: faster than ``MAX_SPEED`` or ``MAX_TURN``), is
+dropped with a WARN.
 """
 
-import math
 import time
 
 from geometry_msgs.msg import Twist
 
+from cpg_ros.body.command import refusal
 from cpg_ros.ros.parameters import Spec
-
-MAX_SPEED = 10.0   # m/s: beyond this a command is refused (the output stage clamps far below)
-MAX_TURN = 20.0    # rad/s
 
 
 def robot_specs(profile):
@@ -56,13 +54,12 @@ class CommandInput:
 
     def _on_twist(self, msg):
         v = (msg.linear.x, msg.linear.y, msg.angular.z)
-        if not all(math.isfinite(x) for x in v) or math.hypot(v[0], v[1]) > MAX_SPEED \
-                or abs(v[2]) > MAX_TURN:
+        reason = refusal(*v)
+        if reason:
             self.dropped += 1
             self.node.get_logger().warning(
-                f'~/cmd_vel dropped: linear ({v[0]!r}, {v[1]!r}) m/s, angular {v[2]!r} rad/s '
-                f'(finite, at most {MAX_SPEED:g} m/s and {MAX_TURN:g} rad/s)',
-                throttle_duration_sec=5.0)
+                f'~/cmd_vel dropped: linear ({v[0]!r}, {v[1]!r}) m/s, angular {v[2]!r} rad/s: '
+                f'{reason}', throttle_duration_sec=5.0)
             return
         self.last = time.monotonic()
         self.command = v
