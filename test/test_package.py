@@ -2,6 +2,7 @@
 dependency in package.xml (so that rosdep installs it on a ROS 2 system)."""
 
 import ast
+import subprocess
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -84,6 +85,17 @@ def test_pip_only_modules_are_pinned_and_imported_lazily():
     assert not eager
 
 
+def test_the_command_imports_the_heavy_modules_only_for_its_subcommands():
+    """``cpg`` (its parser, ``--help``) imports no plotting, physics, ROS, bag reading or
+    scipy: each subcommand imports what it needs when it runs."""
+    heavy = ('matplotlib', 'mujoco', 'rclpy', 'rosbags', 'scipy')
+    code = (f'import sys, cpg_ros.cli; print(sorted({{m.split(".")[0] for m in sys.modules}} & '
+            f'{set(heavy)!r}))')
+    res = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
+                         timeout=120, cwd=REPO, check=True)
+    assert res.stdout.strip() == '[]'
+
+
 # The layers, each a folder (or a top-level module) of cpg_ros, and what each may import
 # of the package: a layer never imports one above it. ``errors`` and ``share`` are the
 # ground every layer stands on.
@@ -107,7 +119,8 @@ ROS_MODULES = ('rclpy', 'sensor_msgs', 'std_msgs', 'std_srvs', 'diagnostic_msgs'
 
 
 def layer_of(module):
-    """``cpg_ros.body.kinematics`` -> ``body``; ``cpg_ros.plot`` -> ``plot``."""
+    """``cpg_ros.body.kinematics`` -> ``body``; ``cpg_ros.cli.sim`` -> ``cli``;
+    ``cpg_ros.plot`` -> ``plot``."""
     parts = module.split('.')
     return parts[1] if len(parts) > 1 else None
 
@@ -139,9 +152,11 @@ def package_imports(path, modules):
 
 
 def test_the_layout_has_the_layers():
+    """Each layer is a folder (``cli/``) or a top-level module (``plot.py``), never both: a
+    module left beside its folder would be shadowed by it without a word."""
     for layer in ALLOWED:
         folder, module = PACKAGE / layer, PACKAGE / f'{layer}.py'
-        assert (folder / '__init__.py').is_file() or module.is_file(), layer
+        assert (folder / '__init__.py').is_file() != module.is_file(), layer
     top = sorted(p.stem for p in PACKAGE.glob('*.py'))
     assert top == sorted(('__init__',) + GROUND + tuple(
         k for k in ALLOWED if (PACKAGE / f'{k}.py').is_file()))
