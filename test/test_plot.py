@@ -60,7 +60,7 @@ def test_stance_is_where_the_hip_decreases():
     (['plot', '--gait', 'walk'], '--out'),
     (['plot', '--gait', 'walk', '--out', '/no/such/dir/x.png'], 'no directory'),
     (['plot', '--gait', 'walk', '--out', 'x.jpeg2'], 'must end in'),
-    (['plot', '--gait', 'walk', '--legs', '398', '--out', 'x.png'], 'for 398 legs'),
+    (['plot', '--gait', 'walk', '--legs', '198', '--out', 'x.png'], 'for 198 legs'),
 ])
 def test_bad_arguments_one_line(argv, words, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
