@@ -1,0 +1,125 @@
+"""cpg_node's outputs for ros2_control's leg controllers: forward_command
+(Float64MultiArray in the order of command_joints) and joint_trajectory (the lookahead's
+future as a JointTrajectory), carrying the samples of ~/joint_setpoints (in-process)."""
+
+import time
+
+import numpy as np
+import pytest
+from rclpy.parameter import Parameter
+from std_msgs.msg import Float64MultiArray
+from std_srvs.srv import Trigger
+from trajectory_msgs.msg import JointTrajectory
+
+from cpg_ros.body.robot_profile import load_profile
+from cpg_ros.ros.cpg_node import CpgNode
+from cpg_ros.ros.parameters import ConfigError
+from rosharness import JointState, started
+
+pytestmark = pytest.mark.usefixtures('ros')
+
+GO2 = load_profile('unitree_go2')
+ALL = ['joint_state', 'forward_command', 'joint_trajectory']
+_count = [0]
+
+
+def make(**params):
+    _count[0] += 1
+    params = {'robot': 'unitree_go2', 'stride_frequency_hz': 2.0, 'gait': 'trot',
+              'outputs': ALL, **params}
+    return CpgNode(namespace=f'/ctl_{_count[0]}',
+                   parameter_overrides=[Parameter(k, value=v) for k, v in params.items()])
+
+
+@pytest.fixture
+def rig(request):
+    node = make(**getattr(request, 'param', {}))
+    h = started(node)
+    h.node, h.space = node, node.get_namespace()
+    yield h
+    h.close()
+
+
+def ns(m):
+    return m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
+
+
+def test_the_three_outputs_carry_the_same_samples(rig):
+    sp = rig.collect(JointState, rig.space + '/cpg_node/joint_setpoints', 1000)
+    fc = rig.collect(Float64MultiArray, rig.space + '/forward_position_controller/commands',
+                     1000)
+    jt = rig.collect(JointTrajectory,
+                     rig.space + '/joint_trajectory_controller/joint_trajectory', 100)
+    assert rig.spin_until(lambda: len(sp) > 400 and len(fc) > 300 and len(jt) > 5, 30.0)
+    by_stamp = {ns(m): np.array(m.position) for m in sp}
+    rows = np.array(list(by_stamp.values()))
+    # every forward command is one tick's positions (the profile's joint order)
+    for m in fc[-100:]:
+        assert len(m.data) == 12
+        assert np.min(np.max(np.abs(rows - np.array(m.data)), axis=1)) < 1e-12
+    # every trajectory point is the sample the node publishes at that time
+    matched = 0
+    for m in jt[:-2]:
+        assert list(m.joint_names) == GO2.joint_names()
+        t0 = ns(m)
+        for p in m.points:
+            t = t0 + p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec
+            if t in by_stamp:
+                assert np.allclose(p.positions, by_stamp[t], atol=1e-5)
+                matched += 1
+        steps = np.diff([p.time_from_start.nanosec for p in m.points])
+        assert np.all(steps == 10_000_000)           # a point every 10 ms
+        assert m.points[-1].time_from_start.nanosec == 100_000_000   # 0.1 s ahead
+    assert matched > 20
+
+
+@pytest.mark.parametrize('rig', [{'trajectory_rate_hz': 1.0,
+                                  'command_joints': ['FL_calf_joint', 'RL_hip_joint']}],
+                         indirect=True)
+def test_a_trajectory_goes_out_at_once_after_a_switch_in_the_command_joints_order(rig):
+    sp = rig.collect(JointState, rig.space + '/cpg_node/joint_setpoints', 1000)
+    fc = rig.collect(Float64MultiArray, rig.space + '/forward_position_controller/commands',
+                     1000)
+    jt = rig.collect(JointTrajectory,
+                     rig.space + '/joint_trajectory_controller/joint_trajectory', 100)
+    assert rig.spin_until(lambda: len(jt) >= 1 and len(fc) > 50, 30.0)
+    names = GO2.joint_names()
+    order = [names.index('FL_calf_joint'), names.index('RL_hip_joint')]
+    rows = np.array([np.array(m.position)[order] for m in sp])
+    assert np.min(np.max(np.abs(rows - np.array(fc[-1].data)), axis=1)) < 1e-12
+    before = len(jt)
+    asked = time.monotonic()
+    assert rig.call(Trigger, f'{rig.space}/cpg_node/set_gait/walk').success
+    assert rig.spin_until(lambda: len(jt) > before, 5.0)
+    assert time.monotonic() - asked < 0.9          # not the 1 Hz schedule: at once
+    m = jt[-1]
+    assert list(m.joint_names) == ['FL_calf_joint', 'RL_hip_joint']
+    del sp[:]
+    rig.spin_for(0.3)
+    by_stamp = {ns(s): np.array(s.position)[order] for s in sp}
+    t0 = ns(m)
+    hits = [(p, by_stamp[t0 + p.time_from_start.nanosec]) for p in m.points
+            if t0 + p.time_from_start.nanosec in by_stamp]
+    assert hits and all(np.allclose(p.positions, q, atol=1e-5) for p, q in hits)
+
+
+def test_without_joint_state_no_setpoint_topics():
+    node = make(outputs=['forward_command'])
+    h = started(node)
+    try:
+        names = {n for n, _ in node.get_topic_names_and_types()}
+        assert not {n for n in names if n.endswith(('/joint_setpoints', '/legs/FL'))}
+        assert node.get_namespace() + '/forward_position_controller/commands' in names
+    finally:
+        h.close()
+
+
+@pytest.mark.parametrize('params,words', [
+    ({'command_joints': ['FL_calf_joint', 'knee']}, "no joint 'knee'"),
+    ({'command_joints': ['FL_calf_joint', 'FL_calf_joint']}, 'names a joint twice'),
+    ({'outputs': ['joint_state', 'effort']}, r"outputs=\['joint_state', 'effort'\]"),
+    ({'outputs': []}, 'outputs'),
+])
+def test_bad_outputs_are_refused_with_one_line(params, words):
+    with pytest.raises(ConfigError, match=words):
+        make(**params)
