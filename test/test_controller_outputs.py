@@ -52,8 +52,10 @@ def test_the_three_outputs_carry_the_same_samples(rig):
                      rig.space + '/joint_trajectory_controller/joint_trajectory', 100)
     assert rig.spin_until(lambda: len(sp) > 400 and len(fc) > 300 and len(jt) > 5, 30.0)
     by_stamp = {ns(m): np.array(m.position) for m in sp}
-    rows = np.array(list(by_stamp.values()))
-    # every forward command is one tick's positions (the profile's joint order)
+    # every forward command is one tick's positions (the profile's joint order), led by
+    # its velocities times kd / kp (a position interface has no velocity field)
+    lead = (GO2.kd / GO2.kp).reshape(-1)
+    rows = np.array([np.array(m.position) + lead * np.array(m.velocity) for m in sp])
     for m in fc[-100:]:
         assert len(m.data) == 12
         assert np.min(np.max(np.abs(rows - np.array(m.data)), axis=1)) < 1e-12
@@ -85,7 +87,9 @@ def test_a_trajectory_goes_out_at_once_after_a_switch_in_the_command_joints_orde
     assert rig.spin_until(lambda: len(jt) >= 1 and len(fc) > 50, 30.0)
     names = GO2.joint_names()
     order = [names.index('FL_calf_joint'), names.index('RL_hip_joint')]
-    rows = np.array([np.array(m.position)[order] for m in sp])
+    lead = (GO2.kd / GO2.kp).reshape(-1)[order]
+    rows = np.array([np.array(m.position)[order] + lead * np.array(m.velocity)[order]
+                     for m in sp])
     assert np.min(np.max(np.abs(rows - np.array(fc[-1].data)), axis=1)) < 1e-12
     before = len(jt)
     asked = time.monotonic()

@@ -181,3 +181,45 @@ def test_cpg_node_walks_the_simulated_go2_in_simulated_time():
     assert np.all(rms < 0.15), rms
     for code, err_text in codes:
         assert code == 0, err_text[-2000:]
+
+
+def forward_distance(outputs, sim_input, strides=6):
+    """cpg_node (Go2, trot at 2 strides/s, ``outputs``) and cpg_sim (``input``) as processes
+    in one namespace of their own: the body's forward travel over ``strides`` simulated
+    strides after the standing start (m), and whether it stayed up."""
+    space = f'/via_{sim_input}'
+    node = start([sys.executable, '-m', 'cpg_ros.ros.cpg_node', '--ros-args', '-r',
+                  f'__ns:={space}', '-p', 'robot:=unitree_go2', '-p', 'gait:=trot', '-p',
+                  'stride_frequency_hz:=2.0', '-p', 'use_sim_time:=true', '-p',
+                  f'outputs:=[{",".join(outputs)}]'])
+    sim = start([sys.executable, '-m', 'cpg_ros.ros.cpg_sim', '--ros-args', '-r',
+                 f'__ns:={space}', '-p', 'robot:=unitree_go2', '-p', f'input:={sim_input}'])
+    h = Harness()
+    try:
+        od = h.collect(Odometry, f'{space}/cpg_sim/odom', 1000)
+
+        def sim_time():
+            s = od[-1].header.stamp
+            return s.sec + 1e-9 * s.nanosec
+        assert h.spin_until(lambda: len(od) > 50, 120.0)
+        assert h.spin_until(lambda: sim_time() > 2.0, 120.0)     # the standing start
+        x0, t0 = od[-1].pose.pose.position.x, sim_time()
+        assert h.spin_until(lambda: sim_time() >= t0 + strides / 2.0, 120.0)
+        x1 = od[-1].pose.pose.position.x
+        up = min(m.pose.pose.position.z for m in od) > GO2.fall_height
+    finally:
+        h.close()
+        for p in (sim, node):
+            stop(p)
+    return x1 - x0, up
+
+
+def test_the_go2_trots_through_each_controller_input():
+    """Through ros2_control's forward command and joint trajectory the Go2 trots as far as
+    through JointState (at least 90 %), without a fall (issue 20)."""
+    ref, up = forward_distance(['joint_state'], 'joint_state')
+    assert up and ref > 0.5 * GO2.body_length * 6
+    for outputs, sim_input in ((['forward_command'], 'forward_command'),
+                               (['joint_trajectory'], 'joint_trajectory')):
+        d, up = forward_distance(outputs, sim_input)
+        assert up and d >= 0.9 * ref, (sim_input, d, ref)

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from cpg_ros.sim.targets import REASONS, JointTargets
+from cpg_ros.sim.targets import REASONS, JointTargets, TrajectoryTargets
 
 NAMES = ['a_hip', 'a_thigh', 'a_calf', 'b_hip', 'b_thigh', 'b_calf']
 STANCE = np.array([0.0, 0.9, -1.8, 0.0, 0.9, -1.8])
@@ -84,3 +84,33 @@ def test_random_setpoints_never_put_a_non_finite_target():
         q, qd = t.current(0.001 * k)
         assert np.all(np.abs(q) <= 3.0) and np.all(np.abs(qd) <= t.max_velocity)
     assert t.accepted + sum(t.dropped.values()) == 2000
+
+
+def test_a_trajectory_is_followed_between_its_points_as_a_cubic():
+    """Points of q(t) = sin t (positions and velocities) every 0.1 s: between them the
+    targets are within the cubic Hermite error of sin t, and so are the velocities; from
+    the target in force at arrival to the first point; the last point held after the end."""
+    t = TrajectoryTargets(NAMES, STANCE)
+    times = np.arange(1, 11) * 0.1
+    pos = [[math.sin(s)] for s in times]
+    vel = [[math.cos(s)] for s in times]
+    assert t.accept_trajectory(['a_thigh'], 2.0, times, pos, vel, now=2.0)
+    for s in np.linspace(0.1, 0.99, 37):
+        q, qd = t.current(2.0 + s)
+        assert abs(q[1] - math.sin(s)) < 1e-5 and abs(qd[1] - math.cos(s)) < 5e-4
+        assert q[0] == STANCE[0]                      # the others hold
+    q, _ = t.current(2.05)                          # on the way from the stance's 0.9
+    assert min(STANCE[1], math.sin(0.1)) <= q[1] <= max(STANCE[1], math.sin(0.1))
+    q, qd = t.current(5.0)
+    assert q[1] == math.sin(1.0) and qd[1] == 0.0
+
+
+def test_a_bad_trajectory_is_dropped_and_counted():
+    t = TrajectoryTargets(NAMES, STANCE)
+    ok = ([0.1, 0.2], [[0.0], [0.1]], [[0.0], [0.0]])
+    assert not t.accept_trajectory(['knee'], 0.0, *ok, now=0.0)
+    assert not t.accept_trajectory(['a_hip'], 0.0, [0.2, 0.1], *ok[1:], now=0.0)
+    assert not t.accept_trajectory(['a_hip'], 0.0, ok[0], [[0.0], [math.nan]], ok[2], 0.0)
+    assert not t.accept_trajectory(['a_hip'], 0.0, ok[0], [[0.0]], ok[2], now=0.0)
+    assert t.dropped['unknown_names'] == 1 and t.dropped['non_finite'] == 2
+    assert t.dropped['length_mismatch'] == 1 and t.accepted == 0

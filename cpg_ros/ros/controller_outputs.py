@@ -2,7 +2,11 @@
 
 - ``forward_command``: ``std_msgs/Float64MultiArray`` every tick, the positions of
   ``command_joints`` in that order: what ``forward_command_controller`` (and
-  ``position_controllers/JointGroupPositionController``) takes on ``<controller>/commands``;
+  ``position_controllers/JointGroupPositionController``) takes on ``<controller>/commands``.
+  A position interface has no velocity field: the drive's PD, tau = kp (q* - q) - kd q',
+  would damp the motion the velocity target carries. So with a robot profile the position
+  sent leads the sample by its velocity, q* = q + (kd / kp) q'* (the profile's gains): the
+  same torque as kp (q - q_m) + kd (q'* - q'_m) with both fields;
 - ``joint_trajectory``: ``trajectory_msgs/JointTrajectory`` at ``trajectory_rate_hz``, the
   next ``trajectory_horizon_s`` of samples (positions and velocities, ``time_from_start``
   from ``header.stamp``, the time of the last sample published), for
@@ -40,20 +44,25 @@ def command_index(joints, command_joints):
 
 
 class ForwardCommand:
-    """A lifecycle publisher of the positions of the joints ``index`` (into a sample)."""
+    """A lifecycle publisher of the positions of the joints ``index`` (into a sample), each
+    led by ``lead`` (s: kd / kp per joint, flat, the node's order; None: none) times its
+    velocity."""
 
-    def __init__(self, node, topic, names, index):
+    def __init__(self, node, topic, index, lead=None):
         self.node = node
         self.pub = node.create_lifecycle_publisher(Float64MultiArray, topic, 10)
-        self.index = None if index == list(range(len(index))) and len(index) == len(
-            names) else index
+        self.index = list(index)
+        self.lead = None if lead is None else [float(lead[i]) for i in self.index]
         self.msg = Float64MultiArray()
         self.msg.layout.dim = [MultiArrayDimension(label='joints', size=len(index),
                                                    stride=len(index))]
 
     def publish(self, pos, vel, t_ns, extra=None):
-        idx = self.index
-        self.msg.data = pos if idx is None else [pos[i] for i in idx]
+        idx, lead = self.index, self.lead
+        if lead is None:
+            self.msg.data = [pos[i] for i in idx]
+        else:
+            self.msg.data = [pos[i] + k * vel[i] for i, k in zip(idx, lead)]
         self.pub.publish(self.msg)
 
     def destroy(self):
@@ -121,15 +130,17 @@ class Outputs:
     """Every output of a configured node: ``SetpointTopics`` (``~/joint_setpoints``,
     ``~/legs/<leg>`` with ``joint_state``; ``~/leg_phases`` with a robot) and the
     controllers' (see the module docstring). ``values``: the node's parameter values;
-    ``command``: (names, indices) of the command joints (``command_joints``)."""
+    ``command``: (names, indices) of the command joints (``command_joints``); ``profile``:
+    the robot's (its gains lead a forward command) or None."""
 
-    def __init__(self, node, values, leg_names, joints, lookahead, robot, command):
+    def __init__(self, node, values, leg_names, joints, lookahead, profile, command):
         kinds = values['outputs']
         self.topics = SetpointTopics(node, leg_names, joints, per_leg=values['per_leg_topics'],
-                                     phases=robot, states='joint_state' in kinds)
-        flat = [j for leg in joints for j in leg]
+                                     phases=profile is not None,
+                                     states='joint_state' in kinds)
         names, index = command
-        self.forward = (ForwardCommand(node, values['forward_command_topic'], flat, index)
+        lead = None if profile is None else (profile.kd / profile.kp).reshape(-1)
+        self.forward = (ForwardCommand(node, values['forward_command_topic'], index, lead)
                         if 'forward_command' in kinds else None)
         self.trajectory = (TrajectoryOutput(node, values['trajectory_topic'], names, index,
                                             lookahead, values['trajectory_rate_hz'],

@@ -239,7 +239,7 @@ class CpgNode(LifecycleNode):
         self.lookahead.rehearse()    # the first switch's first-use work, now
         self.gaits.attach(self.source, self._rewind)
         self.outputs = Outputs(self, self.values, self.leg_names, self.joints, self.lookahead,
-                               bool(self.profile), self.command)
+                               self.profile, self.command)
         self.ticker = Ticker(self._tick_clock(), self.lookahead, self.outputs.publish,
                              self.gaits, self._refresh, self.later, robot=bool(self.profile),
                              counters=self.counters, after=self.outputs.after)

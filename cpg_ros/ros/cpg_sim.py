@@ -1,8 +1,12 @@
 """cpg_sim: a MuJoCo world in which a robot's joints track the setpoints on a topic.
 
-It is a leg controller: it subscribes to the setpoints (``sensor_msgs/JointState``, by
-default ``cpg_node``'s), matches joints by name (``sim.targets``) and drives each joint
-with PD torque, tau = kp (q* - q) + kd (qd* - qd), clipped to the motor limits (``sim.world``).
+It is a leg controller: it subscribes to the setpoints (``input``: ``sensor_msgs/JointState``,
+by default ``cpg_node``'s; or what ros2_control's controllers take: ``forward_command``'s
+``std_msgs/Float64MultiArray`` of positions in the order of ``command_joints``, or
+``joint_trajectory``'s ``trajectory_msgs/JointTrajectory``, interpolated as
+``joint_trajectory_controller`` does), matches joints by name (``sim.targets``) and drives
+each joint with PD torque, tau = kp (q* - q) + kd (qd* - qd), clipped to the motor limits
+(``sim.world``).
 It publishes what a robot's drivers would: ``/joint_states``, ``~/odom``, ``~/contacts``,
 and ``/clock`` (so that ``cpg_node`` with ``use_sim_time`` follows simulated time). Physics
 runs at ``real_time_factor`` times the wall clock (0: as fast as the machine goes). The
@@ -23,12 +27,14 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 from std_srvs.srv import Trigger
+from trajectory_msgs.msg import JointTrajectory
 
 from cpg_ros.body.robot_profile import ProfileError, load_profile
+from cpg_ros.ros.controller_outputs import OUTPUTS
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
 from cpg_ros.ros.qos import sensor_data
-from cpg_ros.sim.targets import REASONS, JointTargets
+from cpg_ros.sim.targets import REASONS, TrajectoryTargets
 
 WALL_PERIOD = 0.005       # s of wall time between stepping callbacks
 MAX_STEPS = 100           # physics steps in one callback at most (then the sim falls behind)
@@ -41,8 +47,20 @@ PARAMS = [
          'possible', 0.0, 100.0),
     Spec('publish_clock', True, 'publish /clock (for nodes with use_sim_time)',
          read_only=True),
+    Spec('input', 'joint_state', 'what the setpoints come as: joint_state (on '
+         'setpoint_topic), forward_command (on forward_command_topic) or joint_trajectory (on '
+         'trajectory_topic)', read_only=True, constraints='one of: ' + ', '.join(OUTPUTS),
+         check=lambda v: '' if v in OUTPUTS else (
+             f'parameter input={v!r} must be one of {", ".join(OUTPUTS)}')),
     Spec('setpoint_topic', 'cpg_node/joint_setpoints', 'the sensor_msgs/JointState '
          'setpoints to track (relative: under the node\'s namespace)', read_only=True),
+    Spec('forward_command_topic', 'forward_position_controller/commands', 'the '
+         'std_msgs/Float64MultiArray positions to track (input forward_command)',
+         read_only=True),
+    Spec('trajectory_topic', 'joint_trajectory_controller/joint_trajectory', 'the '
+         'trajectory_msgs/JointTrajectory to follow (input joint_trajectory)', read_only=True),
+    Spec('command_joints', [''], 'the joints of a forward command, in its order; [\'\'] = '
+         'the profile\'s joint order', read_only=True),
     Spec('kp', 0.0, 'PD stiffness of every joint, N m/rad; 0 = the profile\'s', 0.0, 1e4),
     Spec('kd', 0.0, 'PD damping of every joint, N m s/rad; 0 = the profile\'s', 0.0, 1e3),
     Spec('setpoint_timeout', 0.5, 'simulated seconds without setpoints after which the '
@@ -70,9 +88,9 @@ class CpgSim(Node):
         self.world = World(self.profile, timestep=v['physics_step'])
         self._gains(v['kp'], v['kd'])
         self.rtf = float(v['real_time_factor'])
-        self.targets = JointTargets(self.profile.joint_names(), self.profile.stance_pose(),
-                                    v['setpoint_timeout'], self.profile.lower,
-                                    self.profile.upper)
+        self.targets = TrajectoryTargets(self.profile.joint_names(),
+                                         self.profile.stance_pose(), v['setpoint_timeout'],
+                                         self.profile.lower, self.profile.upper)
         self.state_every = max(1, round(1.0 / (v['state_rate_hz'] * self.world.dt)))
         self.add_on_set_parameters_callback(lambda ps: self._refuse(ps))
         self.add_post_set_parameters_callback(self._after_set)
@@ -82,8 +100,7 @@ class CpgSim(Node):
         self._wall_anchor = self._sim_anchor = None
         self._diag = (time.monotonic(), 0.0)        # wall and sim time at the last status
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
-        self.sub = self.create_subscription(JointState, v['setpoint_topic'], self._setpoint,
-                                            sensor_data(depth=10))
+        self.sub = self._subscribe(v)
         self.clock_pub = (self.create_publisher(ClockMsg, '/clock', 10)
                           if v['publish_clock'] else None)
         self.state_pub = self.create_publisher(JointState, 'joint_states', 10)
@@ -125,8 +142,33 @@ class CpgSim(Node):
 
     # -- input -----------------------------------------------------------------------
 
+    def _subscribe(self, v):
+        """The input's subscription (sensor data: the latest setpoints matter)."""
+        kind = v['input']
+        if kind == 'forward_command':
+            command = list(v['command_joints'])
+            if command == ['']:
+                command = self.profile.joint_names()
+            return self.create_subscription(
+                Float64MultiArray, v['forward_command_topic'],
+                lambda m: self.targets.accept(command, m.data, (), self.sim_time),
+                sensor_data(depth=10))
+        if kind == 'joint_trajectory':
+            return self.create_subscription(JointTrajectory, v['trajectory_topic'],
+                                            self._trajectory, 10)
+        return self.create_subscription(JointState, v['setpoint_topic'], self._setpoint,
+                                        sensor_data(depth=10))
+
     def _setpoint(self, msg):
         self.targets.accept(msg.name, msg.position, msg.velocity, self.sim_time)
+
+    def _trajectory(self, msg):
+        s = msg.header.stamp
+        pts = msg.points
+        self.targets.accept_trajectory(
+            msg.joint_names, s.sec + 1e-9 * s.nanosec,
+            [p.time_from_start.sec + 1e-9 * p.time_from_start.nanosec for p in pts],
+            [p.positions for p in pts], [p.velocities for p in pts], self.sim_time)
 
     def _reset(self, request, response):
         self._put_back()

@@ -82,3 +82,84 @@ class JointTargets:
         self.q[:] = self.stance
         self.qd[:] = 0.0
         self.last = None
+
+
+class TrajectoryTargets(JointTargets):
+    """What ``joint_trajectory_controller`` follows: the latest trajectory (joint names,
+    a start time, points with ``time_from_start``, positions and velocities), by cubic
+    Hermite interpolation between its points, from the target in force when it arrived to
+    the first point, and holding the last point after the end. A trajectory is taken only
+    if its names are the robot's, every point has a position (and a velocity, or none at
+    all) per name, the times increase and every value is finite."""
+
+    def __init__(self, names, stance, timeout=0.5, lower=None, upper=None,
+                 max_velocity=100.0):
+        super().__init__(names, stance, timeout, lower, upper, max_velocity)
+        self._traj = None         # (indices, times (k,), positions (k, j), velocities)
+
+    def accept_trajectory(self, names, start, times, positions, velocities, now):
+        """A trajectory starting at ``start`` (seconds on the clock of ``now``; 0: now);
+        True if taken."""
+        try:
+            return self._accept_trajectory(names, start, times, positions, velocities, now)
+        except Exception:  # noqa: BLE001 - a malformed message must never stop the control
+            self.dropped['unusable'] += 1
+            return False
+
+    def _accept_trajectory(self, names, start, times, positions, velocities, now):
+        n = len(names)
+        idx = [self.index.get(nm) for nm in names]
+        if any(i is None for i in idx):
+            self.dropped['unknown_names'] += 1
+            return False
+        if len(set(idx)) != n:
+            self.dropped['duplicate_names'] += 1
+            return False
+        if not len(times) or any(len(p) != n for p in positions) or len(positions) != len(
+                times) or any(len(v) not in (0, n) for v in velocities):
+            self.dropped['length_mismatch'] += 1
+            return False
+        t = (start if start > 0 else now) + np.asarray(times, dtype=float)
+        q = np.asarray(positions, dtype=float)
+        qd = np.array([v if len(v) else np.zeros(n) for v in velocities], dtype=float)
+        if not (np.all(np.isfinite(t)) and np.all(np.isfinite(q)) and np.all(np.isfinite(qd))
+                and np.all(np.diff(t) > 0)):
+            self.dropped['non_finite'] += 1
+            return False
+        q0, qd0 = self.current(now)
+        # from the target in force now to the first point (when it lies ahead)
+        if t[0] > now:
+            t = np.concatenate([[now], t])
+            q = np.vstack([q0[idx], q])
+            qd = np.vstack([qd0[idx], qd])
+        self._traj = (idx, t, np.clip(q, self.lower[idx], self.upper[idx]),
+                      np.clip(qd, -self.max_velocity, self.max_velocity))
+        self.last = now
+        self.accepted += 1
+        return True
+
+    def holding(self, now):
+        return self._traj is None and super().holding(now)
+
+    def current(self, now):
+        if self._traj is None:
+            return super().current(now)
+        idx, t, q, qd = self._traj
+        k = int(np.searchsorted(t, now, side='right')) - 1
+        if k < 0:
+            self.q[idx], self.qd[idx] = q[0], 0.0
+        elif k >= len(t) - 1:
+            self.q[idx], self.qd[idx] = q[-1], 0.0    # past the end: hold the last point
+        else:
+            h = t[k + 1] - t[k]
+            s = (now - t[k]) / h
+            s2, s3 = s * s, s * s * s
+            h00, h10, h01, h11 = 2 * s3 - 3 * s2 + 1, s3 - 2 * s2 + s, 3 * s2 - 2 * s3, s3 - s2
+            self.q[idx] = h00 * q[k] + h10 * h * qd[k] + h01 * q[k + 1] + h11 * h * qd[k + 1]
+            d00, d10, d01, d11 = 6 * s2 - 6 * s, 3 * s2 - 4 * s + 1, 6 * s - 6 * s2, 3 * s2 - 2 * s
+            self.qd[idx] = (d00 * q[k] + d01 * q[k + 1]) / h + d10 * qd[k] + d11 * qd[k + 1]
+        return self.q, self.qd
+
+    def reset(self):
+        super().reset()
+        self._traj = None
