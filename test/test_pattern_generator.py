@@ -9,8 +9,8 @@ from scipy.integrate import solve_ivp
 from cpg_ros.model.gaits import load_library
 from cpg_ros.rhythm.limit_cycle import compute
 from cpg_ros.rhythm.pattern_generator import PatternGenerator
-from cpg_ros.rhythm.steering import (Transition, cycle_shape,
-                                     smoothstep)
+from cpg_ros.rhythm.ramp import smoothstep
+from cpg_ros.rhythm.steering import Transition, cycle_shape
 from cpg_ros.model.gaits import STAND
 from cpg_ros.model.crossings import upward_crossings
 from cpg_ros.analysis.switch_metrics import run_switch

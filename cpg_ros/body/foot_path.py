@@ -16,7 +16,7 @@ is 0 with zero slope at both ends and 1 with zero slope at the apex.
 
 import numpy as np
 
-from cpg_ros.rhythm.steering import smoothstep, smoothstep_slope
+from cpg_ros.rhythm.ramp import smoothstep, smoothstep_slope
 
 
 def _bump(s, apex):

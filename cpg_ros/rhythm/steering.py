@@ -18,21 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cpg_ros.model.rk4 import rk4
-
-
-def smoothstep(s):
-    """3 s^2 - 2 s^3 on [0, 1], 0 below, 1 above; for a number or an array."""
-    if isinstance(s, np.ndarray):
-        s = np.clip(s, 0.0, 1.0)
-    else:
-        s = min(max(s, 0.0), 1.0)
-    return s * s * (3.0 - 2.0 * s)
-
-
-def smoothstep_slope(s):
-    """d smoothstep / ds: 6 s (1 - s) inside [0, 1], 0 outside; for an array."""
-    s = np.asarray(s, dtype=float)
-    return np.where((s > 0.0) & (s < 1.0), 6.0 * s * (1.0 - s), 0.0)
+from cpg_ros.rhythm.ramp import smoothstep
 
 
 @dataclass
