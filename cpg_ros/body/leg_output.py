@@ -35,7 +35,7 @@ from cpg_ros.model.gaits import STAND
 
 from cpg_ros.body.foot_path import foot_path
 from cpg_ros.body.robot_profile import GaitShape
-from cpg_ros.rhythm.steering import smoothstep
+from cpg_ros.rhythm.ramp import Ramp
 
 PARAMS = ('duty', 'swing_height', 'body_height', 'stance_width', 'foot_forward', 'reach_x',
           'reach_y', 'max_yaw_step', 'step_length', 'moving', 'swing_apex', 'body_pitch')
@@ -86,13 +86,11 @@ class LegOutput:
         self._sign, self._zero = profile.sign, profile.zero
         self.gait = gait
         self.overrides = {}                          # OVERRIDES name -> value (> 0)
-        self._src = self._dst = self.shape_vector(gait)
-        self._window = self.window
-        self._progress = self.window                 # no switch in progress
-        self._f_from = self._f_to = float(stride_frequency)
-        self._f_progress = self.ramp_strides
-        self._cmd_from = self._cmd_to = None         # None: the gait's own step forward
-        self._cmd_progress = self.ramp_strides
+        # the ramps, in strides: the shaping, the stride frequency and the command (None:
+        # the gait's own step forward)
+        self._shape = Ramp.held(self.shape_vector(gait), self.window, smooth=True)
+        self._freq = Ramp.held(float(stride_frequency), self.ramp_strides)
+        self._cmd = Ramp.held(None, self.ramp_strides)
         self.clamped_total = 0
         self.unreachable_total = 0
 
@@ -130,9 +128,8 @@ class LegOutput:
             else:
                 self.overrides.pop(name, None)
         now = self.current_shape()
-        left = max(self._window - self._progress, 0.0)
-        self._src, self._dst = now, self.shape_vector(self.gait, like=now)
-        self._progress, self._window = 0.0, max(left, self.ramp_strides)
+        self._shape.retarget(self.shape_vector(self.gait, like=now),
+                             max(self._shape.remaining, self.ramp_strides), start=now)
 
     def _vector(self, s):
         height = s.body_height if s.body_height is not None else self.profile.body_height
@@ -140,12 +137,8 @@ class LegOutput:
                          s.reach[0], s.reach[1], s.max_yaw_step, s.step_length, 1.0,
                          s.swing_apex, s.body_pitch])
 
-    def _shapes(self, progress):
-        w = smoothstep(progress / self._window)[:, None]
-        return (1.0 - w) * self._src + w * self._dst
-
     def current_shape(self):
-        return self._shapes(np.array([self._progress]))[0]
+        return self._shape.value
 
     def switch(self, gait, window=None):
         """Blend to ``gait``'s shaping over ``window`` strides (default: the ``window``
@@ -154,16 +147,14 @@ class LegOutput:
         if gait == self.gait:
             return False
         now = self.current_shape()
-        self._src = now
-        self._dst = self.shape_vector(gait, like=now)
-        self._progress = 0.0
-        self._window = float(window) if window is not None else self.window
+        self._shape.retarget(self.shape_vector(gait, like=now),
+                             window if window is not None else self.window, start=now)
         self.gait = gait
         return True
 
     @property
     def switching(self):
-        return self._progress < self._window
+        return not self._shape.done
 
     def set_command(self, vx=None, vy=0.0, wz=0.0, ramp=True):
         """Command a body velocity (m/s, m/s, rad/s); ``vx=None``: the gait's own step
@@ -172,36 +163,33 @@ class LegOutput:
         cmd = None if vx is None else (float(vx), float(vy), float(wz))
         if cmd is not None and not np.all(np.isfinite(cmd)):
             raise ValueError(f'command velocity must be finite, got {cmd!r}')
-        self._cmd_from = self._command_now() if ramp else cmd
-        self._cmd_to = cmd
-        self._cmd_progress = 0.0 if ramp else self.ramp_strides
+        self._cmd = (Ramp(self._command_now(), cmd, self.ramp_strides) if ramp else
+                     Ramp.held(cmd, self.ramp_strides))
 
     def _command_now(self):
         """The command ramp's present value as a velocity triple or None."""
-        r = min(self._cmd_progress / self.ramp_strides, 1.0)
-        if r >= 1.0 or self._cmd_from == self._cmd_to:
-            return self._cmd_to
-        if self._cmd_from is None or self._cmd_to is None:
+        ramp = self._cmd
+        r = ramp.weight
+        if r >= 1.0 or ramp.start == ramp.end:
+            return ramp.end
+        if ramp.start is None or ramp.end is None:
             # mixing the gait's own step with a velocity: freeze the mix as a velocity
             f = self.stride_frequency
             step = self.current_shape()[_I['step_length']]
-            a = (step * f, 0.0, 0.0) if self._cmd_from is None else self._cmd_from
-            b = (step * f, 0.0, 0.0) if self._cmd_to is None else self._cmd_to
+            a = (step * f, 0.0, 0.0) if ramp.start is None else ramp.start
+            b = (step * f, 0.0, 0.0) if ramp.end is None else ramp.end
         else:
-            a, b = self._cmd_from, self._cmd_to
+            a, b = ramp.start, ramp.end
         return tuple((1.0 - r) * x + r * y for x, y in zip(a, b))
 
     @property
     def stride_frequency(self):
-        r = min(self._f_progress / self.ramp_strides, 1.0)
-        return (1.0 - r) * self._f_from + r * self._f_to
+        return self._freq.value
 
     def set_stride_frequency(self, f):
         if not (np.isfinite(f) and f > 0.0):
             raise ValueError(f'stride frequency must be > 0, got {f!r}')
-        self._f_from = self.stride_frequency
-        self._f_to = float(f)
-        self._f_progress = 0.0
+        self._freq.retarget(float(f))
 
     def _strides(self, shapes, f, cmd_r):
         """Stride vectors (n, 3): (Sx, Sy, Syaw) a stride, limited by the reach."""
@@ -213,7 +201,7 @@ class LegOutput:
                 return np.stack([step, np.zeros(n), np.zeros(n)], axis=1)
             return np.asarray(cmd)[None, :] / f[:, None]
 
-        a, b = of(self._cmd_from), of(self._cmd_to)
+        a, b = of(self._cmd.start), of(self._cmd.end)
         s = (1.0 - cmd_r)[:, None] * a + cmd_r[:, None] * b
         duty = shapes[:, _I['duty']]
         s[:, 0] = np.clip(s[:, 0], -2.0 * shapes[:, _I['reach_x']] / duty,
@@ -238,21 +226,16 @@ class LegOutput:
         phase = np.where(np.isfinite(phase), phase, 0.0)
         rate = (np.zeros_like(phase) if phase_rate is None else
                 np.where(np.isfinite(phase_rate), np.asarray(phase_rate, dtype=float), 0.0))
-        # the ramps: stride frequency, then switch and command progress in strides
-        k = np.arange(1, n + 1)
-        f_prog = self._f_progress + k * dt * self._f_to
-        fr = np.minimum(f_prog / self.ramp_strides, 1.0)
-        f = (1.0 - fr) * self._f_from + fr * self._f_to
+        # the ramps: the stride frequency's (in strides at its target frequency), then the
+        # shaping's and the command's, in the strides the samples take
+        f_prog = self._freq.progress + np.arange(1, n + 1) * dt * self._freq.end
+        f = self._freq.value_at(f_prog)
         adv = np.cumsum(dt * f)
-        progress = self._progress + adv
-        cmd_r = np.minimum((self._cmd_progress + adv) / self.ramp_strides, 1.0)
-        shapes = self._shapes(progress)
-        strides = self._strides(shapes, f, cmd_r)
-        self._progress = min(float(progress[-1]), self._window)
-        self._cmd_progress = min(float(self._cmd_progress + adv[-1]), self.ramp_strides)
-        self._f_progress = min(float(f_prog[-1]), self.ramp_strides)
-        if self._cmd_progress >= self.ramp_strides:
-            self._cmd_from = self._cmd_to
+        shapes = self._shape.value_at(self._shape.progress + adv)
+        strides = self._strides(shapes, f, self._cmd.weight_at(self._cmd.progress + adv))
+        self._freq.move_to(f_prog[-1])
+        self._shape.advance(adv[-1])
+        self._cmd.advance(adv[-1])
         scale = None
         if self.rate_compensation and phase_rate is not None:
             # a leg whose phase runs off the beat during a switch strides longer (slow) or
@@ -301,13 +284,12 @@ class LegOutput:
         return self.targets(zeros, zeros, shapes, np.zeros((1, 3))).q[0]
 
     def save(self):
-        return (self._src.copy(), self._dst.copy(), self._progress, self._window, self.gait,
-                self._f_from, self._f_to, self._f_progress, self._cmd_from, self._cmd_to,
-                self._cmd_progress, dict(self.overrides))
+        return (self._shape.save(), self._freq.save(), self._cmd.save(), self.gait,
+                dict(self.overrides))
 
     def restore(self, saved):
-        (src, dst, self._progress, self._window, self.gait, self._f_from, self._f_to,
-         self._f_progress, self._cmd_from, self._cmd_to, self._cmd_progress,
-         overrides) = saved
-        self._src, self._dst = src.copy(), dst.copy()
+        shape, freq, cmd, self.gait, overrides = saved
+        self._shape.restore(shape)
+        self._freq.restore(freq)
+        self._cmd.restore(cmd)
         self.overrides = dict(overrides)
