@@ -2,10 +2,13 @@
 
 position = offset + amplitude * signal, velocity = its time derivative. A change of an
 amplitude or offset is not applied at once (that would jump): the value moves linearly to
-the new target over ``ramp_strides`` strides.
+the new target over ``ramp_strides`` strides (a ``Ramp`` in seconds, at the stride
+frequency of the change).
 """
 
 import numpy as np
+
+from cpg_ros.rhythm.ramp import Ramp
 
 FIELDS = ('hip_amplitude', 'hip_offset', 'knee_amplitude', 'knee_offset')
 
@@ -15,71 +18,82 @@ class SetpointMap:
                  knee_offset=0.0, ramp_strides=1.0):
         self.legs = int(legs)
         self.ramp_strides = float(ramp_strides)
-        self.value = np.array([hip_amplitude, hip_offset, knee_amplitude, knee_offset], float)
-        self.target = self.value.copy()
-        self.slope = np.zeros(4)      # per second, while ramping
+        self.ramps = [Ramp.held(float(v)) for v in (hip_amplitude, hip_offset,
+                                                    knee_amplitude, knee_offset)]
+        self.value = np.array([r.value for r in self.ramps])   # as FIELDS, now
+        self.slope = np.zeros(4)      # their rates, per second (0 unless ramping)
         self.position = np.zeros(2 * self.legs)
         self.velocity = np.zeros(2 * self.legs)
 
     def set(self, name, value, stride_frequency):
         """Aim ``name`` (one of ``FIELDS``) at ``value``, reached in ``ramp_strides``."""
         i = FIELDS.index(name)
-        self.target[i] = float(value)
-        duration = self.ramp_strides / max(stride_frequency, 1e-9)
-        self.slope[i] = (self.target[i] - self.value[i]) / duration
+        self.ramps[i].retarget(float(value), self.ramp_strides / max(stride_frequency, 1e-9))
+        self._present(i)
 
     @property
     def ramping(self):
-        return bool(np.any(self.slope))
+        return not all(r.done for r in self.ramps)
+
+    def _present(self, i):
+        r = self.ramps[i]
+        self.value[i], self.slope[i] = r.value, r.rate_at(r.progress)
 
     def advance(self, dt):
-        if not np.count_nonzero(self.slope):  # not ramping
-            return
-        step = self.slope * dt
-        left = self.target - self.value
-        done = np.abs(step) >= np.abs(left)
-        self.value = np.where(done, self.target, self.value + step)
-        self.slope[done] = 0.0
+        for i, r in enumerate(self.ramps):
+            if not r.done:
+                r.advance(dt)
+                self._present(i)
 
     def apply(self, signal, rate):
         """``signal``, ``rate``: (2, legs) normalised x/y and their time derivatives.
         Fills ``position`` and ``velocity``, interleaved hip, knee per leg."""
-        pos, vel = self.position, self.velocity
-        amp, off = self.value[0::2, None], self.value[1::2, None]  # (hip, knee) columns
-        p = pos.reshape(self.legs, 2).T   # views: p[0] = pos[0::2] (hips), p[1] = knees
-        v = vel.reshape(self.legs, 2).T
-        np.multiply(signal, amp, out=p)
-        p += off
-        np.multiply(rate, amp, out=v)
-        if np.count_nonzero(self.slope):  # ramping: d/dt (offset + amplitude * signal)
-            v += self.slope[0::2, None] * signal
-            v += self.slope[1::2, None]
-        return pos, vel
+        p = self.position.reshape(self.legs, 2).T   # views: p[0] = hips, p[1] = knees
+        v = self.velocity.reshape(self.legs, 2).T
+        slope = self.slope[:, None] if self.ramping else None
+        _fill(p, v, signal, rate, self.value[:, None], slope)
+        return self.position, self.velocity
 
     def run(self, signal, rate, dt):
         """For each of n samples, ``advance(dt)`` then ``apply``: ``signal``, ``rate`` (n, 2,
-        legs) -> positions and velocities (n, 2 legs), hip, knee per leg. Without a ramp, all
-        samples at once."""
+        legs) -> positions and velocities (n, 2 legs), hip, knee per leg."""
         n = signal.shape[0]
         pos = np.empty((n, self.legs, 2))
         vel = np.empty((n, self.legs, 2))
-        if np.count_nonzero(self.slope):   # ramping: sample by sample
-            for i in range(n):
-                self.advance(dt)
-                p, v = self.apply(signal[i], rate[i])
-                pos[i].reshape(-1)[:] = p
-                vel[i].reshape(-1)[:] = v
-            return pos.reshape(n, 2 * self.legs), vel.reshape(n, 2 * self.legs)
-        amp, off = self.value[0::2, None], self.value[1::2, None]
-        p = pos.transpose(0, 2, 1)         # views (n, 2, legs)
-        np.multiply(signal, amp, out=p)
-        p += off
-        np.multiply(rate, amp, out=vel.transpose(0, 2, 1))
+        value, slope = self.value[:, None], None
+        moving = [i for i, r in enumerate(self.ramps) if not r.done]
+        if n and moving:
+            value = np.repeat(value[None], n, axis=0)       # (n, 4, 1)
+            slope = np.repeat(self.slope[None, :, None], n, axis=0)
+            steps = np.full(n + 1, float(dt))
+            for i in moving:
+                r = self.ramps[i]
+                steps[0] = r.progress
+                progress = np.add.accumulate(steps)[1:]      # added up as ``advance`` does
+                value[:, i, 0] = r.value_at(progress)
+                slope[:, i, 0] = r.rate_at(progress)
+                r.move_to(progress[-1])
+                self._present(i)
+        _fill(pos.transpose(0, 2, 1), vel.transpose(0, 2, 1), signal, rate, value, slope)
         return pos.reshape(n, 2 * self.legs), vel.reshape(n, 2 * self.legs)
 
     def save(self):
-        return self.value.copy(), self.target.copy(), self.slope.copy()
+        return tuple(r.save() for r in self.ramps)
 
     def restore(self, saved):
-        value, target, slope = saved
-        self.value, self.target, self.slope = value.copy(), target.copy(), slope.copy()
+        for i, (r, s) in enumerate(zip(self.ramps, saved)):
+            r.restore(s)
+            self._present(i)
+
+
+def _fill(p, v, signal, rate, value, slope):
+    """p = offset + amplitude * signal and v = its time derivative, (..., 2, legs) views of
+    the interleaved output, from ``value`` and ``slope`` (..., 4, 1, as ``FIELDS``; slope
+    None: not ramping)."""
+    amp, off = value[..., 0::2, :], value[..., 1::2, :]   # (hip, knee) rows
+    np.multiply(signal, amp, out=p)
+    p += off
+    np.multiply(rate, amp, out=v)
+    if slope is not None:   # ramping: d/dt (offset + amplitude * signal)
+        v += slope[..., 0::2, :] * signal
+        v += slope[..., 1::2, :]
