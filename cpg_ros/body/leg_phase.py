@@ -19,6 +19,8 @@ switch from it) holds its phase with rate 0: no NaN.
 
 import numpy as np
 
+from cpg_ros.rhythm.pattern_generator import normalisation
+
 TWO_PI = 2.0 * np.pi
 
 
@@ -64,8 +66,7 @@ class PhaseMap:
     def from_cycle(cls, cycle, bins=2048):
         """The map of a ``LimitCycle`` (cell 1's waveform, normalised by the cycle's
         ranges as ``PatternGenerator.output`` does)."""
-        mid = 0.5 * (cycle.lo + cycle.hi)
-        half = np.maximum(0.5 * (cycle.hi - cycle.lo), 1e-12)
+        mid, half = normalisation(cycle.lo, cycle.hi)
         w = cycle.waveform()
         u = (w[:, 0] - mid[0]) / half[0]
         v = (w[:, 1] - mid[1]) / half[1]
@@ -99,8 +100,8 @@ def normalise(states, lo, hi, legs, derivatives=None):
     states = np.atleast_2d(np.asarray(states, dtype=float))
     n, size = states.shape
     cells = size // 2
-    mid = (0.5 * (np.asarray(lo) + np.asarray(hi)))[:2, None]
-    half = np.maximum(0.5 * (np.asarray(hi) - np.asarray(lo)), 1e-12)[:2, None]
+    mid, half = normalisation(lo, hi)
+    mid, half = mid[:2, None], half[:2, None]
     u = (states.reshape(n, 2, cells)[:, :, :legs] - mid) / half
     if derivatives is None:
         return u, None

@@ -286,9 +286,8 @@ class PatternGenerator:
         norm = self._norm
         if self.transition is None and norm is not None and norm[0] is self.shape:
             return norm[1], norm[2]
-        lo, hi = self.ranges()
-        mid = 0.5 * (hi + lo)[:, None]
-        half = np.maximum(0.5 * (hi - lo), 1e-12)[:, None]
+        mid, half = normalisation(*self.ranges())
+        mid, half = mid[:, None], half[:, None]
         if self.transition is None:
             self._norm = (self.shape, mid, half)
         return mid, half
@@ -301,6 +300,13 @@ class PatternGenerator:
         u = self.z.reshape(self.dim, self.cells)[:, :legs]
         du = self.derivative().reshape(self.dim, self.cells)[:, :legs]
         return (u - mid) / half, du / half
+
+
+def normalisation(lo, hi):
+    """(mid, half): the centre and the half-width (at least 1e-12) of the ranges ``lo`` ..
+    ``hi`` of the cell variables, which a normalised signal puts at 0 and +-1."""
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    return 0.5 * (lo + hi), np.maximum(0.5 * (hi - lo), 1e-12)
 
 
 def _built(network):
