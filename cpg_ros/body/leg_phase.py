@@ -20,6 +20,7 @@ switch from it) holds its phase with rate 0: no NaN.
 import numpy as np
 
 from cpg_ros.rhythm.pattern_generator import normalisation
+from cpg_ros.rhythm.ramp import Ramp
 
 TWO_PI = 2.0 * np.pi
 
@@ -86,12 +87,28 @@ class PhaseMap:
     def lookup(self, angle):
         """Phase in cycles (about [0, 1)) and d phase / d angle at ``angle`` (rad,
         [0, 2 pi))."""
-        pos = angle / self.step
-        i = np.clip(pos.astype(np.intp), 0, self.bins - 1)
-        f = pos - i
-        ph = self.table[i] * (1.0 - f) + self.table[i + 1] * f
-        sl = self.slope[i] * (1.0 - f) + self.slope[i + 1] * f
-        return ph, sl
+        return _at((self.table, self.slope), *_cell(angle, self.bins))
+
+
+def _cell(angle, bins):
+    """The cell i of a uniform grid of ``bins`` cells over a turn that holds ``angle``
+    (rad, [0, 2 pi)), and the fraction f of the cell below it."""
+    pos = angle / (TWO_PI / bins)
+    i = np.clip(pos.astype(np.intp), 0, bins - 1)
+    return i, pos - i
+
+
+def _at(tables, i, f):
+    """Tables on that grid (bins + 1 points) at cell i, fraction f: linearly interpolated,
+    a tuple."""
+    return tuple(t[i] * (1.0 - f) + t[i + 1] * f for t in tables)
+
+
+def _blended(a, b, w):
+    """Two (phase, slope) pairs blended with weight ``w`` (0: ``a``, 1: ``b``), the phase
+    the short way round the cycle."""
+    (pa, sa), (pb, sb) = a, b
+    return pa + w * (np.mod(pb - pa + 0.5, 1.0) - 0.5), (1.0 - w) * sa + w * sb
 
 
 def normalise(states, lo, hi, legs, derivatives=None):
@@ -122,8 +139,8 @@ class LegPhase:
         self.legs = int(legs)
         self.min_radius = float(min_radius)
         first = self.maps.get(gait) or PhaseMap.uniform()
-        self._src = self._dst = (first.table, first.slope)
-        self._weight = 1.0
+        # the blend of two maps' (table, slope), its progress the switch's weight (0..1)
+        self._blend = Ramp.held((first.table, first.slope))
         self.gait = gait
         self.reset()
 
@@ -132,18 +149,13 @@ class LegPhase:
         self.raw = None          # (legs,): the last raw phase, unwrapped
         self.phase = None        # (legs,): the last phase given (raw, clamped)
 
-    def _blend(self, w):
-        (ta, sa), (tb, sb) = self._src, self._dst
-        return ta + w * (np.mod(tb - ta + 0.5, 1.0) - 0.5), (1.0 - w) * sa + w * sb
-
     def switch(self, gait):
         """The map moves to ``gait``'s (from the blend in use now) with the weights given
         to ``update``: the generator's switch weight, 0 at its start, 1 at its end."""
-        now = self._blend(self._weight)
-        self._src = now
+        blend = self._blend
+        now = _blended(blend.start, blend.end, blend.weight)
         pmap = self.maps.get(gait)
-        self._dst = (pmap.table, pmap.slope) if pmap is not None else now
-        self._weight = 0.0
+        blend.retarget((pmap.table, pmap.slope) if pmap is not None else now, start=now)
         self.gait = gait
 
     def instantaneous(self, value, rate=None, weight=None):
@@ -157,21 +169,15 @@ class LegPhase:
         r2 = u * u + v * v
         valid = np.isfinite(r2) & (r2 >= self.min_radius * self.min_radius)
         ang = np.where(valid, cell_angle(u, v), 0.0)
-        step = TWO_PI / (self._dst[0].size - 1)
-        pos = ang / step
-        i = np.clip(pos.astype(np.intp), 0, self._dst[0].size - 2)
-        f = pos - i
-        (ta, sa), (tb, sb) = self._src, self._dst
-        ph = tb[i] * (1.0 - f) + tb[i + 1] * f
-        sl = sb[i] * (1.0 - f) + sb[i + 1] * f
-        if weight is not None and ta is not tb:
-            w = np.clip(np.asarray(weight, dtype=float), 0.0, 1.0).reshape(-1, 1)
-            pa = ta[i] * (1.0 - f) + ta[i + 1] * f
-            ph = pa + w * (np.mod(ph - pa + 0.5, 1.0) - 0.5)
-            sl = (1.0 - w) * (sa[i] * (1.0 - f) + sa[i + 1] * f) + w * sl
-            self._weight = float(w[-1, 0])
+        blend = self._blend
+        i, f = _cell(ang, blend.end[0].size - 1)
+        ph, sl = _at(blend.end, i, f)
+        if weight is not None and blend.start is not blend.end:
+            w = blend.weight_at(np.asarray(weight, dtype=float)).reshape(-1, 1)
+            ph, sl = _blended(_at(blend.start, i, f), (ph, sl), w)
+            blend.move_to(w[-1, 0])
         elif weight is None:
-            self._weight = 1.0
+            blend.move_to(blend.length)
         ph = np.mod(ph, 1.0)
         if rate is None:
             return ph, np.zeros_like(ph), valid
@@ -222,10 +228,11 @@ class LegPhase:
     def save(self):
         return (None if self.raw is None else self.raw.copy(),
                 None if self.phase is None else self.phase.copy(),
-                self._src, self._dst, self._weight, self.gait)
+                self._blend.save(), self.gait)
 
     def restore(self, saved):
-        raw, phase, self._src, self._dst, self._weight, self.gait = saved
+        raw, phase, blend, self.gait = saved
+        self._blend.restore(blend)
         self.raw = None if raw is None else raw.copy()
         self.phase = None if phase is None else phase.copy()
 
