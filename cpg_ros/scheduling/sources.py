@@ -44,6 +44,10 @@ class SignalSource:
     def save(self):
         return self.generator.save(), self.setpoints.save()
 
+    def restore(self, saved):
+        self.generator.restore(saved[0])
+        self.setpoints.restore(saved[1])
+
     def compute(self, dt, n):
         samples = batching.run(self.generator, dt, n)
         pos, vel = self.setpoints.run(samples.value, samples.rate, dt)
@@ -74,21 +78,7 @@ class SignalSource:
         self.generator.add(name, gait, cycle)
 
     def rehearse(self, dt):
-        """A switch to every other gait, two samples each, then everything put back (see
-        ``Lookahead.rehearse``)."""
-        gen, sp = self.generator, self.setpoints
-        saved, sp_saved = gen.save(), sp.save()
-        counters = (gen.resets, gen.skipped_periods, gen.diverged)
-        for name in gen.available():
-            if name == gen.gait:
-                continue
-            gen.switch(name)
-            samples = batching.run(gen, dt, 2)
-            sp.run(samples.value, samples.rate, dt)
-            batching.resume(gen, saved, samples, 1)
-            gen.restore(saved)
-        sp.restore(sp_saved)
-        gen.resets, gen.skipped_periods, gen.diverged = counters
+        rehearse(self, self.generator, dt)
 
 
 class RobotSource:
@@ -104,6 +94,9 @@ class RobotSource:
 
     def save(self):
         return self.locomotion.save()
+
+    def restore(self, saved):
+        self.locomotion.restore(saved)
 
     def compute(self, dt, n):
         b = self.locomotion.run(dt, n)
@@ -142,14 +135,19 @@ class RobotSource:
         self.locomotion.add(name, gait, cycle)
 
     def rehearse(self, dt):
-        """A switch to every other gait, two samples each, then everything put back."""
-        loco = self.locomotion
-        gen = loco.generator
-        saved = loco.save()
-        counters = (gen.resets, gen.skipped_periods, gen.diverged)
-        for name in gen.available():
-            if name != gen.gait:
-                loco.switch(name)
-                loco.run(dt, 2)
-                loco.restore(saved)
-        gen.resets, gen.skipped_periods, gen.diverged = counters
+        rehearse(self, self.locomotion.generator, dt)
+
+
+def rehearse(source, generator, dt):
+    """A switch of ``source`` to every other gait of its ``generator``, two samples ``dt``
+    apart and the return to the first of them each (what the lookahead does before acting
+    on a change), then everything put back, the generator's counters too (see
+    ``Lookahead.rehearse``)."""
+    saved = source.save()
+    counters = (generator.resets, generator.skipped_periods, generator.diverged)
+    for name in generator.available():
+        if name != generator.gait:
+            source.switch(name)
+            source.resume(saved, source.compute(dt, 2), 1)
+            source.restore(saved)
+    generator.resets, generator.skipped_periods, generator.diverged = counters
