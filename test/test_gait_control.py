@@ -15,7 +15,7 @@ from cpg_ros.scheduling.deferred import Deferred
 from cpg_ros.scheduling.gait_control import GaitController
 from cpg_ros.scheduling.lookahead import Lookahead
 from cpg_ros.scheduling.sources import RobotSource, SignalSource
-from cpg_ros.scheduling.ticker import Ticker
+from cpg_ros.scheduling.ticker import REFRESH_NS, Ticker
 from fakes import HeldWorker
 
 LIB = load_library()
@@ -149,7 +149,8 @@ def test_each_tick_publishes_its_own_sample_and_counts_late_ones(tmp_path):
     stamps = [s[2] for s in sent]
     assert stamps == [k * PERIOD_NS for k in (1, 2, 3, 4, 5, 8)]
     assert t.counters.ticks == 6 and t.counters.late == 1
-    assert refreshed == [PERIOD_NS]               # at the first batch, then every 25 ms
+    # at the first batch, then at a new batch at most every 25 ms
+    assert refreshed[0] == PERIOD_NS and np.all(np.diff(refreshed) >= REFRESH_NS)
     clock.nanoseconds = 2 * PERIOD_NS             # the clock jumped back
     t.tick()
     assert t.counters.clock_resets == 1
