@@ -12,7 +12,7 @@ for leg counts without stored gaits, the designs made at start, checked against 
    leg count is there). All at 1000 Hz. Two times from just before ``Popen``, both on
    ``time.monotonic`` (CLOCK_MONOTONIC, the same clock in every process): *first tick*,
    printed by the process at its first timer callback (cpg_node through a wrapper that
-   prints at the first ``_tick``: the node ready to publish), and *received*, the first
+   prints at the first tick: the node ready to publish), and *received*, the first
    message at ``_recorder.py``, subscribed before the process starts. The second includes
    DDS discovery, which here takes either about 0.01 s or about 3 s more, at random (a
    missed initial announcement waits for the periodic one; the same for every variant),
@@ -43,13 +43,18 @@ sys.path.insert(0, benchlib.ROOT)    # this tree's cpg_ros, as the nodes it star
 NODE = r'''
 import sys, time
 import cpg_ros.ros.cpg_node as m
-tick, seen = m.CpgNode._tick, []
+try:        # this tree: the timer calls the node's Ticker.tick; a baseline: CpgNode._tick
+    import cpg_ros.scheduling.ticker as tk
+    owner, attr = tk.Ticker, 'tick'
+except ImportError:
+    owner, attr = m.CpgNode, '_tick'
+tick, seen = getattr(owner, attr), []
 def first(self):
     if not seen:
         seen.append(1)
         print(f'TICK {time.monotonic():.6f}', flush=True)
     tick(self)
-m.CpgNode._tick = first
+setattr(owner, attr, first)
 sys.argv = ['cpg_node'] + sys.argv[1:]
 sys.exit(m.main())
 '''

@@ -5,9 +5,9 @@ executor callback and of the calls inside them, and the gaps between ticks.
 [--baseline DIR] [--top K]``
 
 cpg_node (4 legs, 1000 Hz) runs as a process through a wrapper that times (``perf_counter``)
-its ``_tick``, its gait service callbacks and the calls they make (parameter callbacks,
-``set_parameters``, the switch, ``_publish_gait``, the log call inside ``_apply_gait`` or
-the deferred queue, ``Lookahead._fill``) and the garbage collector's runs, and writes them
+its tick (``Ticker.tick``), its gait service callbacks and the calls they make (parameter
+callbacks, ``set_parameters``, the switch, ``~/gait``'s publish, the log calls of the
+deferred queue, ``Lookahead._fill``) and the garbage collector's runs, and writes them
 at exit; a subscriber listens on ``~/joint_setpoints``. This process makes the calls:
 ``--gaits`` one after another, 0.5 s apart, starting 2 s after the node is up (the first is
 the node's first switch), or with ``--rate-calls N`` N calls a second for 4 s (walk and trot
@@ -48,7 +48,16 @@ def wrap(obj, name, key=None):
 for n in ('_tick', '_on_set_parameters', '_after_set_parameters', '_apply_gait', '_switch',
           '_sync_gait', '_publish_gait', '_rewind', '_publish_diagnostics', '_poll',
           '_refresh'):
-    wrap(m.CpgNode, n)
+    wrap(m.CpgNode, n)        # the names of this tree's node, or a baseline's
+try:
+    import cpg_ros.scheduling.ticker as tk, cpg_ros.scheduling.gait_control as gcm
+    import cpg_ros.ros.gait_interface as gi
+    wrap(tk.Ticker, 'tick', '_tick')
+    wrap(gcm.GaitController, 'request', '_switch')
+    wrap(gi.GaitInterface, 'changed', '_sync_gait')
+    wrap(gi.GaitInterface, 'publish', '_publish_gait')
+except ImportError:
+    pass
 try:
     import cpg_ros.scheduling.deferred as d
     wrap(d.Deferred, 'run_one', 'deferred item')
@@ -66,13 +75,18 @@ for mod in ('cpg_ros.scheduling.lookahead', 'cpg_ros.lookahead'):
         pass
 import cpg_ros.rhythm.pattern_generator as pg
 wrap(pg.PatternGenerator, 'switch', 'generator.switch')
-gs = m.CpgNode._gait_service
+try:
+    import cpg_ros.ros.gait_interface as gi
+    owner, attr = gi.GaitInterface, 'service'
+except ImportError:
+    owner, attr = m.CpgNode, '_gait_service'
+gs = getattr(owner, attr)
 def gait_service(self, name):
     cb = gs(self, name)
     def w(req, resp):
         t = pc(); r = cb(req, resp); ev.append(('service callback', t, pc())); return r
     return w
-m.CpgNode._gait_service = gait_service
+setattr(owner, attr, gait_service)
 gcs = []
 gc.callbacks.append(lambda phase, info: gcs.append((phase, info['generation'], pc())))
 def report():

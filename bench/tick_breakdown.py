@@ -1,4 +1,4 @@
-"""Where a tick of the running node goes: thread CPU per tick of each part of ``_tick``.
+"""Where a tick of the running node goes: thread CPU per tick of each part of the tick.
 
 ``python bench/tick_breakdown.py [--rounds R] [--seconds S] [--baseline DIR]
 [--per-leg-topics false] [--leg-listeners] [--quick]``
@@ -45,23 +45,31 @@ def on_configure(self, state):
     if ahead is not None:
         wrap(ahead, 'sample', 'sample')
         wrap(ahead, 'prefetch', 'batch')
-        wrap(self, '_refresh', 'refresh')
+        ticker = getattr(self, 'ticker', None)
+        wrap(ticker if ticker is not None else self, 'refresh' if ticker else '_refresh',
+             'refresh')
     else:  # code from before the lookahead
         wrap(self.generator, 'advance', 'advance')
         wrap(self.generator, 'output', 'output')
         wrap(self.setpoints, 'apply', 'apply')
-    topics = getattr(self, 'topics', None)   # SetpointTopics, or the older attributes
+    outputs = getattr(self, 'outputs', None)
+    topics = outputs.topics if outputs is not None else getattr(self, 'topics', None)
     wrap(topics.all if topics else self.setpoint_pub, 'publish', 'publish all-legs')
     for p in (topics.legs if topics else getattr(self, 'leg_pubs', [])):
         wrap(p, 'publish', 'publish per-leg')
     return r
 m.CpgNode.on_configure = on_configure
-tick = m.CpgNode._tick
+try:        # this tree: the timer calls the node's Ticker.tick; a baseline: CpgNode._tick
+    import cpg_ros.scheduling.ticker as tk
+    owner, attr = tk.Ticker, 'tick'
+except ImportError:
+    owner, attr = m.CpgNode, '_tick'
+tick = getattr(owner, attr)
 def timed(self):
     c = time.thread_time()
     tick(self)
     d = acc.setdefault('tick', [0.0, 0]); d[0] += time.thread_time() - c; d[1] += 1
-m.CpgNode._tick = timed
+setattr(owner, attr, timed)
 def report():
     n = max(acc.get('tick', [0, 1])[1], 1)
     with open(os.environ['CPG_TICK_OUT'], 'w') as fh:

@@ -92,7 +92,7 @@ def test_a_service_call_leaves_log_status_and_parameter_for_after_the_tick(held)
     assert held.spin_until(lambda: 'trot' in node.generator.cycles)
     node.later.warming.join(60.0)      # the logging warmed up in the background
     held.spin_until(lambda: not node.later)
-    res = node._gait_service('trot')(Trigger.Request(), Trigger.Response())
+    res = node.gait_io.service('trot')(Trigger.Request(), Trigger.Response())
     assert res.success and res.message == 'walk -> trot'
     assert node.generator.gait == 'trot' and node.generator.switching
     assert node.get_parameter('gait').value == 'walk' and len(node.later) == 2

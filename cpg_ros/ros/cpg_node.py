@@ -18,9 +18,6 @@ from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
-from rclpy.parameter import Parameter
-from std_msgs.msg import String
-from std_srvs.srv import Trigger
 
 from cpg_ros.body.locomotion import Locomotion
 from cpg_ros.body.robot_profile import ProfileError, load_profile
@@ -35,10 +32,10 @@ from cpg_ros.scheduling.sources import RobotSource, SignalSource
 from cpg_ros.scheduling.ticker import TickCounters, Ticker
 from cpg_ros.ros.controller_outputs import Outputs, command_index
 from cpg_ros.ros.executor import run_node
+from cpg_ros.ros.gait_interface import GaitInterface
 from cpg_ros.ros.node_parameters import BASE, default_gait, legs_spec, node_specs
 from cpg_ros.ros.node_status import generator_status
 from cpg_ros.ros.parameters import ConfigError, declare, refusal
-from cpg_ros.ros.qos import LATCHED
 from cpg_ros.ros.robot_io import OVERRIDE_PARAMS, CommandInput
 
 POLL_S = 0.05     # how often arrived limit cycles are taken over while some are missing
@@ -87,7 +84,7 @@ class CpgNode(LifecycleNode):
         self.later = Deferred(self.get_logger())    # what callbacks leave for after a tick
         self.gaits = GaitController(
             CycleSupply(first(jobs, start)), library, self.legs, designed, values['gait'],
-            values['design_timeout'], self.later, self._gait_changed,
+            values['design_timeout'], self.later, lambda: self.gait_io.changed(),
             gaits_file_given=bool(base['gaits_file']))
         if designed:
             self.get_logger().info(
@@ -98,13 +95,10 @@ class CpgNode(LifecycleNode):
         self.refusal = None     # why the node could not configure (autostart exits with it)
         self.steady_clock = Clock(clock_type=ClockType.STEADY_TIME)
         self.counters = TickCounters()
-        self.gait_pub = self.create_publisher(String, '~/gait', LATCHED)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.diag_timer = self.create_timer(1.0, self._publish_diagnostics,
                                             clock=self.steady_clock)
-        self.gait_services = [
-            self.create_service(Trigger, f'~/set_gait/{name}', self._gait_service(name))
-            for name in self.gait_names]
+        self.gait_io = GaitInterface(self, self.gaits, self.gait_names, self.later)
         self.commands = (CommandInput(self, self._command, values['cmd_vel_timeout'])
                          if self.profile else None)
         self._poll_timer = None
@@ -168,29 +162,6 @@ class CpgNode(LifecycleNode):
             self._rewind()
             self.source.set_command(vx, vy, wz)
 
-    def _gait_changed(self):
-        """(Deferred) the gait's target may have changed: the ``gait`` parameter follows
-        it (its event), then ``~/gait`` (one more item for after a tick)."""
-        target = self.gaits.target
-        if self.get_parameter('gait').value != target:
-            self.set_parameters([Parameter('gait', Parameter.Type.STRING, target)])
-        self.later.call(self._publish_gait)
-
-    def _publish_gait(self):
-        self.gait_pub.publish(String(data=self.gaits.running or self.gaits.target))
-
-    def _gait_service(self, name):
-        def callback(request, response):
-            if not self.active:
-                response.success = False
-                response.message = f'{self.get_name()} is not active'
-                return response
-            why = self.gaits.refusal(name) if name != self.gaits.target else ''
-            response.success = not why
-            response.message = why or self.gaits.request(name)
-            return response
-        return callback
-
     # -- start-up --------------------------------------------------------------------
 
     def _start(self):
@@ -243,7 +214,7 @@ class CpgNode(LifecycleNode):
         self.ticker = Ticker(self._tick_clock(), self.lookahead, self.outputs.publish,
                              self.gaits, self._refresh, self.later, robot=bool(self.profile),
                              counters=self.counters, after=self.outputs.after)
-        self._publish_gait()
+        self.gait_io.publish()
         return TransitionCallbackReturn.SUCCESS
 
     def _make_source(self, gaits, cycles, gait):
