@@ -15,8 +15,9 @@ millipede_8, millipede_20, millipede_40, gym_ant):
    the initial heading), body lengths a stride, sideways speed, heading drift (deg, end /
    largest), largest roll and pitch (deg, after the warm-up), measured duty factor (foot
    contacts; mean over legs, and the smallest and largest leg), fell (base below the
-   profile's fall height or tilt beyond 60 deg: the time), ``acc``: base above 0.16 m and
-   tilt within 40 deg all along (the Go2's acceptance limits; '-' for the others),
+   profile's fall height or tilt beyond its fall tilt, 60 deg: the time), ``acc``: base
+   above the profile's ``accept_height`` and tilt within its ``accept_tilt`` all along
+   (the Go2's: 0.16 m and 40 deg),
    ``track``: the joints' RMS distance from their position targets (rad), the real-time
    factor of the offline loop (simulated / wall seconds, one core, model building
    included), and the goal where there is one (PASS / MISS):
@@ -70,7 +71,7 @@ FORWARD = (0.0, None)
 
 def plan(profile, quick):
     """The gait rows of a robot: [(gait, f, goal, kp, kd)]; kp / kd 'profile' or numbers."""
-    name, legs = profile.name, profile.n_legs
+    name, legs = profile.name, profile.body.n_legs
     gaits = list(load_library().gaits(legs))
     if name == 'unitree_go2':
         rows = ACCEPT + (QUICK_EXTRA if quick else EXTRA)
@@ -96,10 +97,10 @@ def plan(profile, quick):
 
 def commands_for(profile, quick):
     """(label, gait, f, cmd, check) rows of the command table."""
-    turn = (lambda r: (r['yaw_rate'] >= 0.25 and not r['fell'], 'yaw rate >= 0.25'))
-    back = (lambda r: (r['speed'] < -0.05 and not r['fell'], 'moves backward'))
-    left = (lambda r: (r['lateral_speed'] > 0.03 and not r['fell'], 'moves left'))
-    slow_back = (lambda r: (r['speed'] < -0.01 and not r['fell'], 'moves backward'))
+    turn = (lambda r: (r.yaw_rate >= 0.25 and not r.fell, 'yaw rate >= 0.25'))
+    back = (lambda r: (r.speed < -0.05 and not r.fell, 'moves backward'))
+    left = (lambda r: (r.lateral_speed > 0.03 and not r.fell, 'moves left'))
+    slow_back = (lambda r: (r.speed < -0.01 and not r.fell, 'moves backward'))
     if profile.name == 'unitree_go2':
         rows = [('turn left (wz 0.5)', 'trot', 2.0, (0.0, 0.0, 0.5), turn),
                 ('backward (vx -0.2)', 'trot', 2.0, (-0.2, 0.0, 0.0), back)]
@@ -120,8 +121,8 @@ def commands_for(profile, quick):
     if profile.name == 'gym_ant':
         return [('turn left (wz 0.5)', 'trot', 1.0, (0.0, 0.0, 0.5), turn),
                 ('backward (vx -0.2)', 'trot', 1.0, (-0.2, 0.0, 0.0), back)]
-    if profile.n_legs == 20 and not quick:
-        turn_slow = (lambda r: (r['yaw_rate'] >= 0.05 and not r['fell'], 'yaw rate >= 0.05'))
+    if profile.body.n_legs == 20 and not quick:
+        turn_slow = (lambda r: (r.yaw_rate >= 0.05 and not r.fell, 'yaw rate >= 0.05'))
         return [('turn left (wz 0.2)', 'wave_3', 1.0, (0.0, 0.0, 0.2), turn_slow),
                 ('backward (vx -0.04)', 'wave_3', 1.0, (-0.04, 0.0, 0.0), slow_back)]
     return []
@@ -132,38 +133,33 @@ def _f(v, fmt='.3f'):
 
 
 def _fell(r):
-    return f"at {r['fell_at']:.2f}s" if r['fell'] else 'no'
+    return f"at {r.fell_at:.2f}s" if r.fell else 'no'
 
 
 def _gains(kp, kd):
     return 'prof' if kp == 'profile' else f'{kp:g}/{kd:g}'
 
 
-def _acc(profile, r):
-    """The Go2's acceptance limits (base above 0.16 m, tilt within 40 deg): for it only."""
-    return str(r['accepted']) if profile.name == 'unitree_go2' else '-'
-
-
 def gait_row(profile, gait, f, seconds, goal, kp='profile', kd='profile'):
     r = simulate(profile, gait, f, seconds, kp=kp, kd=kd)
-    duty = list(r['duty'].values())
+    duty = list(r.duty.values())
     verdict = ''
     if goal is not None:
         least, heading = goal
-        ok = (r['bl_per_stride'] >= least if least > 0 else r['speed'] > 0.0) and not r['fell']
+        ok = (r.bl_per_stride >= least if least > 0 else r.speed > 0.0) and not r.fell
         if heading is not None:
-            ok = ok and abs(r['heading_drift']) < heading
+            ok = ok and abs(r.heading_drift) < heading
         if profile.name == 'unitree_go2':
-            ok = ok and r['accepted']
+            ok = ok and r.accepted
         what = f'>= {least}' if least > 0 else 'forward'
         verdict = f"{'PASS' if ok else 'MISS'} ({what})"
-    rtf = r['seconds'] / r['wall']
-    print(f"{profile.name:12} {gait:14} {f:4.1f} {_gains(kp, kd):>7} {_f(r['speed']):>7} "
-          f"{_f(r['bl_per_stride']):>6} {_f(r['lateral_speed']):>7} "
-          f"{r['heading_drift']:+6.1f}/{r['max_heading_drift']:5.1f} "
-          f"{r['max_roll']:5.1f} {r['max_pitch']:5.1f} {np.mean(duty):5.2f} "
-          f"{min(duty):4.2f}-{max(duty):4.2f} {_fell(r):>9} {_acc(profile, r):5} "
-          f"{r['tracking_rms']:5.3f} {rtf:5.1f} {verdict}", flush=True)
+    rtf = r.seconds / r.wall
+    print(f"{profile.name:12} {gait:14} {f:4.1f} {_gains(kp, kd):>7} {_f(r.speed):>7} "
+          f"{_f(r.bl_per_stride):>6} {_f(r.lateral_speed):>7} "
+          f"{r.heading_drift:+6.1f}/{r.max_heading_drift:5.1f} "
+          f"{r.max_roll:5.1f} {r.max_pitch:5.1f} {np.mean(duty):5.2f} "
+          f"{min(duty):4.2f}-{max(duty):4.2f} {_fell(r):>9} {str(r.accepted):5} "
+          f"{r.tracking_rms:5.3f} {rtf:5.1f} {verdict}", flush=True)
     return r
 
 
@@ -171,10 +167,10 @@ def command_row(profile, label, gait, f, seconds, cmd, check):
     r = simulate(profile, gait, f, seconds, cmd_vel=cmd, kp='profile', kd='profile')
     ok, what = check(r)
     print(f"{profile.name:12} {label:22} {gait:11} {f:4.1f} cmd {str(cmd):17} "
-          f"fwd {_f(r['speed']):>6} side {_f(r['lateral_speed']):>6} path "
-          f"{_f(r['path_speed']):>5} m/s  yaw rate {_f(r['yaw_rate']):>6} rad/s  "
-          f"heading {r['heading_drift']:+7.1f}  tilt {r['max_tilt']:4.1f}  fell {_fell(r):>9} "
-          f"acc {str(r['accepted']):5} {'PASS' if ok else 'MISS'} ({what})", flush=True)
+          f"fwd {_f(r.speed):>6} side {_f(r.lateral_speed):>6} path "
+          f"{_f(r.path_speed):>5} m/s  yaw rate {_f(r.yaw_rate):>6} rad/s  "
+          f"heading {r.heading_drift:+7.1f}  tilt {r.max_tilt:4.1f}  fell {_fell(r):>9} "
+          f"acc {str(r.accepted):5} {'PASS' if ok else 'MISS'} ({what})", flush=True)
     return r
 
 
@@ -182,28 +178,30 @@ def sequence_row(profile, f, each):
     switches = [(g, each * i) for i, g in enumerate(SEQUENCE) if i > 0]
     r = simulate(profile, SEQUENCE[0], f, each * len(SEQUENCE), switches=switches,
                  kp='profile', kd='profile')
-    segs = ' '.join(f"{s['gait']} {_f(s['bl_per_stride'], '.2f')}" for s in r['segments'])
-    print(f"{profile.name:12} f {f:3.1f}  fell {_fell(r):>9}  acc {str(r['accepted']):5} "
-          f"tilt {r['max_tilt']:4.1f}  heading {r['heading_drift']:+6.1f}  BL/stride: {segs}  "
-          f"{'PASS' if not r['fell'] else 'MISS'}", flush=True)
+    segs = ' '.join(f"{s.gait} {_f(s.bl_per_stride, '.2f')}" for s in r.segments)
+    print(f"{profile.name:12} f {f:3.1f}  fell {_fell(r):>9}  acc {str(r.accepted):5} "
+          f"tilt {r.max_tilt:4.1f}  heading {r.heading_drift:+6.1f}  BL/stride: {segs}  "
+          f"{'PASS' if not r.fell else 'MISS'}", flush=True)
     return r
 
 
 def switch_matrix(profile, f, each):
-    names = list(load_library().gaits(profile.n_legs))
+    names = list(load_library().gaits(profile.body.n_legs))
     rows, falls, strict = [], 0, 0
     for a, b in itertools.permutations(names, 2):
         r = simulate(profile, a, f, 2 * each, switches=[(b, each)], kp='profile',
                      kd='profile')
-        s = r['segments']
-        falls += r['fell']
-        strict += not r['accepted']
-        print(f"{a:>6} -> {b:<6} fell {_fell(r):>9}  acc {str(r['accepted']):5} "
-              f"tilt {r['max_tilt']:4.1f}  BL/stride {_f(s[0]['bl_per_stride'], '.2f')} -> "
-              f"{_f(s[1]['bl_per_stride'], '.2f')}  heading {r['heading_drift']:+6.1f}",
+        s = r.segments
+        falls += r.fell
+        strict += not r.accepted
+        print(f"{a:>6} -> {b:<6} fell {_fell(r):>9}  acc {str(r.accepted):5} "
+              f"tilt {r.max_tilt:4.1f}  BL/stride {_f(s[0].bl_per_stride, '.2f')} -> "
+              f"{_f(s[1].bl_per_stride, '.2f')}  heading {r.heading_drift:+6.1f}",
               flush=True)
         rows.append(r)
-    print(f'switches: {len(rows)}, falls {falls}, outside the 0.16 m / 40 deg limits {strict}')
+    crit = profile.criteria
+    print(f'switches: {len(rows)}, falls {falls}, outside the {crit.accept_height:g} m / '
+          f'{crit.accept_tilt:g} deg limits {strict}')
     return rows
 
 
@@ -212,7 +210,7 @@ def cost(profile, repeats=400):
     switch, and the parts of a steady batch (the library's first two gaits for the legs;
     trot and walk for a quadruped)."""
     out = {}
-    legs = profile.n_legs
+    legs = profile.body.n_legs
     names = list(load_library().gaits(legs))
     a, b = ('trot', 'walk') if legs == 4 else (names[0], names[1])
     for label, switching in ((f'steady {a}', False), (f'switch {a}->{b}', True)):
@@ -249,10 +247,11 @@ def robot_section(profile, args, seconds):
     """Every table of one robot; returns its results."""
     results = {'robot': profile.name, 'seconds': seconds}
     quick = args.quick
-    print(f'\n######## {profile.name}: {profile.n_legs} legs, {profile.mass:g} kg, body length '
-          f'{profile.body_length:g} m ########')
+    body = profile.body
+    print(f'\n######## {profile.name}: {body.n_legs} legs, {body.mass:g} kg, body length '
+          f'{body.body_length:g} m ########')
     print(f'== gaits ({seconds:g} s each; PD gains: prof = the profile\'s, kp '
-          f'{_gain(profile.kp)}, kd {_gain(profile.kd)}; 2 ms) ==')
+          f'{_gain(profile.controller.kp)}, kd {_gain(profile.controller.kd)}; 2 ms) ==')
     print(f"{'robot':12} {'gait':14} {'f':>4} {'kp/kd':>7} {'m/s':>7} {'BL/st':>6} "
           f"{'side':>7} {'heading':>12} {'roll':>5} {'pitch':>5} {'duty':>5} {'min-max':>9} "
           f"{'fell':>9} {'acc':5} {'track':>5} {'RTF':>5} goal")
@@ -263,7 +262,7 @@ def robot_section(profile, args, seconds):
         print('\n== commands ==')
         results['commands'] = [command_row(profile, label, g, f, seconds, cmd, check)
                                for label, g, f, cmd, check in rows]
-    if profile.n_legs == 4:
+    if profile.body.n_legs == 4:
         print('\n== sequence ' + ' -> '.join(SEQUENCE) + ', 4 s each ==')
         results['sequence'] = [sequence_row(profile, f, 4.0)
                                for f in ((1.5,) if quick else (1.5, 2.0))]
@@ -271,7 +270,7 @@ def robot_section(profile, args, seconds):
             print('\n== all ordered switches at 1.5 strides/s, 4 s of A then 4 s of B ==')
             results['switches'] = switch_matrix(profile, 1.5, 4.0)
     print(f'\n== cost of Locomotion.run(0.001, 25): one batch of 25 samples, '
-          f'{profile.n_legs} legs ==')
+          f'{profile.body.n_legs} legs ==')
     c = cost(profile, 100 if quick else 400)
     for k, v in c.items():
         print(f'{k:34} {v:8.0f} us')
@@ -282,6 +281,13 @@ def robot_section(profile, args, seconds):
 def _gain(values):
     v = np.asarray(values, dtype=float)
     return f'{v.flat[0]:g}' if np.all(v == v.flat[0]) else f'{v.min():g}..{v.max():g}'
+
+
+def _plain(o):
+    """JSON of a run's metrics and of numpy values."""
+    if hasattr(o, 'as_dict'):
+        return dict(o.as_dict(), wall=o.wall)
+    return o.tolist() if hasattr(o, 'tolist') else str(o)
 
 
 def main(argv=None):
@@ -307,8 +313,7 @@ def main(argv=None):
     print(f'\n(bench wall time {time.perf_counter() - t0:.0f} s)')
     if args.json:
         with open(args.json, 'w', encoding='utf-8') as fh:
-            json.dump(results, fh, indent=1, default=lambda o: o.tolist()
-                      if hasattr(o, 'tolist') else str(o))
+            json.dump(results, fh, indent=1, default=_plain)
 
 
 if __name__ == '__main__':

@@ -94,8 +94,8 @@ def run(args, rtf, script):
             'cpu_node': 100.0 * (cpu1[0] - cpu0[0]) / span,
             'cpu_sim': 100.0 * (cpu1[1] - cpu0[1]) / span,
             'setpoints_per_sim_s': result['setpoints'] / max(result['sim'], 1e-9),
-            'bl_per_stride': speed / args.stride_frequency / profile.body_length,
-            'fell': min(z for _, _, z in odom) < profile.fall_height}
+            'bl_per_stride': speed / args.stride_frequency / profile.body.body_length,
+            'fell': min(z for _, _, z in odom) < profile.criteria.fall_height}
 
 
 def main(argv=None):

@@ -554,10 +554,10 @@ def _sim_inputs(args):
     except ProfileError as exc:
         raise CliError(str(exc)) from None
     lib = _library(args)
-    names = lib.names(profile.n_legs)
+    names = lib.names(profile.body.n_legs)
     for name in [args.gait] + [g for g, _ in args.switch]:
         if name not in names:
-            raise CliError(f'no gait {name!r} for {profile.n_legs} legs ({profile.name}) in '
+            raise CliError(f'no gait {name!r} for {profile.body.n_legs} legs ({profile.name}) in '
                            f'{lib.path} (available: {", ".join(names)})')
     for g, t in args.switch:
         if t >= args.seconds:
@@ -573,22 +573,23 @@ def _num(value, spec):
 
 def _print_sim(profile, r, kp, kd):
     f = r['stride_frequency']
-    fell = (f"at {r['fell_at']:.2f} s (base below {profile.fall_height:g} m or tilt beyond "
-            f"60 deg)" if r['fell'] else 'no')
+    crit = profile.criteria
+    fell = (f"at {r['fell_at']:.2f} s (base below {crit.fall_height:g} m or tilt beyond "
+            f"{crit.fall_tilt:g} deg)" if r['fell'] else 'no')
     print(f"{profile.name}: {r['gait']} at {f:g} strides/s for {r['seconds']:g} s (PD kp "
           f"{_gain_text(kp)}, kd {_gain_text(kd)}; 2 ms physics); measured from "
           f"{r['measured_from']:.2f} s")
     print(f"  forward speed   {_num(r['speed'], '+.3f')} m/s = {_num(r['bl_per_stride'], '+.3f')}"
-          f" body lengths a stride (body length {profile.body_length:g} m)")
+          f" body lengths a stride (body length {profile.body.body_length:g} m)")
     print(f"  sideways drift  {_num(r['lateral_speed'], '+.3f')} m/s "
           f"({_num(r['lateral_drift'], '+.3f')} m)")
     print(f"  heading drift   {r['heading_drift']:+.1f} deg (largest "
           f"{r['max_heading_drift']:.1f}; yaw rate {_num(r['yaw_rate'], '+.3f')} rad/s)")
     print(f"  largest roll    {r['max_roll']:.1f} deg, pitch {r['max_pitch']:.1f} deg")
     print('  duty factor from the foot contacts (commanded), front pair on top, left | right:')
-    names = profile.leg_names()
+    names = profile.body.leg_names()
     w = max(len(n) for n in names)
-    for p in reversed(range(profile.n_legs // 2)):
+    for p in reversed(range(profile.body.n_legs // 2)):
         cells = [f"{names[k]:>{w}} {r['duty'][names[k]]:.2f} "
                  f"({r['duty_commanded'][names[k]]:.2f})" for k in (2 * p, 2 * p + 1)]
         print('   ' + ' | '.join(cells))
@@ -617,17 +618,17 @@ def cmd_sim(args):
     kp_v, kd_v = gains(profile, kp, kd)
     if args.png:
         render.picture(profile, r, args.png)
-    out = {k: v for k, v in r.items() if k not in ('trace', 'snapshots', 'wall')}
+    out = r.as_dict()
     out.update(kp=_finite(kp_v[0] if np.all(kp_v == kp_v[0]) else kp_v),
                kd=_finite(kd_v[0] if np.all(kd_v == kd_v[0]) else kd_v),
-               body_length=profile.body_length, legs=profile.n_legs, png=args.png)
+               body_length=profile.body.body_length, legs=profile.body.n_legs, png=args.png)
     if args.json:
         print(json.dumps(_finite(out)))
     else:
-        _print_sim(profile, r, kp_v, kd_v)
+        _print_sim(profile, out, kp_v, kd_v)
         if args.png:
             print(f'wrote {args.png}')
-    return 1 if r['fell'] else 0
+    return 1 if r.fell else 0
 
 
 SUBCOMMANDS = {

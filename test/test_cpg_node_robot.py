@@ -55,10 +55,10 @@ def test_the_robots_joints_and_legs(rig):
     fl = rig.collect(JointState, rig.ns + '/legs/FL', 100)
     ph = rig.collect(Float64MultiArray, rig.ns + '/leg_phases', 100)
     assert rig.spin_until(lambda: len(sp) > 50 and len(fl) > 10 and len(ph) > 50, 30.0)
-    assert list(sp[-1].name) == GO2.joint_names()
+    assert list(sp[-1].name) == GO2.body.joint_names()
     assert list(fl[-1].name) == ['FL_hip_joint', 'FL_thigh_joint', 'FL_calf_joint']
     assert len(sp[-1].position) == len(sp[-1].velocity) == 12
-    lo, hi = GO2.lower.reshape(-1), GO2.upper.reshape(-1)
+    lo, hi = GO2.body.lower.reshape(-1), GO2.body.upper.reshape(-1)
     for m in sp:
         q = np.array(m.position)
         assert np.all(np.isfinite(q)) and np.all(q >= lo - 1e-12) and np.all(q <= hi + 1e-12)
@@ -112,7 +112,7 @@ def test_leg_phases_run_on_through_a_switch_and_give_the_profiles_duty_factors(r
         return np.array(out)
 
     rig.spin_for(1.5)                       # the standing start's blend
-    assert np.allclose(duty_over(5), GO2.gait_shape('trot').duty, atol=0.01)
+    assert np.allclose(duty_over(5), GO2.shaping.gait_shape('trot').duty, atol=0.01)
     assert rig.call(Trigger, f'{rig.ns}/set_gait/walk').success
     del ph[:]
     assert rig.spin_until(lambda: len(ph) >= 3 * 400 / FREQ, 60.0)   # through the switch
@@ -126,7 +126,7 @@ def test_leg_phases_run_on_through_a_switch_and_give_the_profiles_duty_factors(r
     assert np.max((steps - median) / elapsed) < 0.02
     assert np.mean(steps) > 0.25 * FREQ / 400        # and it runs on
     rig.spin_for(1.0)
-    assert np.allclose(duty_over(5), GO2.gait_shape('walk').duty, atol=0.01)
+    assert np.allclose(duty_over(5), GO2.shaping.gait_shape('walk').duty, atol=0.01)
 
 
 def test_cmd_vel_steers_ramps_and_times_out(rig):
@@ -191,7 +191,7 @@ def test_bad_commands_are_dropped(rig):
 def test_shaping_parameters_ramp_and_are_bounded_by_the_profile(rig):
     node = rig.node
     d = node.describe_parameter('body_height').floating_point_range[0]
-    assert d.from_value == 0.0 and d.to_value == pytest.approx(GO2.leg_reach(), abs=1e-3)
+    assert d.from_value == 0.0 and d.to_value == pytest.approx(GO2.body.leg_reach(), abs=1e-3)
     bad = node.set_parameters([Parameter('body_height', value=2.0)])[0]
     assert not bad.successful and 'body_height' in bad.reason and '2.0' in bad.reason
     sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
@@ -215,7 +215,7 @@ def test_stand_holds_the_stance_pose(rig):
     assert rig.spin_until(lambda: len(sp) > 50, 30.0)
     q = np.array([m.position for m in sp])
     assert np.ptp(q, axis=0).max() < 1e-6                  # it holds
-    pose = GO2.stance_pose(GO2.gait_shape('walk'))          # at the walk's height
+    pose = GO2.body.stance_pose(GO2.shaping.gait_shape('walk'))    # at the walk's height
     assert np.allclose(q[-1], pose.reshape(-1), atol=2e-3)
     assert np.allclose([m.velocity for m in sp], 0.0, atol=1e-9)
 

@@ -48,14 +48,14 @@ def test_it_starts_in_the_stance_on_the_ground_and_publishes(sim):
     clock = sim.collect(Clock, '/clock', 100)
     assert sim.spin_until(lambda: len(js) > 20 and len(od) > 20 and len(ct) > 20, 30.0)
     assert sim.spin_until(lambda: sim.node.sim_time > 1.5, 60.0)    # settled on its feet
-    assert clock and list(js[-1].name) == GO2.joint_names()
+    assert clock and list(js[-1].name) == GO2.body.joint_names()
     # the stance, sagging under the robot's weight by what kp 100 allows (about 0.05 rad)
-    assert np.allclose(js[-1].position, GO2.stance_pose().reshape(-1), atol=0.1)
+    assert np.allclose(js[-1].position, GO2.body.stance_pose().reshape(-1), atol=0.1)
     z = od[-1].pose.pose.position.z
-    assert abs(z - GO2.body_height) < 0.03              # standing at the profile's height
+    assert abs(z - GO2.body.stance.body_height) < 0.03     # standing at the profile's height
     forces = np.array(ct[-1].data)
-    assert forces.shape == (4,) and np.all(forces > 0.1 * GO2.mass * 9.81 / 4)
-    assert forces.sum() == pytest.approx(GO2.mass * 9.81, rel=0.15)   # carrying its weight
+    assert forces.shape == (4,) and np.all(forces > 0.1 * GO2.body.mass * 9.81 / 4)
+    assert forces.sum() == pytest.approx(GO2.body.mass * 9.81, rel=0.15)   # carrying its weight
     assert not sim.node.fallen and sim.node.targets.holding(sim.node.sim_time)
 
 
@@ -65,13 +65,13 @@ def test_bad_setpoints_are_dropped_and_the_physics_stays_finite(sim):
     on stepping; then a good setpoint is taken."""
     pub = sim.probe.create_publisher(JointState, '/fuzz/joint_setpoints', 10)
     rng = np.random.default_rng(11)
-    names = GO2.joint_names()
+    names = GO2.body.joint_names()
     sent = 0
     for k in range(300):
         m = JointState()
         kind = k % 5
         m.name = list(names)
-        m.position = list(GO2.stance_pose().reshape(-1))
+        m.position = list(GO2.body.stance_pose().reshape(-1))
         if kind == 0:
             m.name[int(rng.integers(12))] = 'tail_joint'
         elif kind == 1:
@@ -98,7 +98,7 @@ def test_bad_setpoints_are_dropped_and_the_physics_stays_finite(sim):
     assert np.all(np.isfinite(q)) and np.all(np.isfinite(qd)) and np.all(np.isfinite(tau))
     t0 = node.sim_time
     assert sim.spin_until(lambda: node.sim_time > t0 + 0.2, 30.0)       # still stepping
-    good = JointState(name=names, position=list(GO2.stance_pose().reshape(-1)))
+    good = JointState(name=names, position=list(GO2.body.stance_pose().reshape(-1)))
     pub.publish(good)
     assert sim.spin_until(lambda: node.targets.accepted == 1, 30.0)
 
@@ -113,7 +113,7 @@ def test_reset_puts_it_back(sim):
     res = sim.call(Trigger, '/cpg_sim_test/reset')
     assert res.success and not node.fallen and node.resets == 1
     pos, _ = node.world.base()
-    assert abs(pos[0]) < 1e-3 and pos[2] > GO2.fall_height     # back at the origin
+    assert abs(pos[0]) < 1e-3 and pos[2] > GO2.criteria.fall_height     # back at the origin
 
 
 def start(argv):
@@ -164,8 +164,8 @@ def test_cpg_node_walks_the_simulated_go2_in_simulated_time():
     finally:
         h.close()
         codes = [stop(p) for p in (sim, node)]
-    assert x1 - x0 > GO2.body_length, (x0, x1)
-    assert min(zs) > GO2.fall_height
+    assert x1 - x0 > GO2.body.body_length, (x0, x1)
+    assert min(zs) > GO2.criteria.fall_height
     # tracking: each joint state against the setpoint in force at its stamp
     ts = np.array([m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec for m in sp])
     q_set = np.array([m.position for m in sp])

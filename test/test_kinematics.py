@@ -13,7 +13,7 @@ GO2 = load_profile('unitree_go2')
 
 
 def go2_leg():
-    return GO2.kinematics()
+    return GO2.body.kinematics()
 
 
 def hexapod_leg():
@@ -29,8 +29,8 @@ def random_joints(rng, n, lo, hi):
 def test_mammal_fk_ik_round_trip_over_the_workspace():
     leg = go2_leg()
     rng = np.random.default_rng(1)
-    lo = np.array(GO2.lower)
-    hi = np.array(GO2.upper)
+    lo = np.array(GO2.body.lower)
+    hi = np.array(GO2.body.upper)
     lo[:, 1], hi[:, 1] = -1.2, 2.5        # the thigh's useful range (the foot below the hip)
     q = random_joints(rng, 4000, lo, hi)
     # the IK's branch: the foot below the hip pitch joint in the leg's plane

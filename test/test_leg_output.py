@@ -29,14 +29,14 @@ def test_measured_duty_factor_is_the_profiles(name):
     loco = Locomotion(GO2, name, f, start='gait')
     stance = np.concatenate([loco.run(dt, 400).targets.stance for _ in range(4)])
     duty = stance.mean(axis=0)
-    assert np.all(np.abs(duty - GO2.gait_shape(name).duty) < 0.01)
+    assert np.all(np.abs(duty - GO2.shaping.gait_shape(name).duty) < 0.01)
 
 
 def test_stance_is_a_straight_line_back_at_constant_speed_and_swing_lifts():
     out = LegOutput(GO2, 'trot', 1.0)
-    shape = GO2.gait_shape('trot')
+    shape = GO2.shaping.gait_shape('trot')
     tg = synthetic(out, 1.0, 0.001, 3000)
-    feet = GO2.stance_feet(shape)
+    feet = GO2.body.stance_feet(shape)
     for j in range(4):
         st = tg.stance[:, j]
         p = tg.foot[:, j]
@@ -98,9 +98,9 @@ def test_stand_holds_the_stance_pose():
     out = LegOutput(GO2, 'stand', 1.0)
     rng = np.random.default_rng(0)
     tg = out.run(rng.uniform(0, 5, (200, 4)), rng.uniform(0, 3, (200, 4)), 0.01)
-    pose = GO2.stance_pose()
+    pose = GO2.body.stance_pose()
     assert np.allclose(tg.q, pose, atol=1e-9) and np.all(tg.qd == 0.0)
-    assert np.allclose(tg.foot, GO2.stance_feet(), atol=1e-12)
+    assert np.allclose(tg.foot, GO2.body.stance_feet(), atol=1e-12)
     # a running gait switched to stand ends there too (after the window), and stays
     loco = Locomotion(GO2, 'walk', 1.0, start='gait')
     steady = np.abs(np.diff(loco.run(0.01, 100).targets.q, axis=0)).max()
@@ -149,7 +149,7 @@ def test_negative_command_walks_backward_and_the_reach_limits_the_step():
     assert np.allclose(tg.foot_velocity[tg.stance][:, 0], 0.2)
     out.set_command(50.0, ramp=False)
     tg = synthetic(out, 1.5, 0.002, 500)
-    shape = GO2.gait_shape('trot')
+    shape = GO2.shaping.gait_shape('trot')
     assert np.allclose(tg.stride[:, 0], 2 * shape.reach[0] / shape.duty)
     assert np.all(np.isfinite(tg.q))
 
@@ -213,7 +213,7 @@ def test_never_nan():
     phase = np.array([[np.nan, np.inf, -np.inf, 1e300]] * 3)
     tg = out.run(phase, phase, 0.01)
     assert np.all(np.isfinite(tg.q)) and np.all(np.isfinite(tg.qd))
-    assert np.all(tg.q >= GO2.lower) and np.all(tg.q <= GO2.upper)
+    assert np.all(tg.q >= GO2.body.lower) and np.all(tg.q <= GO2.body.upper)
     with pytest.raises(ValueError):
         out.set_command(np.nan)
 
@@ -224,8 +224,8 @@ def test_targets_respect_the_joint_limits_and_count_clamps():
     shapes[:, 2] = 0.05                       # the body 5 cm above the ground: too low
     tg = out.targets(np.linspace(0, 1, 200).reshape(50, 4), np.ones((50, 4)), shapes,
                      np.zeros((50, 3)))
-    assert tg.clamped > 0 and np.all(tg.q <= GO2.upper) and np.all(tg.q >= GO2.lower)
-    assert np.all(tg.qd[(tg.q == GO2.upper) | (tg.q == GO2.lower)] == 0.0)
+    assert tg.clamped > 0 and np.all(tg.q <= GO2.body.upper) and np.all(tg.q >= GO2.body.lower)
+    assert np.all(tg.qd[(tg.q == GO2.body.upper) | (tg.q == GO2.body.lower)] == 0.0)
 
 
 def test_a_batch_equals_one_sample_at_a_time():

@@ -17,41 +17,41 @@ with open(profiles_dir() / 'unitree_go2.yaml', encoding='utf-8') as fh:
 
 def test_go2_legs_in_cell_order_with_the_robots_joint_names():
     assert 'unitree_go2' in available()
-    assert GO2.leg_names() == ['RL', 'RR', 'FL', 'FR']      # cells 1..4
-    assert GO2.joint_names()[:3] == ['RL_hip_joint', 'RL_thigh_joint', 'RL_calf_joint']
-    assert GO2.joint_names()[9:] == ['FR_hip_joint', 'FR_thigh_joint', 'FR_calf_joint']
-    assert [leg.left for leg in GO2.legs] == [True, False, True, False]
-    assert np.allclose(GO2.lower[:, 1], [-0.524, -0.524, -1.571, -1.571])   # hind, fore
-    assert np.allclose(GO2.upper[:, 1], [4.538, 4.538, 3.491, 3.491])
-    assert np.allclose(GO2.torque, [[23.7, 23.7, 45.43]] * 4)
-    assert np.allclose(GO2.kp, 100.0) and np.allclose(GO2.kd, 2.0)
+    assert GO2.body.leg_names() == ['RL', 'RR', 'FL', 'FR']      # cells 1..4
+    assert GO2.body.joint_names()[:3] == ['RL_hip_joint', 'RL_thigh_joint', 'RL_calf_joint']
+    assert GO2.body.joint_names()[9:] == ['FR_hip_joint', 'FR_thigh_joint', 'FR_calf_joint']
+    assert [leg.left for leg in GO2.body.legs] == [True, False, True, False]
+    assert np.allclose(GO2.body.lower[:, 1], [-0.524, -0.524, -1.571, -1.571])   # hind, fore
+    assert np.allclose(GO2.body.upper[:, 1], [4.538, 4.538, 3.491, 3.491])
+    assert np.allclose(GO2.controller.torque, [[23.7, 23.7, 45.43]] * 4)
+    assert np.allclose(GO2.controller.kp, 100.0) and np.allclose(GO2.controller.kd, 2.0)
 
 
 def test_go2_sign_conventions():
-    kin = GO2.kinematics()
-    feet = GO2.stance_feet()
-    q_mid = GO2.to_robot(kin.ik(feet)[0])
+    kin = GO2.body.kinematics()
+    feet = GO2.body.stance_feet()
+    q_mid = GO2.body.to_robot(kin.ik(feet)[0])
     # the standing pose: thigh about 0.9, calf about -1.8 (bent knee: negative)
     assert np.all(np.abs(q_mid[:, 1] - 0.9) < 0.1) and np.all(q_mid[:, 2] < -1.5)
     # a foot moving back along the ground (stance) makes the thigh angle grow
-    back = GO2.to_robot(kin.ik(feet - [0.05, 0.0, 0.0])[0])
-    front = GO2.to_robot(kin.ik(feet + [0.05, 0.0, 0.0])[0])
+    back = GO2.body.to_robot(kin.ik(feet - [0.05, 0.0, 0.0])[0])
+    front = GO2.body.to_robot(kin.ik(feet + [0.05, 0.0, 0.0])[0])
     assert np.all(back[:, 1] > q_mid[:, 1]) and np.all(front[:, 1] < q_mid[:, 1])
     # a positive abduction moves the foot to +y (outward on the left legs)
     q = np.tile([0.2, 0.9, -1.8], (4, 1))
     dy = kin.fk(q)[:, 1] - kin.fk(q * [0, 1, 1])[:, 1]
     assert np.all(dy > 0.0)
     # lifting the foot bends the knee further (more negative calf)
-    up = GO2.to_robot(kin.ik(feet + [0.0, 0.0, 0.05])[0])
+    up = GO2.body.to_robot(kin.ik(feet + [0.0, 0.0, 0.05])[0])
     assert np.all(up[:, 2] < q_mid[:, 2])
 
 
 def test_stance_feet_under_the_hips():
-    feet = GO2.stance_feet()
-    hip_y = np.array([leg.origin[1] + leg.lateral for leg in GO2.legs])
-    assert np.allclose(feet[:, 0], [leg.origin[0] for leg in GO2.legs])
+    feet = GO2.body.stance_feet()
+    hip_y = np.array([leg.origin[1] + leg.lateral for leg in GO2.body.legs])
+    assert np.allclose(feet[:, 0], [leg.origin[0] for leg in GO2.body.legs])
     assert np.allclose(feet[:, 1], hip_y)
-    assert np.allclose(feet[:, 2], -GO2.body_height + GO2.foot_radius)
+    assert np.allclose(feet[:, 2], -GO2.body.stance.body_height + GO2.body.foot_radius)
 
 
 def broken(path, value):
@@ -116,9 +116,9 @@ def test_missing_file_and_bad_yaml(tmp_path):
 
 
 def test_gait_shapes_override_the_defaults():
-    walk = GO2.gait_shape('walk')
+    walk = GO2.shaping.gait_shape('walk')
     assert walk.duty == RAW['gaits']['walk']['duty']
-    assert GO2.gait_shape('no_such_gait') == GO2.shaping
+    assert GO2.shaping.gait_shape('no_such_gait') == GO2.shaping.default
 
 
 # -- the other shipped profiles ------------------------------------------------------------
@@ -130,33 +130,33 @@ def test_all_shipped_profiles_load():
     assert {'unitree_go2', 'hexapod', 'millipede', 'gym_ant'} <= set(available())
     for name in available():
         prof = load_profile(name)
-        assert prof.n_legs % 2 == 0
-        assert np.all(np.isfinite(prof.stance_pose()))
-        pose = prof.stance_pose()
-        assert np.all((pose >= prof.lower - 1e-12) & (pose <= prof.upper + 1e-12)), name
+        assert prof.body.n_legs % 2 == 0
+        assert np.all(np.isfinite(prof.body.stance_pose()))
+        pose = prof.body.stance_pose()
+        assert np.all((pose >= prof.body.lower - 1e-12) & (pose <= prof.body.upper + 1e-12)), name
 
 
 def test_hexapod_legs_joints_and_sign_conventions():
-    assert HEX.leg_names() == ['LH', 'RH', 'LM', 'RM', 'LF', 'RF']
-    assert HEX.joint_names()[:3] == ['LH_coxa', 'LH_femur', 'LH_tibia']
-    assert HEX.n_joints == 3 and len(HEX.joint_names()) == 18
-    assert HEX.mass == pytest.approx(4.1) and HEX.body_length == pytest.approx(0.3)
-    kin = HEX.kinematics()
-    feet = HEX.stance_feet()
-    mid = HEX.to_robot(kin.ik(feet)[0])
-    fwd = HEX.to_robot(kin.ik(feet + [0.03, 0.0, 0.0])[0])
+    assert HEX.body.leg_names() == ['LH', 'RH', 'LM', 'RM', 'LF', 'RF']
+    assert HEX.body.joint_names()[:3] == ['LH_coxa', 'LH_femur', 'LH_tibia']
+    assert HEX.body.n_joints == 3 and len(HEX.body.joint_names()) == 18
+    assert HEX.body.mass == pytest.approx(4.1) and HEX.body.body_length == pytest.approx(0.3)
+    kin = HEX.body.kinematics()
+    feet = HEX.body.stance_feet()
+    mid = HEX.body.to_robot(kin.ik(feet)[0])
+    fwd = HEX.body.to_robot(kin.ik(feet + [0.03, 0.0, 0.0])[0])
     # a positive coxa angle swings the foot forward on both sides (mirrored servos)
     assert np.all(fwd[:, 0] > mid[:, 0])
-    assert np.allclose(HEX.sign[:, 0], [-1, 1, -1, 1, -1, 1])
+    assert np.allclose(HEX.body.sign[:, 0], [-1, 1, -1, 1, -1, 1])
     # the tibia angle: 0 at a right angle to the femur, positive folding it in
     q = np.tile([0.0, 0.3, -math.pi / 2], (6, 1))
-    assert np.allclose(HEX.to_robot(q)[:, 2], 0.0, atol=1e-4)
-    assert np.all(HEX.to_robot(q - [0, 0, 0.3])[:, 2] > 0.0)
+    assert np.allclose(HEX.body.to_robot(q)[:, 2], 0.0, atol=1e-4)
+    assert np.all(HEX.body.to_robot(q - [0, 0, 0.3])[:, 2] > 0.0)
     # lifting a foot raises the femur
-    up = HEX.to_robot(kin.ik(feet + [0.0, 0.0, 0.04])[0])
+    up = HEX.body.to_robot(kin.ik(feet + [0.0, 0.0, 0.04])[0])
     assert np.all(up[:, 1] > mid[:, 1])
     # standing: the feet 0.18 m out from the mounts, at the body height below
-    out = feet[:, :2] - np.array([leg.origin[:2] for leg in HEX.legs])
+    out = feet[:, :2] - np.array([leg.origin[:2] for leg in HEX.body.legs])
     assert np.allclose(np.hypot(out[:, 0], out[:, 1]), 0.18)
     assert np.allclose(feet[:, 2], -0.12 + 0.015)
 
@@ -165,14 +165,14 @@ def test_hexapod_shapes_every_gait_of_the_library():
     from cpg_ros.model.gaits import load_library
     lib = load_library()
     for gait in lib.gaits(6):
-        assert gait in HEX.gaits, gait
+        assert gait in HEX.shaping.gaits, gait
 
 
 def test_the_many_legged_body_by_name():
     for legs in (4, 8, 20, 40):
         prof = load_profile(f'millipede_{legs}')
-        assert prof.name == f'millipede_{legs}' and prof.n_legs == legs
-    assert load_profile('millipede').n_legs == 20           # the file's default
+        assert prof.name == f'millipede_{legs}' and prof.body.n_legs == legs
+    assert load_profile('millipede').body.n_legs == 20      # the file's default
     assert load_profile('millipede', legs=12).name == 'millipede_12'
     with pytest.raises(ProfileError, match='legs: must be an even'):
         load_profile('millipede_7')
@@ -186,17 +186,17 @@ def test_the_many_legged_body_by_name():
 
 def test_gym_ant_profile_without_its_model():
     ant = load_profile('gym_ant')
-    assert ant.leg_kind == 'yaw_pitch' and ant.n_joints == 2
-    assert ant.joint_names() == ['hip_2', 'ankle_2', 'hip_3', 'ankle_3', 'hip_1', 'ankle_1',
-                                 'hip_4', 'ankle_4']
-    assert [leg.foot_geom for leg in ant.legs] == ['right_ankle_geom', 'third_ankle_geom',
-                                                   'left_ankle_geom', 'fourth_ankle_geom']
-    assert ant.mjcf == {'package': 'gymnasium', 'file': 'envs/mujoco/assets/ant.xml'}
+    assert ant.body.leg_kind == 'yaw_pitch' and ant.body.n_joints == 2
+    assert ant.body.joint_names() == ['hip_2', 'ankle_2', 'hip_3', 'ankle_3', 'hip_1',
+                                      'ankle_1', 'hip_4', 'ankle_4']
+    assert [leg.foot_geom for leg in ant.body.legs] == [
+        'right_ankle_geom', 'third_ankle_geom', 'left_ankle_geom', 'fourth_ankle_geom']
+    assert ant.body.mjcf == {'package': 'gymnasium', 'file': 'envs/mujoco/assets/ant.xml'}
     # the fore ankles bend with a positive angle, the hind ones with a negative one
-    assert np.allclose(ant.sign[:, 1], [1, 1, -1, -1])
-    pose = ant.stance_pose()
+    assert np.allclose(ant.body.sign[:, 1], [1, 1, -1, -1])
+    pose = ant.body.stance_pose()
     assert np.all(pose[2:, 1] > 0) and np.all(pose[:2, 1] < 0)
-    assert np.allclose(ant.kp, 400.0) and np.allclose(ant.kd, 30.0)
+    assert np.allclose(ant.controller.kp, 400.0) and np.allclose(ant.controller.kd, 30.0)
 
 
 @pytest.mark.parametrize('change, words', [

@@ -17,8 +17,8 @@ def test_model_from_the_profile():
     m = sim_model.build(GO2)
     assert m.opt.timestep == pytest.approx(0.002)
     assert np.sum(m.body_mass) == pytest.approx(15.2, rel=0.01)
-    for i, leg in enumerate(GO2.legs):
-        for k, j in enumerate(leg.joints):
+    for leg, drives in zip(GO2.body.legs, GO2.controller.drives):
+        for k, (j, drive) in enumerate(zip(leg.joints, drives)):
             jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j.name)
             assert jid >= 0
             assert np.allclose(m.jnt_range[jid], [j.lower, j.upper])
@@ -26,7 +26,7 @@ def test_model_from_the_profile():
             assert np.allclose(m.jnt_axis[jid], np.multiply(axis, j.sign))
             act = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, j.name + '_motor')
             assert m.actuator_trnid[act, 0] == jid
-            assert np.allclose(m.actuator_ctrlrange[act], [-j.torque, j.torque])
+            assert np.allclose(m.actuator_ctrlrange[act], [-drive.torque, drive.torque])
         foot = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, f'{leg.name}_foot')
         assert m.geom_size[foot, 0] == pytest.approx(0.022)
         assert m.geom_friction[foot, 0] == pytest.approx(0.8)
@@ -35,7 +35,7 @@ def test_model_from_the_profile():
 def test_model_kinematics_match_the_profiles():
     world = World(GO2)
     rng = np.random.default_rng(0)
-    kin = GO2.kinematics()
+    kin = GO2.body.kinematics()
     for _ in range(5):
         q = rng.uniform([-0.5, 0.0, -2.5], [0.5, 1.5, -1.0], size=(4, 3))
         world.reset(q)
@@ -46,23 +46,23 @@ def test_model_kinematics_match_the_profiles():
 
 def test_stands_in_the_stance_pose():
     world = World(GO2)
-    pose = GO2.stance_pose()
+    pose = GO2.body.stance_pose()
     world.reset(pose)
     for _ in range(500):
         world.step(pose.reshape(-1), np.zeros(12))
     pos, quat = world.base()
-    assert 0.22 < pos[2] < GO2.body_height + 0.01
+    assert 0.22 < pos[2] < GO2.body.stance.body_height + 0.01
     assert world.contacts().all()
 
 
 def test_short_trot_moves_forward_without_falling():
     r = simulate(GO2, 'trot', 2.0, 3.0)
-    assert not r['fell'] and r['accepted']
-    assert r['bl_per_stride'] > 0.4              # the acceptance figure (0.68 in 10 s)
-    assert abs(r['lateral_speed']) < 0.05 and abs(r['heading_drift']) < 10.0
-    assert max(r['max_roll'], r['max_pitch']) < 15.0
+    assert not r.fell and r.accepted
+    assert r.bl_per_stride > 0.4              # the acceptance figure (0.68 in 10 s)
+    assert abs(r.lateral_speed) < 0.05 and abs(r.heading_drift) < 10.0
+    assert max(r.max_roll, r.max_pitch) < 15.0
     # every foot is down for about the profile's duty factor (0.7), diagonal pairs alike
-    duty = r['duty']
+    duty = r.duty
     assert all(0.55 < d < 0.9 for d in duty.values())
     assert abs(duty['RL'] - duty['RR']) < 0.05 and abs(duty['FL'] - duty['FR']) < 0.05
 
@@ -93,15 +93,16 @@ def hexapod_profile():
 def test_insect_model_kinematics_match_the_profiles():
     prof = hexapod_profile()
     world = World(prof)
-    kin = prof.kinematics()
+    kin = prof.body.kinematics()
     rng = np.random.default_rng(1)
     for _ in range(5):
         q_kin = rng.uniform([-0.5, -0.8, -2.5], [0.5, 0.8, -0.3], size=(6, 3))
-        world.reset(prof.to_robot(q_kin))        # the robot's angles, sign and zero applied
+        world.reset(prof.body.to_robot(q_kin))   # the robot's angles, sign and zero applied
         d = world.data
         body = d.geom_xpos[world.foot_geoms] - d.qpos[:3]
         assert np.allclose(body, kin.fk(q_kin), atol=1e-9)
     # and its stance pose stands
-    assert np.all(np.isfinite(prof.stance_pose()))
-    assert np.allclose(kin.fk(prof.to_kinematic(prof.stance_pose())), prof.stance_feet(),
+    assert np.all(np.isfinite(prof.body.stance_pose()))
+    body = prof.body
+    assert np.allclose(kin.fk(body.to_kinematic(body.stance_pose())), body.stance_feet(),
                        atol=1e-9)

@@ -31,14 +31,14 @@ def test_world_api_standing_go2():
     q, qd, effort = world.joint_states()
     assert q.shape == qd.shape == effort.shape == (12,)
     assert np.max(np.abs(q - q_t)) < 0.1 and np.max(np.abs(qd)) < 0.05   # the calves sag
-    assert np.all(np.abs(effort) <= GO2.torque.reshape(-1) + 1e-9)
+    assert np.all(np.abs(effort) <= GO2.controller.torque.reshape(-1) + 1e-9)
     lin, ang = world.base_twist()
     assert np.max(np.abs(lin)) < 0.01 and np.max(np.abs(ang)) < 0.05
     # standing on all four feet: the floor carries the robot's weight
     assert world.contacts().all()
     forces = world.foot_forces()
     assert forces.shape == (4,) and np.all(forces > 0)
-    assert forces.sum() == pytest.approx(GO2.mass * 9.81, rel=0.05)
+    assert forces.sum() == pytest.approx(GO2.body.mass * 9.81, rel=0.05)
     assert not world.fallen()
 
 
@@ -68,22 +68,22 @@ def test_hexapod_model_and_a_short_tripod():
     assert m.nu == 18
     # the model's joints carry the profile's signs: feet where the kinematics put them
     world = World(hexapod)
-    kin = hexapod.kinematics()
+    kin = hexapod.body.kinematics()
     rng = np.random.default_rng(3)
     q_kin = rng.uniform([-0.5, -0.8, -2.5], [0.5, 0.8, -0.3], size=(6, 3))
-    world.reset(hexapod.to_robot(q_kin))
+    world.reset(hexapod.body.to_robot(q_kin))
     d = world.data
     # (the model file has the mount directions to 6 digits)
     assert np.allclose(d.geom_xpos[world.foot_geoms] - d.qpos[:3], kin.fk(q_kin), atol=1e-6)
     r = simulate(hexapod, 'tripod', 1.5, 4.0)
-    assert not r['fell'] and r['bl_per_stride'] > 0.4
-    assert abs(r['heading_drift']) < 5.0
+    assert not r.fell and r.bl_per_stride > 0.4
+    assert abs(r.heading_drift) < 5.0
 
 
 @pytest.mark.parametrize('gait', ['wave_3', 'wave_4'])
 def test_forty_legs_walk_forward(gait):
     r = simulate(load_profile('millipede_40'), gait, 1.0, 3.0, warmup=2.0)
-    assert not r['fell'] and r['speed'] > 0.02          # 0.058 m/s in the 10 s bench runs
+    assert not r.fell and r.speed > 0.02          # 0.058 m/s in the 10 s bench runs
 
 
 @needs_gymnasium
@@ -92,21 +92,21 @@ def test_gym_ant_profile_matches_ant_xml():
     world = World(ant)
     m, d = world.model, world.data
     assert m.opt.timestep == pytest.approx(0.002)
-    for leg in ant.legs:
+    for leg in ant.body.legs:
         for j in leg.joints:
             jid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, j.name)
             assert jid >= 0, j.name
             assert np.allclose(m.jnt_range[jid], [j.lower, j.upper], atol=1e-4), j.name
     # every joint has its motor, gear 150 x control 1 = the profile's torque limit
     assert np.allclose(world.gear * m.actuator_ctrlrange[world.actuators, 1],
-                       ant.torque.reshape(-1))
+                       ant.controller.torque.reshape(-1))
     # the profile's kinematics (signs, zeros, mounts) put the feet where ant.xml does: the
     # far end of each lower leg's capsule
-    kin = ant.kinematics()
+    kin = ant.body.kinematics()
     rng = np.random.default_rng(4)
     for _ in range(5):
         q_kin = rng.uniform([-0.5, -1.2], [0.5, -0.5], size=(4, 2))
-        world.reset(ant.to_robot(q_kin))
+        world.reset(ant.body.to_robot(q_kin))
         for i, g in enumerate(world.foot_geoms):
             axis = d.geom_xmat[g].reshape(3, 3)[:, 2] * m.geom_size[g, 1]
             ends = np.array([d.geom_xpos[g] + axis, d.geom_xpos[g] - axis]) - d.qpos[:3]
@@ -118,8 +118,8 @@ def test_gym_ant_profile_matches_ant_xml():
 def test_gym_ant_trots_forward():
     ant = load_profile('gym_ant')
     r = simulate(ant, 'trot', 1.0, 5.0, kp='profile', kd='profile')
-    assert not r['fell'] and r['bl_per_stride'] > 0.3       # 0.57 in the 10 s bench run
-    assert abs(r['heading_drift']) < 10.0
+    assert not r.fell and r.bl_per_stride > 0.3       # 0.57 in the 10 s bench run
+    assert abs(r.heading_drift) < 10.0
 
 
 def test_a_missing_model_package_is_one_clear_error(tmp_path):

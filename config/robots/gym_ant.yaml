@@ -69,7 +69,14 @@ legs:
     joints: [hip_4, {name: ankle_4, sign: -1, range: [0.5236, 1.2217]}]
 stance:
   body_height: 0.5         # torso centre above the ground (ankles at 48 deg)
+# Simulation criteria (cpg_ros.sim): fallen below fall_height or beyond 60 deg of roll or
+# pitch; a run is accepted with the trunk above accept_height and within accept_tilt all
+# along. The acceptance height is 4/7 of the stance's body height for every robot: the
+# ratio of the Go2's acceptance limit, 0.16 m, to its 0.28 m stance (issue 11's acceptance
+# figures, BENCHMARKS.md section 6); the tilt limit is the Go2's 40 deg.
 fall_height: 0.27          # the torso sphere (radius 0.25) nearly on the ground
+accept_height: 0.286       # m, 4/7 x 0.5
+accept_tilt: 40.0          # deg
 shaping:
   step_length: 0.4
   swing_height: 0.08

@@ -38,6 +38,10 @@ kinematics:
   foot_radius: 0.015
   knee: -1
 link_masses: {coxa: 0.10, femur: 0.15, tibia: 0.08, foot: 0.02}
+# The generated model's joints (cpg_ros.sim.model): rotor armature (kg m^2), viscous
+# damping (N m s/rad) and dry friction (N m) of a small geared motor, the same on every
+# joint; not measured on a servo.
+joint_dynamics: {armature: 0.01, damping: 0.1, friction_loss: 0.2}
 joint_defaults:          # chain order: coxa, femur, tibia
   - {sign: 1, zero: 0.0, range: [-0.9, 0.9], torque: 8.0, kp: 100.0, kd: 2.0}
   - {sign: 1, zero: 0.0, range: [-1.2, 1.4], torque: 8.0, kp: 100.0, kd: 2.0}
@@ -70,7 +74,14 @@ legs:                    # cell order: pair 1 rearmost; in each pair the left le
 stance:
   body_height: 0.12
   reach_out: 0.18
+# Simulation criteria (cpg_ros.sim): fallen below fall_height or beyond 60 deg of roll or
+# pitch; a run is accepted with the trunk above accept_height and within accept_tilt all
+# along. The acceptance height is 4/7 of the stance's body height for every robot: the
+# ratio of the Go2's acceptance limit, 0.16 m, to its 0.28 m stance (issue 11's acceptance
+# figures, BENCHMARKS.md section 6); the tilt limit is the Go2's 40 deg.
 fall_height: 0.05
+accept_height: 0.0686      # m, 4/7 x 0.12
+accept_tilt: 40.0          # deg
 shaping:
   step_length: 0.2
   swing_height: 0.05

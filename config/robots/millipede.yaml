@@ -38,6 +38,10 @@ kinematics:
   foot_radius: 0.008
   knee: -1
 link_masses: {coxa: 0.01, femur: 0.015, tibia: 0.01, foot: 0.002}
+# The generated model's joints (cpg_ros.sim.model): rotor armature (kg m^2), viscous
+# damping (N m s/rad) and dry friction (N m) of a small geared motor, the same on every
+# joint; not measured on a servo.
+joint_dynamics: {armature: 0.01, damping: 0.1, friction_loss: 0.2}
 joint_defaults:          # chain order: coxa, femur, tibia
   - {sign: 1, zero: 0.0, range: [-0.8, 0.8], torque: 1.5, kp: 100.0, kd: 2.0}
   - {sign: 1, zero: 0.0, range: [-1.2, 1.4], torque: 1.5, kp: 100.0, kd: 2.0}
@@ -45,7 +49,14 @@ joint_defaults:          # chain order: coxa, femur, tibia
 stance:
   body_height: 0.06
   reach_out: 0.08
+# Simulation criteria (cpg_ros.sim): fallen below fall_height or beyond 60 deg of roll or
+# pitch; a run is accepted with the trunk above accept_height and within accept_tilt all
+# along. The acceptance height is 4/7 of the stance's body height for every robot: the
+# ratio of the Go2's acceptance limit, 0.16 m, to its 0.28 m stance (issue 11's acceptance
+# figures, BENCHMARKS.md section 6); the tilt limit is the Go2's 40 deg.
 fall_height: 0.025
+accept_height: 0.0343      # m, 4/7 x 0.06
+accept_tilt: 40.0          # deg
 shaping:
   step_length: 0.06
   swing_height: 0.025

@@ -24,6 +24,10 @@ link_masses:             # kg, per leg, for the generated model
   thigh: 1.152
   calf: 0.154
   foot: 0.04
+# The generated model's joints (cpg_ros.sim.model): rotor armature (kg m^2), viscous
+# damping (N m s/rad) and dry friction (N m) of a small geared motor, the same on every
+# joint; not measured on the Go2.
+joint_dynamics: {armature: 0.01, damping: 0.1, friction_loss: 0.2}
 joint_defaults:          # chain order: abduction, hip pitch (thigh), knee (calf)
   - {sign: 1, zero: 0.0, range: [-1.047, 1.047], torque: 23.7, kp: 100.0, kd: 2.0}
   - {sign: 1, zero: 0.0, range: [-1.571, 3.491], torque: 23.7, kp: 100.0, kd: 2.0}
@@ -55,7 +59,14 @@ stance:
   pose: [0.0, 0.9, -1.8]     # rad, the robot's standing joint angles (for reference)
   body_height: 0.28          # m, trunk origin above the ground
   foot_offset: [0.0, 0.0]    # m, feet (x, outward) from under the hip pitch joints
+# Simulation criteria (cpg_ros.sim): fallen below fall_height or beyond 60 deg of roll or
+# pitch; a run is accepted with the trunk above accept_height and within accept_tilt all
+# along. The acceptance height is 4/7 of the stance's body height for every robot: the
+# ratio of the Go2's acceptance limit, 0.16 m, to its 0.28 m stance (issue 11's acceptance
+# figures, BENCHMARKS.md section 6); the tilt limit is the Go2's 40 deg.
 fall_height: 0.12            # m, the trunk origin below this: fallen
+accept_height: 0.16          # m, 4/7 x 0.28 (the acceptance limit of issue 11)
+accept_tilt: 40.0            # deg
 shaping:                     # defaults for every gait (a gait entry overrides)
   step_length: 0.25          # m, body travel a stride when no velocity is commanded
   swing_height: 0.08         # m, foot lift at mid-swing

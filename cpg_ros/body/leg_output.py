@@ -34,7 +34,6 @@ import numpy as np
 from cpg_ros.model.gaits import STAND
 
 from cpg_ros.body.foot_path import foot_path
-from cpg_ros.body.robot_profile import GaitShape
 from cpg_ros.rhythm.steering import smoothstep
 
 PARAMS = ('duty', 'swing_height', 'body_height', 'stance_width', 'foot_forward', 'reach_x',
@@ -76,14 +75,14 @@ class LegOutput:
                  ramp_strides=1.0, rate_compensation=(0.5, 2.0)):
         self.profile = profile
         self.rate_compensation = rate_compensation
-        self.kin = profile.kinematics()
-        self.legs = profile.n_legs
+        body = profile.body
+        self.kin = body.kinematics()
+        self.legs = body.n_legs
         self.window, self.ramp_strides = float(window), float(ramp_strides)
-        base = GaitShape(body_height=profile.body_height, stance_width=0.0, foot_forward=0.0)
-        self._feet0 = profile.stance_feet(base)   # at the default height, no width, no shift
-        self._side = np.array([1.0 if leg.left else -1.0 for leg in profile.legs])
-        self._lower, self._upper = profile.lower, profile.upper
-        self._sign, self._zero = profile.sign, profile.zero
+        self._feet0 = body.stance_feet()   # at the stance's height, no width, no shift
+        self._side = np.array([1.0 if leg.left else -1.0 for leg in body.legs])
+        self._lower, self._upper = body.lower, body.upper
+        self._sign, self._zero = body.sign, body.zero
         self.gait = gait
         self.overrides = {}                          # OVERRIDES name -> value (> 0)
         self._src = self._dst = self.shape_vector(gait)
@@ -103,14 +102,16 @@ class LegOutput:
         ``overrides``; ``stand`` keeps the duty factor, heights and widths of ``like`` (a
         vector) but neither steps nor lifts."""
         if gait == STAND:
-            v = np.array(like if like is not None else self._vector(self.profile.shaping))
+            if like is None:
+                like = self._vector(self.profile.shaping.default)
+            v = np.array(like)
             if 'body_height' in self.overrides:
                 v[_I['body_height']] = self.overrides['body_height']
             v[_I['swing_height']] = 0.0
             v[_I['step_length']] = 0.0
             v[_I['moving']] = 0.0
             return v
-        v = self._vector(self.profile.gait_shape(gait))
+        v = self._vector(self.profile.shaping.gait_shape(gait))
         for name, value in self.overrides.items():
             v[_I[name]] = value
         return v
@@ -135,7 +136,8 @@ class LegOutput:
         self._progress, self._window = 0.0, max(left, self.ramp_strides)
 
     def _vector(self, s):
-        height = s.body_height if s.body_height is not None else self.profile.body_height
+        height = (s.body_height if s.body_height is not None
+                  else self.profile.body.stance.body_height)
         return np.array([s.duty, s.swing_height, height, s.stance_width, s.foot_forward,
                          s.reach[0], s.reach[1], s.max_yaw_step, s.step_length, 1.0,
                          s.swing_apex, s.body_pitch])
@@ -276,7 +278,7 @@ class LegOutput:
         # stance points of this sample's shape
         px = self._feet0[:, 0] + col['foot_forward']
         py = self._feet0[:, 1] + self._side * col['stance_width']
-        foot, dfoot, stance = foot_path(phase, col, px, py, self.profile.foot_radius,
+        foot, dfoot, stance = foot_path(phase, col, px, py, self.profile.body.foot_radius,
                                         (sx, sy, syaw))
         vel = dfoot * rate[..., None]
         q_kin, unreachable = self.kin.ik(foot)

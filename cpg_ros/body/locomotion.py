@@ -57,9 +57,9 @@ class Locomotion:
                  gaits=None):
         self.profile = profile
         if gaits is None:     # the library's for the robot's leg count
-            gaits = (library or load_library()).gaits(profile.n_legs)
+            gaits = (library or load_library()).gaits(profile.body.n_legs)
         if not gaits:
-            raise ValueError(f'the gait library has no gaits for {profile.n_legs} legs')
+            raise ValueError(f'the gait library has no gaits for {profile.body.n_legs} legs')
         if start not in ('cycle', 'gait', 'stand'):
             raise ValueError(f"start must be 'cycle', 'gait' or 'stand', got {start!r}")
         # the gaits' limit cycles: given (those that oscillate), or computed here
@@ -72,7 +72,7 @@ class Locomotion:
         self.generator = PatternGenerator(gaits, self.cycles, first,
                                           stride_frequency=stride_frequency, **opts)
         window = self.generator.transition_strides
-        self.phases = LegPhase(maps_for(self.cycles), profile.n_legs, first)
+        self.phases = LegPhase(maps_for(self.cycles), profile.body.n_legs, first)
         self.output = LegOutput(profile, gait if start == 'gait' else STAND,
                                 stride_frequency, window=window)
         if standing:
@@ -126,7 +126,7 @@ class Locomotion:
     def run(self, dt, n):
         """The next ``n`` samples, ``dt`` seconds apart: a ``Batch``."""
         gen = self.generator
-        legs = self.profile.n_legs
+        legs = self.profile.body.n_legs
         if gen.transition is None and gen.gait != STAND:
             s = batching.run(gen, dt, n)
             value, rate, weight = s.value[:, :2, :legs], s.rate[:, :2, :legs], None

@@ -4,7 +4,7 @@ A profile with a ``segments`` section (``config/robots/millipede.yaml``) lists n
 are generated from one segment, repeated ``pairs`` times from the rear to the front::
 
     segments:
-      pairs: 10                 # default; the name millipede_<legs> asks for legs / 2 pairs
+      pairs: 10                 # (default 1); the name millipede_<legs> asks for legs / 2
       spacing: <m>              # between neighbouring pairs (a segment's length)
       mount: [x, y, z]          # the left leg's mount from its segment's centre (the right
                                 # leg's is mirrored in y)
@@ -23,17 +23,30 @@ profile's name becomes ``<name>_<legs>``.
 """
 
 import copy
-import math
 import re
 from dataclasses import dataclass
 from typing import Tuple
 
-from cpg_ros.body.schema import ProfileError
+from cpg_ros.body import schema
+from cpg_ros.body.schema import Field
 
-FIELDS = ('pairs', 'spacing', 'mount', 'mount_yaw', 'names', 'joints', 'joint_overrides',
-          'size', 'mass')
 MAX_PAIRS = 100                # cpg_node takes up to 200 legs
 NAME_RE = re.compile(r'^(?P<base>[A-Za-z_][A-Za-z0-9_]*?)_(?P<legs>[0-9]+)$')
+FIELDS = (
+    Field('pairs', 'integer', 'pairs of legs (the name <name>_<legs> asks for another count)',
+          lo=1, hi=MAX_PAIRS, default=1),
+    Field('spacing', 'number', 'm between neighbouring pairs', required=True, positive=True),
+    Field('mount', 'vector', 'm, the left leg\'s mount from its segment\'s centre',
+          required=True, size=3),
+    Field('mount_yaw', 'number', 'rad, the left leg\'s direction at coxa 0', required=True),
+    Field('names', 'templates', 'the left and right leg\'s names', required=True, size=2,
+          placeholder='pair'),
+    Field('joints', 'templates', 'joint names in chain order', required=True,
+          placeholder='leg'),
+    Field('joint_overrides', 'raw', 'chain index -> joint fields, for every leg'),
+    Field('size', 'vector', 'm, one segment\'s box', required=True, size=3, positive=True),
+    Field('mass', 'number', 'kg, one segment\'s', required=True, positive=True),
+)
 
 
 @dataclass(frozen=True)
@@ -58,29 +71,13 @@ def split_name(text):
     return m.group('base'), int(m.group('legs'))
 
 
-def _fail(path, where, msg):
-    raise ProfileError(f'{path}: {where}: {msg}')
-
-
-def _number(path, where, value, positive=False):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(
-            value):
-        _fail(path, where, f'must be a finite number, got {value!r}')
-    if positive and value <= 0:
-        _fail(path, where, f'must be > 0, got {value!r}')
-    return float(value)
-
-
-def _vector(path, where, value, positive=False):
-    if not isinstance(value, (list, tuple)) or len(value) != 3:
-        _fail(path, where, f'must be a list of 3 numbers, got {value!r}')
-    return tuple(_number(path, f'{where}[{i}]', v, positive) for i, v in enumerate(value))
-
-
-def _names(path, where, value, n, key):
-    if not isinstance(value, list) or len(value) != n or not all(
-            isinstance(v, str) and '{' + key + '}' in v for v in value):
-        _fail(path, where, f'must list {n} names each containing {{{key}}}, got {value!r}')
+def _overrides(path, value, n):
+    value = {} if value is None else value
+    if not isinstance(value, dict) or not all(
+            isinstance(k, int) and 0 <= k < n and isinstance(v, dict)
+            for k, v in value.items()):
+        schema.fail(path, "segments: field 'joint_overrides'", f'must map chain indices (0..'
+                    f'{n - 1}) to joint fields, got {value!r}')
     return value
 
 
@@ -88,44 +85,23 @@ def expand(data, path, pairs=None):
     """The profile document ``data`` with its legs, name, body length, mass and trunk
     generated from its ``segments`` section (``pairs`` overrides the section's count);
     returns (document, ``Segments``)."""
-    seg = data['segments']
     where = "field 'segments'"
-    if not isinstance(seg, dict):
-        _fail(path, where, f'must be a mapping, got {seg!r}')
-    for key in seg:
-        if key not in FIELDS:
-            _fail(path, where, f'unknown field {key!r} (known: {", ".join(FIELDS)})')
-    for key in ('spacing', 'mount', 'mount_yaw', 'names', 'joints', 'size', 'mass'):
-        if key not in seg:
-            _fail(path, where, f'missing field {key!r}')
+    schema.require(path, where, data['segments'], FIELDS)
     if 'legs' in data:
-        _fail(path, "field 'legs'", 'a profile with segments generates its legs: give one '
-              'or the other')
-    count = seg.get('pairs', 1) if pairs is None else pairs
-    if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= MAX_PAIRS:
-        what = 'segments: field \'pairs\'' if pairs is None else 'legs'
-        shown = count if pairs is None else 2 * count
-        _fail(path, what, f'must be a whole number of pairs in 1..{MAX_PAIRS} (2..'
-              f'{2 * MAX_PAIRS} legs), got {shown!r}')
-    spacing = _number(path, "segments: field 'spacing'", seg['spacing'], positive=True)
-    mount = _vector(path, "segments: field 'mount'", seg['mount'])
+        schema.fail(path, "field 'legs'", 'a profile with segments generates its legs: give '
+                    'one or the other')
+    seg = schema.validate(path, where, data['segments'], FIELDS, 'segments')
+    if pairs is not None and (isinstance(pairs, bool) or not isinstance(pairs, int)
+                              or not 1 <= pairs <= MAX_PAIRS):
+        schema.fail(path, 'legs', f'must be a whole number of pairs in 1..{MAX_PAIRS} (2..'
+                    f'{2 * MAX_PAIRS} legs), got {2 * pairs!r}')
+    count = seg['pairs'] if pairs is None else pairs
+    spacing, mount, yaw = seg['spacing'], seg['mount'], seg['mount_yaw']
     if mount[1] <= 0.0:
-        _fail(path, "segments: field 'mount'", f'the left mount needs y > 0, got {mount!r}')
-    yaw = _number(path, "segments: field 'mount_yaw'", seg['mount_yaw'])
-    size = _vector(path, "segments: field 'size'", seg['size'], positive=True)
-    mass = _number(path, "segments: field 'mass'", seg['mass'], positive=True)
-    names = _names(path, "segments: field 'names'", seg['names'], 2, 'pair')
-    joints = seg['joints']
-    if not isinstance(joints, list) or not joints or not all(
-            isinstance(j, str) and '{leg}' in j for j in joints):
-        _fail(path, "segments: field 'joints'", f'must list joint names each containing '
-              f'{{leg}}, got {joints!r}')
-    overrides = seg.get('joint_overrides', {}) or {}
-    if not isinstance(overrides, dict) or not all(
-            isinstance(k, int) and 0 <= k < len(joints) and isinstance(v, dict)
-            for k, v in overrides.items()):
-        _fail(path, "segments: field 'joint_overrides'", f'must map chain indices (0..'
-              f'{len(joints) - 1}) to joint fields, got {overrides!r}')
+        schema.fail(path, "segments: field 'mount'", f'the left mount needs y > 0, got '
+                    f'{mount!r}')
+    size, mass, names, joints = seg['size'], seg['mass'], seg['names'], seg['joints']
+    overrides = _overrides(path, seg['joint_overrides'], len(joints))
 
     out = copy.deepcopy({k: v for k, v in data.items() if k != 'segments'})
     body = Segments(pairs=count, spacing=spacing, size=size, mass=mass)

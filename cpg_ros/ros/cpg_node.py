@@ -49,11 +49,11 @@ class CpgNode(GaitControl, Ticking, LifecycleNode):
                 self.profile = load_profile(base['robot'])
             except ProfileError as exc:
                 raise ConfigError(f'parameter robot={base["robot"]!r}: {exc}') from None
-        legs = legs_spec(self.profile.n_legs if self.profile else 4)
+        legs = legs_spec(self.profile.body.n_legs if self.profile else 4)
         self.legs = declare(self, [legs])['legs']
-        if self.profile and self.legs != self.profile.n_legs:
+        if self.profile and self.legs != self.profile.body.n_legs:
             raise ConfigError(f'parameter legs={self.legs}: robot {self.profile.name!r} has '
-                              f'{self.profile.n_legs} legs')
+                              f'{self.profile.body.n_legs} legs')
         try:
             self.library = load_library(base['gaits_file'] or None)
         except GaitFileError as exc:
@@ -66,7 +66,7 @@ class CpgNode(GaitControl, Ticking, LifecycleNode):
         values = declare(self, self.specs[len(BASE) + 1:])
         self.leg_names = list(values['leg_names'])
         self.per_leg_topics = values['per_leg_topics']
-        self.joints = ([[j.name for j in leg.joints] for leg in self.profile.legs]
+        self.joints = ([[j.name for j in leg.joints] for leg in self.profile.body.legs]
                        if self.profile else [[f'{leg}_hip', f'{leg}_knee']
                                              for leg in self.leg_names])
         self.add_on_set_parameters_callback(self._on_set_parameters)

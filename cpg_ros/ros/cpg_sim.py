@@ -70,9 +70,10 @@ class CpgSim(Node):
         self.world = World(self.profile, timestep=v['physics_step'])
         self._gains(v['kp'], v['kd'])
         self.rtf = float(v['real_time_factor'])
-        self.targets = JointTargets(self.profile.joint_names(), self.profile.stance_pose(),
-                                    v['setpoint_timeout'], self.profile.lower,
-                                    self.profile.upper)
+        body = self.profile.body
+        self.targets = JointTargets(body.joint_names(),
+                                    body.stance_pose(self.profile.shaping.default),
+                                    v['setpoint_timeout'], body.lower, body.upper)
         self.state_every = max(1, round(1.0 / (v['state_rate_hz'] * self.world.dt)))
         self.add_on_set_parameters_callback(lambda ps: self._refuse(ps))
         self.add_post_set_parameters_callback(self._after_set)
@@ -106,8 +107,8 @@ class CpgSim(Node):
 
     def _gains(self, kp, kd):
         w = self.world
-        w.kp[:] = kp if kp > 0 else self.profile.kp.reshape(-1)
-        w.kd[:] = kd if kd > 0 else self.profile.kd.reshape(-1)
+        w.kp[:] = kp if kp > 0 else self.profile.controller.kp.reshape(-1)
+        w.kd[:] = kd if kd > 0 else self.profile.controller.kd.reshape(-1)
 
     def _refuse(self, params):
         reason = refusal(PARAMS, params)
@@ -178,7 +179,8 @@ class CpgSim(Node):
         self.odom_msg.header.frame_id, self.odom_msg.child_frame_id = 'odom', 'base_link'
         self.contact_msg = Float64MultiArray()
         self.contact_msg.layout.dim = [MultiArrayDimension(
-            label='legs', size=self.profile.n_legs, stride=self.profile.n_legs)]
+            label='legs', size=self.profile.body.n_legs,
+            stride=self.profile.body.n_legs)]
 
     def _publish_state(self):
         w, stamp = self.world, _stamp(self.sim_time)

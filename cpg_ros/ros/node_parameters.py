@@ -51,11 +51,11 @@ def node_specs(legs, gait_names, default, profile=None):
         if len(set(names)) != legs or not all(names):
             return f'parameter leg_names={list(names)!r} must be {legs} distinct, non-empty ' \
                    'names'
-        if profile is not None and list(names) != profile.leg_names():
+        if profile is not None and list(names) != profile.body.leg_names():
             return (f'parameter leg_names={list(names)!r}: with robot {profile.name!r} the '
-                    f'legs are the profile\'s, {profile.leg_names()!r}')
+                    f'legs are the profile\'s, {profile.body.leg_names()!r}')
         return ''
-    names = profile.leg_names() if profile is not None else default_leg_names(legs)
+    names = profile.body.leg_names() if profile is not None else default_leg_names(legs)
     specs = [
         Spec('gait', default, 'active gait; setting it switches like ~/set_gait/<gait>',
              constraints='one of: ' + ', '.join(gait_names), check=gait_check),

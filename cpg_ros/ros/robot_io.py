@@ -22,11 +22,11 @@ MAX_TURN = 20.0    # rad/s
 
 def robot_specs(profile):
     """The parameters that exist with a robot profile (ranges from the profile)."""
-    reach = profile.leg_reach()
+    reach = profile.body.leg_reach()
     return [
         Spec('step_length', 0.0, 'body travel a stride without a velocity command, m; 0 = '
              'each gait\'s own (the profile\'s); ramped over a stride', 0.0,
-             round(4.0 * max(profile.shaping.reach), 3)),
+             round(4.0 * max(profile.shaping.default.reach), 3)),
         Spec('swing_height', 0.0, 'foot lift at mid-swing, m; 0 = each gait\'s own (the '
              'profile\'s); ramped over a stride', 0.0, round(0.5 * reach, 3)),
         Spec('body_height', 0.0, 'trunk above the ground, m; 0 = the profile\'s; ramped over '

@@ -100,7 +100,7 @@ class RobotSource:
 
     def __init__(self, locomotion):
         self.locomotion = locomotion
-        self.legs = locomotion.profile.n_legs
+        self.legs = locomotion.profile.body.n_legs
 
     def save(self):
         return self.locomotion.save()

@@ -11,7 +11,8 @@ does not collide with itself).
 
 Physics: a 2 ms step, the implicit-in-velocity integrator, elliptic friction cones with a
 high ``impratio`` (little creep of a loaded foot), ground friction 0.8; joint armature,
-damping and friction loss of a geared motor (``JOINT_DYNAMICS``).
+damping and friction loss of each joint from the profile's leg controller (its
+``joint_dynamics``).
 
 A many-legged body (a profile with ``segments``) gets a rigid trunk drawn as one box per
 segment. The yaw-pitch leg (two joints) is built like the insect leg without the femur.
@@ -33,7 +34,6 @@ from cpg_ros.errors import CpgError
 DEFAULT_LINKS = {'mammal': {'hip': 0.678, 'thigh': 1.152, 'calf': 0.154, 'foot': 0.04},
                  'insect': {'coxa': 0.05, 'femur': 0.08, 'tibia': 0.04, 'foot': 0.01},
                  'yaw_pitch': {'coxa': 0.05, 'tibia': 0.05, 'foot': 0.01}}
-JOINT_DYNAMICS = {'armature': 0.01, 'damping': 0.1, 'frictionloss': 0.2}
 FRICTION = 0.8
 TIMESTEP = 0.002
 
@@ -45,7 +45,7 @@ class ModelError(CpgError):
 def external_path(profile):
     """The file of ``profile``'s own MJCF model (its ``mjcf`` field), or None if the
     model is generated. Raises ``ModelError`` if it cannot be found."""
-    spec = profile.mjcf
+    spec = profile.body.mjcf
     if not spec:
         return None
     if 'path' in spec:
@@ -82,31 +82,34 @@ def _rod_inertia(mass, length, radius, axis):
 
 
 def link_masses(profile):
-    masses = dict(DEFAULT_LINKS[profile.leg_kind])
-    masses.update(profile.link_masses)
+    masses = dict(DEFAULT_LINKS[profile.body.leg_kind])
+    masses.update(profile.body.link_masses)
     return masses
 
 
 def trunk_mass(profile):
     """The trunk's mass: the profile's total less the legs (or the profile's trunk mass if
     it gives no total)."""
-    legs = profile.n_legs * sum(link_masses(profile).values())
-    if profile.mass > legs:
-        return profile.mass - legs
-    return profile.trunk_mass
+    body = profile.body
+    legs = body.n_legs * sum(link_masses(profile).values())
+    if body.mass > legs:
+        return body.mass - legs
+    return body.trunk.mass
 
 
-def _joint(j, axis):
+def _joint(j, drive, axis):
+    """A hinge ``j`` (``JointSpec``) with the dynamics of its ``drive`` (``JointDrive``)."""
     a = np.asarray(axis, dtype=float) * j.sign
-    dyn = ' '.join(f'{k}="{v:g}"' for k, v in JOINT_DYNAMICS.items())
     return (f'<joint name="{j.name}" type="hinge" axis="{_f(*a)}" ref="{j.zero:.6g}" '
-            f'range="{_f(j.lower, j.upper)}" limited="true" {dyn}/>')
+            f'range="{_f(j.lower, j.upper)}" limited="true" armature="{drive.armature:g}" '
+            f'damping="{drive.damping:g}" frictionloss="{drive.friction_loss:g}"/>')
 
 
 def _mammal_leg(profile, leg, m, indent):
     j0, j1, j2 = leg.joints
+    d0, d1, d2 = profile.controller.drives[leg.cell - 1]
     l1, l2 = leg.dims['thigh'], leg.dims['calf']
-    r = profile.foot_radius
+    r = profile.body.foot_radius
     side = 1.0 if leg.left else -1.0
     hip_i = _rod_inertia(m['hip'], 0.04, 0.046, 1)
     th_i = _rod_inertia(m['thigh'], l1 * 0.6, 0.03, 2)
@@ -116,19 +119,19 @@ def _mammal_leg(profile, leg, m, indent):
         f'{p}<body name="{leg.name}_hip" pos="{_f(*leg.origin)}">',
         f'{p}  <inertial pos="0 {0.3 * leg.lateral:.6g} 0" mass="{m["hip"]:.6g}" '
         f'diaginertia="{_f(*hip_i)}"/>',
-        f'{p}  {_joint(j0, (1, 0, 0))}',
+        f'{p}  {_joint(j0, d0, (1, 0, 0))}',
         f'{p}  <geom name="{leg.name}_hip_geom" type="cylinder" size="0.046 0.02" '
         f'pos="0 {side * 0.02:.6g} 0" zaxis="0 1 0" class="link"/>',
         f'{p}  <body name="{leg.name}_thigh" pos="0 {leg.lateral:.6g} 0">',
         f'{p}    <inertial pos="0 {-side * 0.02:.6g} {-0.15 * l1:.6g}" '
         f'mass="{m["thigh"]:.6g}" diaginertia="{_f(*th_i)}"/>',
-        f'{p}    {_joint(j1, (0, 1, 0))}',
+        f'{p}    {_joint(j1, d1, (0, 1, 0))}',
         f'{p}    <geom name="{leg.name}_thigh_geom" type="capsule" '
         f'fromto="0 0 0 0 0 {-l1:.6g}" size="0.022" class="link"/>',
         f'{p}    <body name="{leg.name}_calf" pos="0 0 {-l1:.6g}">',
         f'{p}      <inertial pos="0 0 {-0.55 * l2:.6g}" mass="{m["calf"] + m["foot"]:.6g}" '
         f'diaginertia="{_f(*ca_i)}"/>',
-        f'{p}      {_joint(j2, (0, 1, 0))}',
+        f'{p}      {_joint(j2, d2, (0, 1, 0))}',
         f'{p}      <geom name="{leg.name}_calf_geom" type="capsule" '
         f'fromto="0 0 -0.02 0 0 {-(l2 - r - 0.005):.6g}" size="0.012" class="link"/>',
         f'{p}      <geom name="{leg.name}_foot" type="sphere" size="{r:.6g}" '
@@ -140,8 +143,9 @@ def _mammal_leg(profile, leg, m, indent):
 
 def _insect_leg(profile, leg, m, indent):
     j0, j1, j2 = leg.joints
+    d0, d1, d2 = profile.controller.drives[leg.cell - 1]
     lc, lf, lt = leg.dims['coxa'], leg.dims['femur'], leg.dims['tibia']
-    r = max(profile.foot_radius, 0.005)
+    r = max(profile.body.foot_radius, 0.005)
     yaw = leg.mount_yaw
     p = indent
     # the leg's frame: x out along the mount direction, z up; pitch axes about -y' so that
@@ -154,17 +158,17 @@ def _insect_leg(profile, leg, m, indent):
         f'{p}<body name="{leg.name}_coxa" pos="{_f(*leg.origin)}" quat="{_f(*quat)}">',
         f'{p}  <inertial pos="{0.5 * lc:.6g} 0 0" mass="{m["coxa"]:.6g}" '
         f'diaginertia="{_f(*co_i)}"/>',
-        f'{p}  {_joint(j0, (0, 0, 1))}',
+        f'{p}  {_joint(j0, d0, (0, 0, 1))}',
         f'{p}  <body name="{leg.name}_femur" pos="{lc:.6g} 0 0">',
         f'{p}    <inertial pos="{0.5 * lf:.6g} 0 0" mass="{m["femur"]:.6g}" '
         f'diaginertia="{_f(*fe_i)}"/>',
-        f'{p}    {_joint(j1, (0, -1, 0))}',
+        f'{p}    {_joint(j1, d1, (0, -1, 0))}',
         f'{p}    <geom name="{leg.name}_femur_geom" type="capsule" '
         f'fromto="0 0 0 {lf:.6g} 0 0" size="0.01" class="link"/>',
         f'{p}    <body name="{leg.name}_tibia" pos="{lf:.6g} 0 0">',
         f'{p}      <inertial pos="{0.5 * lt:.6g} 0 0" mass="{m["tibia"] + m["foot"]:.6g}" '
         f'diaginertia="{_f(*ti_i)}"/>',
-        f'{p}      {_joint(j2, (0, -1, 0))}',
+        f'{p}      {_joint(j2, d2, (0, -1, 0))}',
         f'{p}      <geom name="{leg.name}_tibia_geom" type="capsule" '
         f'fromto="0 0 0 {lt - r:.6g} 0 0" size="0.008" class="link"/>',
         f'{p}      <geom name="{leg.name}_foot" type="sphere" size="{r:.6g}" '
@@ -176,8 +180,9 @@ def _insect_leg(profile, leg, m, indent):
 
 def _yaw_pitch_leg(profile, leg, m, indent):
     j0, j1 = leg.joints
+    d0, d1 = profile.controller.drives[leg.cell - 1]
     lc, lt = leg.dims['coxa'], leg.dims['tibia']
-    r = max(profile.foot_radius, 0.005)
+    r = max(profile.body.foot_radius, 0.005)
     yaw = leg.mount_yaw
     p = indent
     quat = (math.cos(0.5 * yaw), 0.0, 0.0, math.sin(0.5 * yaw))
@@ -187,13 +192,13 @@ def _yaw_pitch_leg(profile, leg, m, indent):
         f'{p}<body name="{leg.name}_coxa" pos="{_f(*leg.origin)}" quat="{_f(*quat)}">',
         f'{p}  <inertial pos="{0.5 * lc:.6g} 0 0" mass="{m["coxa"]:.6g}" '
         f'diaginertia="{_f(*co_i)}"/>',
-        f'{p}  {_joint(j0, (0, 0, 1))}',
+        f'{p}  {_joint(j0, d0, (0, 0, 1))}',
         f'{p}  <geom name="{leg.name}_coxa_geom" type="capsule" '
         f'fromto="0 0 0 {max(lc, 1e-3):.6g} 0 0" size="0.01" class="link"/>',
         f'{p}  <body name="{leg.name}_tibia" pos="{lc:.6g} 0 0">',
         f'{p}    <inertial pos="{0.5 * lt:.6g} 0 0" mass="{m["tibia"] + m["foot"]:.6g}" '
         f'diaginertia="{_f(*ti_i)}"/>',
-        f'{p}    {_joint(j1, (0, -1, 0))}',
+        f'{p}    {_joint(j1, d1, (0, -1, 0))}',
         f'{p}    <geom name="{leg.name}_tibia_geom" type="capsule" '
         f'fromto="0 0 0 {lt - r:.6g} 0 0" size="0.01" class="link"/>',
         f'{p}    <geom name="{leg.name}_foot" type="sphere" size="{r:.6g}" '
@@ -207,7 +212,7 @@ LEG_BUILDERS = {'mammal': _mammal_leg, 'insect': _insect_leg, 'yaw_pitch': _yaw_
 
 def _trunk_geoms(profile, size):
     """The trunk's box, or one box per segment of a many-legged body."""
-    seg = profile.segments
+    seg = profile.body.segments
     if seg is None:
         half = tuple(0.5 * s for s in size)
         return (f'      <geom name="trunk_geom" type="box" size="{_f(*half)}" density="0"\n'
@@ -224,21 +229,23 @@ def _trunk_geoms(profile, size):
 def mjcf(profile, timestep=TIMESTEP, friction=FRICTION):
     """The MJCF text of ``profile``'s robot on a flat ground. The trunk's free joint is
     named ``root``, its body ``trunk``; the feet are geoms ``<leg>_foot``; actuator i drives
-    ``profile.joint_names()[i]``. For a profile with its own model (``mjcf``): that file's
+    ``profile.body.joint_names()[i]``. For a profile with its own model (``mjcf``): that file's
     text, as it is."""
     path = external_path(profile)
     if path is not None:
         return path.read_text(encoding='utf-8')
+    body = profile.body
     masses = link_masses(profile)
     tm = trunk_mass(profile)
-    size = profile.trunk_size
+    size = body.trunk.size
     ti = _box_inertia(tm, size)
-    build = LEG_BUILDERS[profile.leg_kind]
-    legs = '\n'.join(build(profile, leg, masses, '      ') for leg in profile.legs)
+    build = LEG_BUILDERS[body.leg_kind]
+    legs = '\n'.join(build(profile, leg, masses, '      ') for leg in body.legs)
     motors = '\n'.join(
         f'    <motor name="{j.name}_motor" joint="{j.name}" gear="1" ctrllimited="true" '
-        f'ctrlrange="{_f(-j.torque, j.torque)}"/>'
-        for leg in profile.legs for j in leg.joints)
+        f'ctrlrange="{_f(-d.torque, d.torque)}"/>'
+        for leg, drives in zip(body.legs, profile.controller.drives)
+        for j, d in zip(leg.joints, drives))
     return f'''<mujoco model="{profile.name}">
   <compiler angle="radian" autolimits="true"/>
   <option timestep="{timestep:g}" integrator="implicitfast" cone="elliptic" impratio="100"/>
@@ -257,9 +264,9 @@ def mjcf(profile, timestep=TIMESTEP, friction=FRICTION):
     <light pos="0 0 3" dir="0 0 -1"/>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="1"
       friction="{friction:g} 0.02 0.01" material="grid"/>
-    <body name="trunk" pos="0 0 {profile.body_height:.6g}">
+    <body name="trunk" pos="0 0 {body.stance.body_height:.6g}">
       <freejoint name="root"/>
-      <inertial pos="{_f(*profile.trunk_com)}" mass="{tm:.6g}" diaginertia="{_f(*ti)}"/>
+      <inertial pos="{_f(*body.trunk.com)}" mass="{tm:.6g}" diaginertia="{_f(*ti)}"/>
 {_trunk_geoms(profile, size)}
 {legs}
     </body>

@@ -66,10 +66,11 @@ def _camera(mujoco, pos, length, width, aspect):
 def robot_size(profile):
     """The robot's length and width on the ground (m): its trunk's or its stance feet's,
     the larger."""
-    feet = profile.stance_feet()
-    pad = 2.0 * profile.foot_radius
-    return (max(profile.trunk_size[0], float(np.ptp(feet[:, 0])) + pad),
-            max(profile.trunk_size[1], float(np.ptp(feet[:, 1])) + pad))
+    body = profile.body
+    feet = body.stance_feet(profile.shaping.default)
+    pad = 2.0 * body.foot_radius
+    return (max(body.trunk.size[0], float(np.ptp(feet[:, 0])) + pad),
+            max(body.trunk.size[1], float(np.ptp(feet[:, 1])) + pad))
 
 
 def choose(snapshots, root, spacing, most=6):
@@ -154,13 +155,13 @@ def footfall(fig, spec, profile, t, contact, t0, t1, stride):
     """The footfall diagram in the gridspec cell ``spec``: contact bars per leg between
     t0 and t1 (s), legs as in Tables 1-2, dotted lines every stride."""
     from matplotlib import colormaps
-    legs = profile.n_legs
+    legs = profile.body.n_legs
     pairs = legs // 2
     cmap = colormaps['tab10' if legs <= 10 else 'tab20']
     keep = (t >= t0) & (t <= t1)
     tk = t[keep]
     grid = spec.subgridspec(pairs, 2, hspace=0.12 if pairs <= 6 else 0.0, wspace=0.08)
-    names = [short_name(n) for n in profile.leg_names()]
+    names = [short_name(n) for n in profile.body.leg_names()]
     for row, p in enumerate(reversed(range(pairs))):
         for col in (0, 1):
             leg = 2 * p + col
@@ -187,17 +188,17 @@ def footfall(fig, spec, profile, t, contact, t0, t1, stride):
 
 
 def picture(profile, result, out, strides=3.0, width=1200, height=360):
-    """Write the picture of ``result`` (``simulate(..., record=True, snapshots=...)``) to
-    ``out``: the rendered frames above the footfall diagram of the last ``strides``."""
+    """Write the picture of ``result`` (the ``RunMetrics`` of ``simulate(...,
+    record=True, snapshots=...)``) to ``out``: the rendered frames above the footfall
+    diagram of the last ``strides``."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
-    img, shown = frames(profile, result['snapshots'], width, height)
-    tr = result['trace']
-    t, contact = tr['t'], tr['contact']
-    f = result['stride_frequency']
+    img, shown = frames(profile, result.snapshots, width, height)
+    t, contact = result.trace.t, result.trace.contact
+    f = result.stride_frequency
     t1 = float(t[-1])
     t0 = max(0.0, t1 - strides / f)
-    pairs = profile.n_legs // 2
+    pairs = profile.body.n_legs // 2
     bars = max(1.6, min(0.3 * pairs, 0.13 * pairs + 1.2))
     w_in = 11.0
     img_h = w_in * 0.88 * height / width
@@ -212,10 +213,10 @@ def picture(profile, result, out, strides=3.0, width=1200, height=360):
     times = ', '.join(f'{s:.1f}' for s, _ in shown)
     ax.set_title(f'rendered at t = {times} s (earlier paler)', fontsize=9)
     footfall(fig, outer[1], profile, t, contact, t0, t1, 1.0 / f)
-    fell = (f"fell at {result['fell_at']:.2f} s" if result['fell'] else 'no fall')
-    fig.suptitle(f"{profile.name}, {result['gait']} at {f:g} strides/s: "
-                 f"{result['speed']:.3f} m/s = {result['bl_per_stride']:.2f} body lengths a "
-                 f"stride, heading {result['heading_drift']:+.1f} deg, {fell}", fontsize=10)
+    fell = f'fell at {result.fell_at:.2f} s' if result.fell else 'no fall'
+    fig.suptitle(f'{profile.name}, {result.gait} at {f:g} strides/s: '
+                 f'{result.speed:.3f} m/s = {result.bl_per_stride:.2f} body lengths a '
+                 f'stride, heading {result.heading_drift:+.1f} deg, {fell}', fontsize=10)
     fig.savefig(out)
     return out
 

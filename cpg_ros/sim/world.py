@@ -10,9 +10,10 @@ start) and tracks its joint targets with a plain joint-space PD controller,
 kp = 100 N m/rad, kd = 2 N m s/rad on every joint by default (not the profile's, so that
 profiles are compared under one controller), one physics step of 2 ms per control step.
 Targets are computed a batch at a time (``batch`` steps, as the node would). Gait switches
-and a velocity command can be given; metrics are measured over the run (see
-``simulate``). ``kp='profile'`` / ``kd='profile'`` take the profile's recommended gains
-instead (for bodies the Go2's gains do not suit, e.g. Gymnasium's Ant).
+and a velocity command can be given; the run's ``RunMetrics`` (``sim/metrics.py``) are
+measured against the profile's criteria (fall and acceptance limits). ``kp='profile'`` /
+``kd='profile'`` take the profile's recommended gains instead (for bodies the Go2's gains
+do not suit, e.g. Gymnasium's Ant).
 
 ``World`` is the step-by-step API (what a ROS node simulating the robot uses)::
 
@@ -27,7 +28,8 @@ instead (for bodies the Go2's gains do not suit, e.g. Gymnasium's Ant).
     lin, ang = world.base_twist()        # m/s, rad/s: world frame (frame='body': trunk's)
     world.contacts()                     # per leg in cell order: the foot touches
     world.foot_forces()                  # per leg in cell order: normal force (N)
-    world.fallen()                       # below the fall height, or tilt beyond 60 deg
+    world.fallen()                       # below the profile's fall height or beyond its
+                                         # fall tilt
 """
 
 import functools
@@ -37,11 +39,11 @@ import time
 import numpy as np
 
 from cpg_ros.body.locomotion import Locomotion
+from cpg_ros.sim import metrics
 from cpg_ros.sim import model as sim_model
+from cpg_ros.sim.metrics import euler
 
 KP, KD = 100.0, 2.0
-FALL_TILT = 60.0                      # degrees: beyond this the robot has fallen
-ACCEPT_HEIGHT, ACCEPT_TILT = 0.16, 40.0   # the stricter acceptance limits
 
 
 @functools.lru_cache(maxsize=8)
@@ -61,25 +63,16 @@ def _external_model(path, timestep):
 def gains(profile, kp=KP, kd=KD):
     """PD gains per joint (flat, the profile's order): numbers, or ``'profile'`` for the
     profile's recommended ones."""
-    n = profile.n_legs * profile.n_joints
+    n = profile.body.n_legs * profile.body.n_joints
     out = []
     for value, attr in ((kp, 'kp'), (kd, 'kd')):
         if isinstance(value, str):
             if value != 'profile':
                 raise ValueError(f"gains: a number or 'profile', got {value!r}")
-            out.append(getattr(profile, attr).reshape(-1).astype(float))
+            out.append(getattr(profile.controller, attr).reshape(-1).astype(float))
         else:
             out.append(np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy())
     return out[0], out[1]
-
-
-def euler(quat):
-    """Roll, pitch, yaw (rad) of MuJoCo quaternions (w, x, y, z), (..., 4)."""
-    w, x, y, z = (quat[..., i] for i in range(4))
-    roll = np.arctan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y))
-    pitch = np.arcsin(np.clip(2 * (w * y - z * x), -1.0, 1.0))
-    yaw = np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
-    return roll, pitch, yaw
 
 
 class World:
@@ -101,13 +94,13 @@ class World:
         self.data = mujoco.MjData(self.model)
         m = self.model
         obj = mujoco.mjtObj
-        names = profile.joint_names()
+        names = profile.body.joint_names()
         jid = [self._id(obj.mjOBJ_JOINT, n, 'joint') for n in names]
         self.qadr = np.array([m.jnt_qposadr[j] for j in jid])
         self.vadr = np.array([m.jnt_dofadr[j] for j in jid])
         self.foot_geoms = np.array([self._id(obj.mjOBJ_GEOM, leg.foot_geom or
                                              f'{leg.name}_foot', 'foot geom')
-                                    for leg in profile.legs])
+                                    for leg in profile.body.legs])
         self.floor = self._id(obj.mjOBJ_GEOM, 'floor', 'geom')
         free = [j for j in range(m.njnt) if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
         if not free:
@@ -127,7 +120,7 @@ class World:
         self.actuators = act
         self.gear = m.actuator_gear[act, 0].copy()
         self.kp, self.kd = gains(profile, kp, kd)
-        self.torque = profile.torque.reshape(-1)
+        self.torque = profile.controller.torque.reshape(-1)
         self.dt = m.opt.timestep
         self._force = np.zeros(6)
 
@@ -148,17 +141,19 @@ class World:
         d.qpos[r:r + 3] = (0.0, 0.0, 1.0)
         d.qpos[r + 3:r + 7] = (1.0, 0.0, 0.0, 0.0)
         mj.mj_kinematics(m, d)
+        body = self.profile.body
         if self.external:      # the feet's lowest points from the profile's kinematics
-            feet = self.profile.kinematics().fk(self.profile.to_kinematic(pose))
-            lowest = 1.0 + np.min(feet[:, 2]) - self.profile.foot_radius
+            feet = body.kinematics().fk(body.to_kinematic(pose))
+            lowest = 1.0 + np.min(feet[:, 2]) - body.foot_radius
         else:
-            lowest = np.min(d.geom_xpos[self.foot_geoms, 2]) - self.profile.foot_radius
+            lowest = np.min(d.geom_xpos[self.foot_geoms, 2]) - body.foot_radius
         d.qpos[r + 2] = 1.0 - lowest + 1e-4
         mj.mj_forward(m, d)
 
     def reset_stance(self):
-        """``reset`` in the profile's stance pose; returns the pose (legs, joints)."""
-        pose = self.profile.stance_pose()
+        """``reset`` in the profile's stance pose (its shaping defaults); returns the pose
+        (legs, joints)."""
+        pose = self.profile.body.stance_pose(self.profile.shaping.default)
         self.reset(pose)
         return pose
 
@@ -225,11 +220,13 @@ class World:
         return out
 
     def fallen(self):
-        """The trunk below the profile's fall height, or rolled or pitched beyond 60 deg."""
+        """The trunk below the profile's fall height, or rolled or pitched beyond its fall
+        tilt."""
         pos, quat = self.base()
         roll, pitch, _ = euler(quat)
-        return bool(pos[2] < self.profile.fall_height
-                    or math.degrees(max(abs(roll), abs(pitch))) > FALL_TILT)
+        crit = self.profile.criteria
+        return bool(pos[2] < crit.fall_height
+                    or math.degrees(max(abs(roll), abs(pitch))) > crit.fall_tilt)
 
     def contacts(self):
         """Per leg: its foot touches the floor."""
@@ -250,18 +247,12 @@ class World:
         return d.qpos[r:r + 3].copy(), d.qpos[r + 3:r + 7].copy()
 
 
-def _path_speed(pos, a, b, dt, every=0.1):
-    """Mean speed along the path (m/s) between steps a and b, from positions every 0.1 s
-    (the stride's sway averaged out)."""
-    k = max(1, int(round(every / dt)))
-    p = pos[a:b + 1:k, :2]
-    if len(p) < 2:
-        return float('nan')
-    return float(np.sum(np.hypot(*np.diff(p, axis=0).T)) / ((len(p) - 1) * k * dt))
-
-
-def _wrap(a):
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
+def _stand(world, pose, seconds):
+    """Hold ``pose`` (legs, joints) for ``seconds``."""
+    q_stand = pose.reshape(-1)
+    zeros = np.zeros_like(q_stand)
+    for _ in range(int(round(seconds / world.dt))):
+        world.step(q_stand, zeros)
 
 
 def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None,
@@ -269,7 +260,7 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
              start_strides=3.0, generator_options=None, record=False, stop_on_fall=True,
              snapshots=()):
     """Run ``gait`` at ``stride_frequency`` strides/s for ``seconds`` (after ``settle``
-    seconds standing) and measure.
+    seconds standing) and measure: a ``metrics.RunMetrics``.
 
     ``switches``: [(gait, t), ...] switch to ``gait`` at ``t`` seconds after the start;
     ``cmd_vel``: (vx, vy, wz) body velocity command (m/s, m/s, rad/s; None: the gait's own
@@ -279,26 +270,9 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     ``start_strides``: strides over which the gait's shaping grows from the stand;
     ``generator_options``: for the ``PatternGenerator`` (e.g. ``transition_strides``);
     ``kp``, ``kd``: numbers or ``'profile'`` (the profile's recommended gains);
+    ``record``: keep the time series (``trace``); ``stop_on_fall``: end the run at a fall;
     ``snapshots``: times (s after the start) at which to keep the whole MuJoCo state
     (``qpos``, for pictures).
-
-    Returns a dict: ``speed`` (m/s along the initial heading), ``bl_per_stride`` (speed /
-    stride frequency / body length), ``lateral_speed`` (m/s, across the initial heading)
-    and ``lateral_drift`` (m, across it over the measured time, from ``measured_from``
-    s),
-    ``heading_drift`` (deg, yaw at the end less at the start; with a command turning,
-    ``yaw_rate`` rad/s tells the turn), ``path_speed`` (m/s along the path, for turns),
-    ``max_roll``/``max_pitch`` (deg, after the warm-up), ``max_tilt`` (deg, all along),
-    ``duty`` (per leg, the share of measured time its foot touches the ground),
-    ``duty_commanded`` (the same from the output stage's stance flags),
-    ``fell`` (base below the profile's fall height or tilt beyond 60 deg) and ``fell_at``
-    (s), ``accepted`` (base above 0.16 m and tilt within 40 deg all along), ``min_height``,
-    ``clamped`` (joint targets clamped to limits), ``unreachable`` (foot targets outside
-    the workspace), ``tracking_rms`` / ``tracking_max`` (rad: the joints' distance from
-    their position targets after each step, RMS and largest, after the warm-up),
-    ``segments`` (per gait between switches, from the end of the switch: speed,
-    BL/stride, heading drift), ``wall`` (s). With ``record`` also the time
-    series (``trace``); with ``snapshots`` a list ``snapshots`` of (t, qpos).
     """
     wall0 = time.perf_counter()
     world = World(profile, kp, kd)
@@ -309,29 +283,17 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
         loco.set_command(*cmd_vel, ramp=False)
     pose = loco.output.stance_pose()
     world.reset(pose)
-    q_stand = pose.reshape(-1)
-    zeros = np.zeros_like(q_stand)
-    for _ in range(int(round(settle / world.dt))):
-        world.step(q_stand, zeros)
+    _stand(world, pose, settle)
     dt = world.dt
     steps = int(round(seconds / dt))
     if warmup is None:
         warmup = max(1.0, (start_strides + 1.0) / stride_frequency)
-    warm = min(int(round(warmup / dt)), steps - 1)
-    pos = np.empty((steps + 1, 3))
-    quat = np.empty((steps + 1, 4))
-    contact = np.zeros((steps + 1, profile.n_legs), dtype=bool)
-    stance_cmd = np.zeros((steps + 1, profile.n_legs), dtype=bool)
-    pos[0], quat[0] = world.base()
-    contact[0] = world.contacts()
+    trace = metrics.RunTrace(world, steps, min(int(round(warmup / dt)), steps - 1))
     events = [(int(round(t / dt)), g) for g, t in switches]
     keep = {int(round(t / dt)): float(t) for t in snapshots if 0.0 <= t <= seconds}
     kept = [(0.0, world.data.qpos.copy())] if 0 in keep else []
     clamped = unreachable = 0
-    n_joints = len(world.qadr)
-    err2, err_max, n_err = np.zeros(n_joints), np.zeros(n_joints), 0
-    fell_at, done = None, steps
-    i = 0
+    fell_at, i = None, 0
     while i < steps:
         while events and events[0][0] <= i:
             loco.switch(events.pop(0)[1])
@@ -344,98 +306,20 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
         unreachable += b.targets.unreachable
         for k in range(n):
             world.step(q_t[k], qd_t[k])
-            j = i + k + 1
-            if j > warm:
-                e = q_t[k] - world.data.qpos[world.qadr]
-                err2 += e * e
-                err_max = np.maximum(err_max, np.abs(e))
-                n_err += 1
-            pos[j], quat[j] = world.base()
-            contact[j] = world.contacts()
-            stance_cmd[j] = b.targets.stance[k]
-            if j in keep:
-                kept.append((keep[j], world.data.qpos.copy()))
-        roll, pitch, _ = euler(quat[i + 1:i + n + 1])
-        bad = ((pos[i + 1:i + n + 1, 2] < profile.fall_height)
-               | (np.degrees(np.maximum(np.abs(roll), np.abs(pitch))) > FALL_TILT))
+            trace.sample(i + k + 1, world, q_t[k], b.targets.stance[k])
+            if i + k + 1 in keep:
+                kept.append((keep[i + k + 1], world.data.qpos.copy()))
         i += n
-        if fell_at is None and np.any(bad):
-            fell_at = (i - n + 1 + int(np.argmax(bad))) * dt
+        fall = trace.first_fall(i - n + 1, i + 1, profile.criteria) if fell_at is None else None
+        if fall is not None:
+            fell_at = fall * dt
             if stop_on_fall:
-                done = i
                 break
-    pos, quat, contact, stance_cmd = (a[:done + 1] for a in (pos, quat, contact, stance_cmd))
-    roll, pitch, yaw = euler(quat)
-    yaw_u = np.unwrap(yaw)
-    t = np.arange(done + 1) * dt
-    heading0 = yaw_u[0]
-
-    def window(a, b):
-        a, b = min(a, done), min(b, done)
-        if b - a < 2:
-            return None
-        dpos = pos[b, :2] - pos[a, :2]
-        c, s = math.cos(heading0), math.sin(heading0)
-        fwd = (c * dpos[0] + s * dpos[1]) / ((b - a) * dt)
-        lat = (-s * dpos[0] + c * dpos[1]) / ((b - a) * dt)
-        return fwd, lat, (yaw_u[b] - yaw_u[a]) / ((b - a) * dt)
-
-    meas = window(warm, done)
-    f = stride_frequency
-    bl = profile.body_length
-    out = {'robot': profile.name, 'gait': gait, 'stride_frequency': f, 'seconds': seconds,
-           'cmd_vel': cmd_vel, 'switches': switches}
-    if meas is not None:
-        fwd, lat, yaw_rate = meas
-        out.update(speed=fwd, bl_per_stride=fwd / f / bl, lateral_speed=lat,
-                   yaw_rate=yaw_rate, lateral_drift=lat * (min(done, steps) - warm) * dt)
-    else:
-        out.update(speed=float('nan'), bl_per_stride=float('nan'),
-                   lateral_speed=float('nan'), yaw_rate=float('nan'),
-                   lateral_drift=float('nan'))
-    out['measured_from'] = min(warm, done) * dt
-    after = slice(min(warm, done), done + 1)
-    tilt = np.degrees(np.maximum(np.abs(roll), np.abs(pitch)))
-    out.update(
-        heading_drift=math.degrees(yaw_u[-1] - heading0),
-        max_heading_drift=math.degrees(float(np.max(np.abs(yaw_u - heading0)))),
-        max_roll=float(np.degrees(np.max(np.abs(roll[after])))),
-        max_pitch=float(np.degrees(np.max(np.abs(pitch[after])))),
-        duty={leg: float(np.mean(contact[after, k])) for k, leg in
-              enumerate(profile.leg_names())},
-        duty_commanded={leg: float(np.mean(stance_cmd[after, k])) for k, leg in
-                        enumerate(profile.leg_names())},
-        fell=fell_at is not None, fell_at=fell_at,
-        min_height=float(np.min(pos[:, 2])),
-        accepted=bool(fell_at is None and np.min(pos[:, 2]) > ACCEPT_HEIGHT
-                      and np.max(tilt) <= ACCEPT_TILT),
-        max_tilt=float(np.max(tilt)),
-        distance=float(np.hypot(*(pos[-1, :2] - pos[0, :2]))),
-        path_speed=_path_speed(pos, warm, done, dt),
-        clamped=clamped, unreachable=unreachable,
-        tracking_rms=float(np.sqrt(np.mean(err2) / n_err)) if n_err else float('nan'),
-        tracking_max=float(np.max(err_max)) if n_err else float('nan'))
-    # per segment between switches (the switch itself, transition and release, not
-    # measured)
-    bounds = [0] + [int(round(ts / dt)) for _, ts in switches] + [steps]
-    settle_strides = loco.generator.transition_strides + loco.generator.hold_strides
-    names = [gait] + [g for g, _ in switches]
-    segs = []
-    for k, name in enumerate(names):
-        a = bounds[k] + (warm if k == 0 else int(round(settle_strides / f / dt)))
-        w = window(a, bounds[k + 1])
-        if w is None:
-            segs.append({'gait': name, 'speed': float('nan'), 'bl_per_stride': float('nan'),
-                         'heading_drift': float('nan')})
-            continue
-        segs.append({'gait': name, 'speed': w[0], 'bl_per_stride': w[0] / f / bl,
-                     'heading_drift': math.degrees(yaw_u[min(bounds[k + 1], done)]
-                                                   - yaw_u[min(a, done)])})
-    out['segments'] = segs
-    out['wall'] = time.perf_counter() - wall0
-    if keep:
-        out['snapshots'] = kept
-    if record:
-        out['trace'] = {'t': t, 'pos': pos, 'roll': roll, 'pitch': pitch, 'yaw': yaw_u,
-                        'contact': contact, 'stance': stance_cmd}
-    return out
+    gen = loco.generator
+    run = metrics.Run(gait=gait, stride_frequency=stride_frequency, seconds=seconds,
+                      cmd_vel=cmd_vel, switches=switches, dt=dt, steps=steps,
+                      done=i if fell_at is not None and stop_on_fall else steps,
+                      fell_at=fell_at, settle_strides=gen.transition_strides + gen.hold_strides,
+                      clamped=clamped, unreachable=unreachable)
+    return metrics.measure(profile, trace, run, time.perf_counter() - wall0,
+                           snapshots=kept if keep else None, record=record)
