@@ -7,8 +7,6 @@ import pytest
 
 from cpg_ros.cli import main
 
-pytest.importorskip('mujoco')
-
 
 def run(capsys, *argv):
     code = main(list(argv))

@@ -6,8 +6,6 @@ import pytest
 from cpg_ros.cli import main
 from cpg_ros.plot import stance_intervals
 
-pytest.importorskip('matplotlib')
-
 
 def picture_stats(path):
     import matplotlib.image as mpimg

@@ -37,7 +37,7 @@ def test_legs_in_cell_order_one_pair_a_segment(legs):
 
 @pytest.mark.parametrize('legs', [8, 40])
 def test_generated_model_of_the_many_legged_body(legs):
-    mujoco = pytest.importorskip('mujoco')
+    import mujoco
     from cpg_ros.sim import model as sim_model
     from cpg_ros.sim.world import World
     prof = load_profile(f'millipede_{legs}')

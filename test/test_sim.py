@@ -1,14 +1,12 @@
 """The generated MuJoCo model and one short physics run (a few simulated seconds)."""
 
+import mujoco
 import numpy as np
 import pytest
 
 from cpg_ros.body.robot_profile import load_profile
-
-mujoco = pytest.importorskip('mujoco')
-
-from cpg_ros.sim import model as sim_model  # noqa: E402
-from cpg_ros.sim.world import World, simulate  # noqa: E402
+from cpg_ros.sim import model as sim_model
+from cpg_ros.sim.world import World, simulate
 
 GO2 = load_profile('unitree_go2')
 

@@ -1,23 +1,17 @@
 """The robots beyond the Go2 in MuJoCo, and the step-by-step ``World`` API (a few simulated
 seconds each)."""
 
-import importlib.util
 import math
 
+import mujoco
 import numpy as np
 import pytest
 
 from cpg_ros.body.robot_profile import load_profile
-
-mujoco = pytest.importorskip('mujoco')
-
-from cpg_ros.sim import model as sim_model  # noqa: E402
-from cpg_ros.sim.world import World, simulate  # noqa: E402
+from cpg_ros.sim import model as sim_model
+from cpg_ros.sim.world import World, simulate
 
 GO2 = load_profile('unitree_go2')
-HAVE_GYMNASIUM = importlib.util.find_spec('gymnasium') is not None
-needs_gymnasium = pytest.mark.skipif(not HAVE_GYMNASIUM,
-                                     reason='gymnasium is not installed (its ant.xml)')
 
 
 def test_world_api_standing_go2():
@@ -86,7 +80,6 @@ def test_forty_legs_walk_forward(gait):
     assert not r.fell and r.speed > 0.02          # 0.058 m/s in the 10 s bench runs
 
 
-@needs_gymnasium
 def test_gym_ant_profile_matches_ant_xml():
     ant = load_profile('gym_ant')
     world = World(ant)
@@ -114,7 +107,6 @@ def test_gym_ant_profile_matches_ant_xml():
             assert np.allclose(far, kin.fk(q_kin)[i], atol=1e-6)
 
 
-@needs_gymnasium
 def test_gym_ant_trots_forward():
     ant = load_profile('gym_ant')
     r = simulate(ant, 'trot', 1.0, 5.0, kp='profile', kd='profile')
