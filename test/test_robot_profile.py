@@ -213,3 +213,64 @@ def test_yaw_pitch_profile_validation(change, words):
         parse_profile(data, 'robots/ant.yaml')
     for w in words:
         assert w in str(err.value)
+
+
+# -- the joints' dynamics and the simulation criteria ----------------------------------------
+
+def test_joint_dynamics_default_then_per_chain_index_then_per_joint():
+    data = copy.deepcopy(RAW)
+    del data['joint_dynamics']
+    prof = parse_profile(data, 'x.yaml')
+    c = prof.controller
+    # without the section: a small geared motor's (what the generated model always had)
+    assert np.all(c.armature == 0.01) and np.all(c.damping == 0.1)
+    assert np.all(c.friction_loss == 0.2)
+    data['joint_dynamics'] = {'armature': 0.02, 'damping': 0.3}
+    data['joint_defaults'][2]['friction_loss'] = 0.5          # every knee
+    data['legs'][3]['joints'][2] = {'name': 'FR_calf_joint', 'damping': 0.7}
+    c = parse_profile(data, 'x.yaml').controller
+    assert np.all(c.armature == 0.02)
+    assert np.allclose(c.friction_loss, [[0.2, 0.2, 0.5]] * 4)
+    assert np.allclose(c.damping, [[0.3] * 3] * 3 + [[0.3, 0.3, 0.7]])
+    # the gains stay the chain index's where a joint overrides only its dynamics
+    assert np.allclose(c.kp, 100.0) and c.torque[3, 2] == pytest.approx(45.43)
+
+
+def test_simulation_criteria_per_robot():
+    assert (GO2.criteria.fall_height, GO2.criteria.accept_height) == (0.12, 0.16)
+    assert (GO2.criteria.fall_tilt, GO2.criteria.accept_tilt) == (60.0, 40.0)
+    # each robot's acceptance height is 4/7 of its own stance (the yaml comments' rule)
+    for name in available():
+        prof = load_profile(name)
+        ratio = prof.criteria.accept_height / prof.body.stance.body_height
+        assert ratio == pytest.approx(4.0 / 7.0, rel=0.01), name
+    data = copy.deepcopy(RAW)
+    for key in ('accept_height', 'accept_tilt'):
+        del data[key]
+    crit = parse_profile(data, 'x.yaml').criteria
+    assert (crit.accept_height, crit.accept_tilt) == (0.12, 60.0)   # not falling is accepted
+
+
+@pytest.mark.parametrize('change, words', [
+    ({'joint_dynamics': {'damping': -0.1}}, ["joint_dynamics: field 'damping'", '-0.1']),
+    ({'joint_dynamics': {'stiction': 1.0}}, ["field 'joint_dynamics'", "unknown field "
+                                             "'stiction'"]),
+    ({'accept_height': 0.3}, ["field 'accept_height'", 'below the body height', '0.3']),
+    ({'accept_height': 0.1}, ["field 'accept_height'", 'from the fall height', '0.1']),
+    ({'accept_tilt': 70.0}, ["field 'accept_tilt'", 'within the fall tilt', '70.0']),
+    ({'fall_tilt': 'steep'}, ["field 'fall_tilt'", "'steep'"]),
+    ({'description': 3}, ["field 'description'", 'text', '3']),
+    ({'trunk': {'size': [0.3, 0.1]}}, ["trunk: field 'size'", 'list of 3 numbers']),
+    ({'link_masses': {'thigh': 0}}, ["link_masses: field 'thigh'", 'must be > 0']),
+    ({'shaping': {'reach': [0.1, -0.1]}}, ["shaping: field 'reach'[1]", '-0.1']),
+    ({'leg_kind': 'bird'}, ["field 'leg_kind'", 'one of mammal, insect, yaw_pitch', 'bird']),
+])
+def test_more_validation_messages(change, words):
+    data = copy.deepcopy(RAW)
+    data.update(change)
+    with pytest.raises(ProfileError) as err:
+        parse_profile(data, 'robots/x.yaml')
+    msg = str(err.value)
+    assert msg.startswith('robots/x.yaml: ')
+    for w in words:
+        assert w in msg, msg

@@ -104,3 +104,39 @@ def test_insect_model_kinematics_match_the_profiles():
     body = prof.body
     assert np.allclose(kin.fk(body.to_kinematic(body.stance_pose())), body.stance_feet(),
                        atol=1e-9)
+
+
+def go2_data():
+    import yaml
+    from cpg_ros.body.robot_profile import profiles_dir
+    with open(profiles_dir() / 'unitree_go2.yaml', encoding='utf-8') as fh:
+        return yaml.safe_load(fh)
+
+
+def test_model_joints_take_the_profiles_dynamics():
+    from cpg_ros.body.robot_profile import parse_profile
+    m = sim_model.build(GO2)
+    # the profile's: a geared motor's, as the generated model always had
+    assert np.allclose(m.dof_armature[6:], 0.01) and np.allclose(m.dof_damping[6:], 0.1)
+    assert np.allclose(m.dof_frictionloss[6:], 0.2)
+    data = go2_data()
+    data['joint_dynamics'] = {'armature': 0.03, 'damping': 0.2, 'friction_loss': 0.1}
+    data['legs'][3]['joints'][2] = {'name': 'FR_calf_joint', 'damping': 0.7}
+    m = sim_model.build(parse_profile(data, 'go2.yaml'))
+    knee = m.jnt_dofadr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, 'FR_calf_joint')]
+    others = [d for d in range(6, m.nv) if d != knee]
+    assert m.dof_damping[knee] == pytest.approx(0.7)
+    assert np.allclose(m.dof_damping[others], 0.2)
+    assert np.allclose(m.dof_armature[6:], 0.03) and np.allclose(m.dof_frictionloss[6:], 0.1)
+
+
+def test_acceptance_takes_the_profiles_limits():
+    from cpg_ros.body.robot_profile import parse_profile
+    data = go2_data()
+    data['accept_height'] = 0.279      # the trunk sags below its 0.28 m stance at once
+    r = simulate(parse_profile(data, 'go2.yaml'), 'trot', 2.0, 1.0)
+    assert not r.fell and not r.accepted and r.min_height < 0.279
+    data = go2_data()
+    data['accept_tilt'] = 0.1
+    r = simulate(parse_profile(data, 'go2.yaml'), 'trot', 2.0, 1.0)
+    assert not r.fell and not r.accepted and r.max_tilt > 0.1

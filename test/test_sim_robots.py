@@ -55,7 +55,7 @@ def test_world_refuses_bad_targets_and_reports_a_fall():
     assert np.allclose(world.base_twist()[1], [0.0, 0.0, 0.5], atol=1e-12)
 
 
-def test_hexapod_model_and_a_short_tripod():
+def test_hexapod_model():
     hexapod = load_profile('hexapod')
     m = sim_model.build(hexapod)
     assert np.sum(m.body_mass) == pytest.approx(4.1)
@@ -69,15 +69,7 @@ def test_hexapod_model_and_a_short_tripod():
     d = world.data
     # (the model file has the mount directions to 6 digits)
     assert np.allclose(d.geom_xpos[world.foot_geoms] - d.qpos[:3], kin.fk(q_kin), atol=1e-6)
-    r = simulate(hexapod, 'tripod', 1.5, 4.0)
-    assert not r.fell and r.bl_per_stride > 0.4
-    assert abs(r.heading_drift) < 5.0
-
-
-@pytest.mark.parametrize('gait', ['wave_3', 'wave_4'])
-def test_forty_legs_walk_forward(gait):
-    r = simulate(load_profile('millipede_40'), gait, 1.0, 3.0, warmup=2.0)
-    assert not r.fell and r.speed > 0.02          # 0.058 m/s in the 10 s bench runs
+    # (its walking: test_acceptance.py)
 
 
 def test_gym_ant_profile_matches_ant_xml():
