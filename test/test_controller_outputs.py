@@ -54,7 +54,7 @@ def test_the_three_outputs_carry_the_same_samples(rig):
     by_stamp = {ns(m): np.array(m.position) for m in sp}
     # every forward command is one tick's positions (the profile's joint order), led by
     # its velocities times kd / kp (a position interface has no velocity field)
-    lead = (GO2.kd / GO2.kp).reshape(-1)
+    lead = (GO2.controller.kd / GO2.controller.kp).reshape(-1)
     rows = np.array([np.array(m.position) + lead * np.array(m.velocity) for m in sp])
     for m in fc[-100:]:
         assert len(m.data) == 12
@@ -62,7 +62,7 @@ def test_the_three_outputs_carry_the_same_samples(rig):
     # every trajectory point is the sample the node publishes at that time
     matched = 0
     for m in jt[:-2]:
-        assert list(m.joint_names) == GO2.joint_names()
+        assert list(m.joint_names) == GO2.body.joint_names()
         t0 = ns(m)
         for p in m.points:
             t = t0 + p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec
@@ -85,9 +85,9 @@ def test_a_trajectory_goes_out_at_once_after_a_switch_in_the_command_joints_orde
     jt = rig.collect(JointTrajectory,
                      rig.space + '/joint_trajectory_controller/joint_trajectory', 100)
     assert rig.spin_until(lambda: len(jt) >= 1 and len(fc) > 50, 30.0)
-    names = GO2.joint_names()
+    names = GO2.body.joint_names()
     order = [names.index('FL_calf_joint'), names.index('RL_hip_joint')]
-    lead = (GO2.kd / GO2.kp).reshape(-1)[order]
+    lead = (GO2.controller.kd / GO2.controller.kp).reshape(-1)[order]
     rows = np.array([np.array(m.position)[order] + lead * np.array(m.velocity)[order]
                      for m in sp])
     assert np.min(np.max(np.abs(rows - np.array(fc[-1].data)), axis=1)) < 1e-12

@@ -139,7 +139,8 @@ class Outputs:
                                      phases=profile is not None,
                                      states='joint_state' in kinds)
         names, index = command
-        lead = None if profile is None else (profile.kd / profile.kp).reshape(-1)
+        lead = (None if profile is None else
+                (profile.controller.kd / profile.controller.kp).reshape(-1))
         self.forward = (ForwardCommand(node, values['forward_command_topic'], index, lead)
                         if 'forward_command' in kinds else None)
         self.trajectory = (TrajectoryOutput(node, values['trajectory_topic'], names, index,

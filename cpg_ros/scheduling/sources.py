@@ -111,7 +111,7 @@ class RobotSource(_Source):
     def __init__(self, locomotion):
         self.locomotion = locomotion
         self.generator = locomotion.generator
-        self.legs = locomotion.profile.n_legs
+        self.legs = locomotion.profile.body.n_legs
 
     def save(self):
         return self.locomotion.save()
