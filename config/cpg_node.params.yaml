@@ -14,6 +14,12 @@
     hip_offset: 0.0             # rad, -pi..pi
     knee_amplitude: 0.3         # rad, 0..pi
     knee_offset: 0.0            # rad, -pi..pi
+    outputs: [joint_state]      # and/or forward_command, joint_trajectory; read-only
+    command_joints: ['']        # the controllers' joint order; [''] = the node's; read-only
+    forward_command_topic: forward_position_controller/commands      # read-only
+    trajectory_topic: joint_trajectory_controller/joint_trajectory    # read-only
+    trajectory_rate_hz: 50.0    # 1..500
+    trajectory_horizon_s: 0.1   # s, 0.01..2
     per_leg_topics: true        # also ~/legs/<leg>; read-only
     autostart: true             # configure and activate once spinning; read-only
     design_timeout: 60.0        # s, 0..3600: longest wait for the first limit cycle; read-only

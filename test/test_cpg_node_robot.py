@@ -112,17 +112,17 @@ def test_leg_phases_run_on_through_a_switch_and_give_the_profiles_duty_factors(r
     sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
 
     def duty_over(strides, gait):
-        """Per leg, the share of ``strides`` strides of time its foot target is on the
-        ground as drawn (where the joint targets put it, not the stance flag); each sample
-        weighs the time to the next one's stamp (a tick late on a loaded machine serves
-        the sample of its time: the gap is time, not a missing sample)."""
+        """Per leg, the share of the stride its foot is down, from the foot targets alone
+        (not the stance flag, not the samples' timing): the body travels the step a stride
+        and a foot on the ground (on the ground as drawn) moves back by the body's travel,
+        so its sweep on the ground over the stride's step is the duty factor (the sweep's
+        ends are the touch-down and lift-off samples: 200 a stride, 0.005 of it apart)."""
         del ph[:], sp[:]
         assert rig.spin_until(lambda: len(sp) >= strides * 400 / FREQ, 60.0)
         feet = np.array([feet_of(m.position) for m in sp])
         down = np.abs(feet[..., 2] - stance_of(gait)[:, 2]) < 1e-6
-        t = np.array([m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec for m in sp])
-        gaps = np.diff(t)
-        return (gaps[:, None] * down[:-1]).sum(axis=0) / gaps.sum()
+        sweep = [np.ptp(feet[down[:, k], k, 0]) for k in range(4)]
+        return np.array(sweep) / GO2.shaping.gait_shape(gait).step_length
 
     rig.spin_for(1.5)                       # the standing start's blend
     assert np.allclose(duty_over(5, 'trot'), GO2.shaping.gait_shape('trot').duty, atol=0.02)

@@ -218,7 +218,7 @@ def test_the_go2_trots_through_each_controller_input():
     """Through ros2_control's forward command and joint trajectory the Go2 trots as far as
     through JointState (at least 90 %), without a fall (issue 20)."""
     ref, up = forward_distance(['joint_state'], 'joint_state')
-    assert up and ref > 0.5 * GO2.body_length * 6
+    assert up and ref > 0.5 * GO2.body.body_length * 6
     for outputs, sim_input in ((['forward_command'], 'forward_command'),
                                (['joint_trajectory'], 'joint_trajectory')):
         d, up = forward_distance(outputs, sim_input)

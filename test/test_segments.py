@@ -58,7 +58,7 @@ def test_generated_model_of_the_many_legged_body(legs):
 
 @pytest.mark.parametrize('path, value, words', [
     (('segments', 'pairs'), 0, ["segments: field 'pairs'", '1..100', '0']),
-    (('segments', 'pairs'), 101, ["segments: field 'pairs'", '(2..200 legs)', '101']),
+    (('segments', 'pairs'), 101, ["segments: field 'pairs'", '1..100', '101']),
     (('segments', 'spacing'), -0.1, ["segments: field 'spacing'", '-0.1']),
     (('segments', 'mount'), [0, -0.04, 0], ["segments: field 'mount'", 'y > 0']),
     (('segments', 'names'), ['L', 'R'], ["segments: field 'names'", '{pair}']),
