@@ -3,15 +3,15 @@
 Each subcommand is a function ``cmd_<name>(args)`` registered in ``SUBCOMMANDS`` with its
 argument set-up ``setup_<name>(parser)``, both in the module of its group (``network``:
 gaits, simulate, analyze, design; ``node``: set-gait, watch; ``plots``: plot; ``bags``:
-record, analyze-bag; ``sim``: sim; ``args``: what they share). The package's own errors
-(``CpgError``: a bad argument or file, an unknown gait) become a one-line message and exit
-status 2. Anything else is a bug and keeps its traceback.
+record, analyze-bag; ``sim``: sim; ``profile``: profile; ``args``: what they share). The
+package's own errors (``CpgError``: a bad argument or file, an unknown gait) become a
+one-line message and exit status 2. Anything else is a bug and keeps its traceback.
 """
 
 import argparse
 import sys
 
-from cpg_ros.cli import bags, network, node, plots, sim
+from cpg_ros.cli import bags, network, node, plots, profile, sim
 from cpg_ros.cli.args import CliError
 from cpg_ros.errors import CpgError
 
@@ -44,6 +44,9 @@ SUBCOMMANDS = {
     'sim': (sim.setup_sim, sim.cmd_sim,
             'simulate a robot walking a gait (MuJoCo, no ROS): speed, drift, tilt, duty '
             'factors, falls; --png a picture'),
+    'profile': (profile.setup_profile, profile.cmd_profile,
+                'a robot profile from the robot\'s URDF (--urdf), with an overlay of what a '
+                'URDF cannot know (--overlay): YAML to stdout or --out'),
 }
 
 
