@@ -15,6 +15,8 @@ $(STAMP): requirements.txt setup.py setup.cfg package.xml Makefile
 	$(BIN)/python -m pip install --quiet -r requirements.txt
 	# gymnasium only for its ant.xml (the gym_ant profile): without its dependencies
 	$(BIN)/python -m pip install --quiet --no-deps gymnasium==1.4.0
+	# the URDF parser (cpg profile --urdf): without its lxml, which it does not import
+	$(BIN)/python -m pip install --quiet --no-deps urdf-parser-py==0.0.4
 	$(BIN)/python -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
 

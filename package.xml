@@ -27,6 +27,8 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- urdf_parser_py: a profile from the robot's URDF (`cpg profile`, body/urdf_tree.py) -->
+  <exec_depend>urdfdom_py</exec_depend>
   <!-- for `cpg plot` only (imported there, lazily) -->
   <exec_depend>python3-matplotlib</exec_depend>
   <!-- `cpg_sim` and `cpg sim` also need mujoco, `cpg record` and `cpg analyze-bag`

@@ -14,7 +14,7 @@ PACKAGE = REPO / 'cpg_ros'
 # a top-level module and the rosdep key that provides it, where the two names differ
 ROSDEP = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'yaml': 'python3-yaml',
           'matplotlib': 'python3-matplotlib', 'pytest': 'python3-pytest',
-          'setuptools': 'python3-setuptools'}
+          'setuptools': 'python3-setuptools', 'urdf_parser_py': 'urdfdom_py'}
 LOCAL_TEST_MODULES = {'rosharness', 'conftest', 'fakes'}
 # modules from pip only, with no rosdep key in package.xml (README: cpg_sim, Bags): module
 # -> the distribution pinned in requirements.txt; the package imports them lazily, inside

@@ -479,7 +479,9 @@ def _header(tree, overlay, kind, names, order, fits, notes):
            'description': overlay.get('description', f'{tree.name or name} from its URDF '
                                       f'({len(order)} legs, {n_joints} joints, '
                                       f'{tree.mass:.3g} kg)'),
-           'mass': _r(tree.mass), 'body_length': _r(length)}
+           'body_length': _r(length)}
+    if tree.mass > 0.0:           # else the generated model's default masses
+        doc['mass'] = _r(tree.mass)
     notes['name'] = 'overlay' if 'name' in overlay else 'URDF: the robot\'s name'
     notes['description'] = 'overlay' if 'description' in overlay else 'URDF'
     notes['mass'] = 'URDF: every link\'s mass'
@@ -567,7 +569,8 @@ def _emit(key, value, indent=''):
 
 
 def _comment(text):
-    return textwrap.wrap(text, 96, initial_indent='# ', subsequent_indent='#   ')
+    return textwrap.wrap(text, 96, initial_indent='# ', subsequent_indent='#   ',
+                         break_long_words=False, break_on_hyphens=False)
 
 
 def profile_yaml(doc, notes, command=None):

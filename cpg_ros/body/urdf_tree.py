@@ -20,6 +20,7 @@ know (``<ros2_control>``, ``<gazebo>`` extensions) are dropped: they are not err
 """
 
 import math
+import re
 from dataclasses import dataclass
 from typing import Optional, Tuple
 
@@ -107,12 +108,16 @@ def _pose(origin):
     return t
 
 
+def _ignore(message):
+    """The parser's word on a tag or attribute it does not know: not an error here."""
+
+
 def parse(text, source='<urdf>'):
     """The ``urdf_parser_py`` robot of the URDF ``text``; ``UrdfError`` (one line) if it is
     not one."""
     import xml.etree.ElementTree as ET
     try:
-        from urdf_parser_py import urdf
+        from urdf_parser_py import urdf, xml_reflection
         from urdf_parser_py.xml_reflection import core
     except ImportError:
         raise UrdfError(f'{source}: reading a URDF needs urdf_parser_py: pip install '
@@ -121,7 +126,10 @@ def parse(text, source='<urdf>'):
         raise UrdfError(f'{source}: no URDF text (empty)')
     if '<xacro:' in text or 'xmlns:xacro' in text:
         raise UrdfError(f'{source}: a xacro file: expand it first (xacro FILE > robot.urdf)')
-    quiet, core.on_error = core.on_error, lambda message: None
+    # without its declaration: a parser on lxml refuses a str that declares an encoding
+    text = re.sub(r'^\s*<\?xml[^>]*\?>', '', text)
+    saved = core.on_error, xml_reflection.on_error
+    core.on_error = xml_reflection.on_error = _ignore
     try:
         robot = urdf.URDF.from_xml_string(text)
     except ET.ParseError as exc:
@@ -130,7 +138,7 @@ def parse(text, source='<urdf>'):
         msg = ' '.join(str(exc).split()) or type(exc).__name__
         raise UrdfError(f'{source}: not a URDF robot: {msg}') from None
     finally:
-        core.on_error = quiet
+        core.on_error, xml_reflection.on_error = saved
     if not robot.links:
         raise UrdfError(f'{source}: no <link> in the URDF')
     return robot
@@ -204,8 +212,8 @@ def _trunk(walk, ignore):
         members, out = walk.group(out[0][1].child)
     movable = [(link, j) for link, j in out if j.type in MOVABLE and j.name not in ignore]
     if not movable:
-        walk.fail(f'no legs: no movable joint leaves the trunk (its links: '
-                  f'{", ".join(sorted(members))}; ignored: {", ".join(ignore) or "none"})')
+        walk.fail(f'no legs: no movable joint leaves the trunk (the {len(members)} links '
+                  f'fixed to {root!r}' + (f'; ignored: {", ".join(ignore)})' if ignore else ')'))
     parents = {link for link, _ in movable}
     frame = (parents.pop() if len(parents) == 1 else
              max(members, key=lambda n: (walk.mass(n), n == root)))
