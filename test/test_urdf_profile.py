@@ -119,6 +119,23 @@ def test_tree_walk_of_the_go2():
                        [0.1934, 0.0465 + 0.426, 0.0955], atol=1e-12)
 
 
+def test_signs_and_zeros_from_flipped_axes_and_turned_frames():
+    """A URDF whose FL abduction axis points backward and whose FL knee frame is turned
+    by -1 rad about y with its axis flipped: the same leg, other joint angles."""
+    text = GO2_TEXT.replace('<axis xyz="1 0 0"/>', '<axis xyz="-1 0 0"/>', 1)
+    start = text.index('<joint name="FL_calf_joint"')
+    knee = text[start:text.index('</joint>', start)]
+    text = text.replace(knee, knee.replace('rpy="0 0 0"', 'rpy="0 -1.0 0"').replace(
+        '<axis xyz="0 1 0"/>', '<axis xyz="0 -1 0"/>'))
+    gen = from_urdf(text, overlay_of(GO2_RAW))       # checked against the URDF's chain
+    fl = gen.leg_names().index('FL')
+    # q_robot = sign * q_kin + zero; at the URDF's zero the knee is bent to q_kin = -1
+    assert gen.sign[fl].tolist() == [-1, 1, -1]
+    assert gen.zero[fl].tolist() == [0.0, 0.0, -1.0]
+    assert gen.sign[fl - 1].tolist() == [1, 1, 1]      # RR as before
+    assert gen.legs[fl].dims == {'thigh': 0.213, 'calf': 0.213}
+
+
 def test_the_stance_from_a_standing_pose():
     overlay = {'stance': {'pose': GO2_RAW['stance']['pose']}}          # [0, 0.9, -1.8]
     doc, notes = urdf_profile.profile_document(GO2_TEXT, overlay)

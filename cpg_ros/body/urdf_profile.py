@@ -3,9 +3,9 @@
 
 ``profile_document(urdf_text, overlay)`` gives the profile's YAML document (the mapping
 ``robot_profile.parse_profile`` validates) and a note per field of where it came from;
-``profile_from_urdf`` the validated ``RobotProfile``; ``profile_yaml`` the file text, each
-field under a comment naming its source. No ROS: the node hands the text of its parameter
-or topic in.
+``profile_from_urdf`` the validated ``RobotProfile``, ``generate`` all three;
+``profile_yaml`` the file text, each field under a comment naming its source. No ROS: a
+node hands in the text of its ``robot_description`` parameter or topic.
 
 From the URDF (``urdf_tree``): the legs (the chains of movable joints from the trunk to the
 leaf links), their names (the joints' common prefix), the leg kind (three joints: the first
@@ -38,6 +38,7 @@ stated default:
 """
 
 import math
+import re
 import textwrap
 from collections import Counter
 
@@ -45,7 +46,8 @@ import numpy as np
 import yaml
 
 from cpg_ros.body import urdf_tree
-from cpg_ros.body.robot_profile import DIMENSIONS, NAME_RE, parse_profile
+from cpg_ros.body.kinematics import InsectLeg, MammalLeg, YawPitchLeg
+from cpg_ros.body.robot_profile import parse_profile
 from cpg_ros.body.schema import ProfileError
 from cpg_ros.body.urdf_tree import UrdfError
 from cpg_ros.share import read_yaml
@@ -64,6 +66,12 @@ FALL_SHARE = 0.4      # of the body height (the Go2's profile 0.43, the hexapod'
 # default shaping per metre of leg (thigh + calf, femur + tibia, tibia)
 SHAPE_SHARE = {'step_length': 0.6, 'swing_height': 0.2, 'reach': (0.33, 0.2)}
 X, Z = np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])
+# the profile format's dimensions and link names of each leg kind, chain order
+DIMENSIONS = {'mammal': ('thigh', 'calf'), 'insect': ('coxa', 'femur', 'tibia'),
+              'yaw_pitch': ('coxa', 'tibia')}
+LINKS = {'mammal': ('hip', 'thigh', 'calf'), 'insect': ('coxa', 'femur', 'tibia'),
+         'yaw_pitch': ('coxa', 'tibia')}
+NAME_RE = re.compile(r'^[A-Za-z_][A-Za-z0-9_]*$')      # a profile's names
 
 
 def _r(value, digits=6):
@@ -301,10 +309,8 @@ def _knee(defaults, kind):
 
 
 def _link_masses(tree, order, kind):
-    names = {'mammal': ('hip', 'thigh', 'calf'), 'insect': ('coxa', 'femur', 'tibia'),
-             'yaw_pitch': ('coxa', 'tibia')}[kind]
     out = {}
-    for i, name in enumerate(names):
+    for i, name in enumerate(LINKS[kind]):
         m = float(np.mean([tree.legs[k].masses[i] for k in order]))
         if m > 0.0:
             out[name] = _r(m)
@@ -357,33 +363,58 @@ def _leg_length(common, kind):
 HEIGHT_BASE = {'mammal': ('thigh', 'calf'), 'insect': ('tibia',), 'yaw_pitch': ('tibia',)}
 
 
-def _standing(doc, pose, path):
+def _model(doc):
+    """The document's legs as ``body.kinematics`` has them (the defaults filled in): the
+    leg model, and the joints' sign, zero, lower and upper limits (legs, joints)."""
+    kind, kin = doc['leg_kind'], doc['kinematics']
+    fields = []
+    for entry in doc['legs']:
+        row = []
+        for i, j in enumerate(entry['joints']):
+            f = dict(doc['joint_defaults'][i])
+            f.update({k: v for k, v in j.items() if k != 'name'} if isinstance(j, dict) else {})
+            row.append([f['sign'], f['zero']] + list(f['range']))
+        fields.append(row)
+    sign, zero, lower, upper = np.moveaxis(np.array(fields, dtype=float), -1, 0)
+    dims = {k: [entry.get(k, kin.get(k)) for entry in doc['legs']] for k in DIMENSIONS[kind]}
+    if kind == 'mammal':
+        model = MammalLeg([e['hip'] for e in doc['legs']], [e['lateral'] for e in doc['legs']],
+                          dims['thigh'], dims['calf'], kin['knee'])
+    else:
+        mounts, yaws = [e['mount'] for e in doc['legs']], [e['mount_yaw'] for e in doc['legs']]
+        model = (InsectLeg(mounts, yaws, dims['coxa'], dims['femur'], dims['tibia'], kin['knee'])
+                 if kind == 'insect' else YawPitchLeg(mounts, yaws, dims['coxa'], dims['tibia']))
+    return model, sign, zero, lower, upper
+
+
+def _standing(doc, pose):
     """Body height and foot placement that the robot's joint angles ``pose`` (one leg's,
     chain order) give: the feet where the kinematics put them."""
-    prof = parse_profile(doc, path)
-    q = np.tile(np.asarray(pose, dtype=float), (prof.n_legs, 1))
-    feet = prof.kinematics().fk(prof.to_kinematic(q))
-    out = {'body_height': _r(-float(np.mean(feet[:, 2])) + prof.foot_radius, 4)}
-    side = np.array([1.0 if leg.left else -1.0 for leg in prof.legs])
-    origin = np.array([leg.origin for leg in prof.legs])
-    if prof.leg_kind == 'mammal':
-        lateral = np.array([leg.lateral for leg in prof.legs])
-        out['foot_offset'] = [_r(np.mean(feet[:, 0] - origin[:, 0]), 4),
-                              _r(np.mean(side * (feet[:, 1] - origin[:, 1] - lateral)), 4)]
+    model, sign, zero, _, _ = _model(doc)
+    feet = model.fk((np.asarray(pose, dtype=float) - zero) / sign)
+    legs = doc['legs']
+    out = {'body_height': _r(-float(np.mean(feet[:, 2])) + doc['kinematics']['foot_radius'],
+                             4)}
+    side = np.where(np.arange(len(legs)) % 2 == 0, 1.0, -1.0)      # odd cells: the left
+    if doc['leg_kind'] == 'mammal':
+        hip = np.array([e['hip'] for e in legs])
+        lateral = np.array([e['lateral'] for e in legs])
+        out['foot_offset'] = [_r(np.mean(feet[:, 0] - hip[:, 0]), 4),
+                              _r(np.mean(side * (feet[:, 1] - hip[:, 1] - lateral)), 4)]
     else:
-        out['reach_out'] = _r(np.mean(np.hypot(*(feet[:, :2] - origin[:, :2]).T)), 4)
+        mount = np.array([e['mount'] for e in legs])
+        out['reach_out'] = _r(np.mean(np.hypot(*(feet[:, :2] - mount[:, :2]).T)), 4)
     return out
 
 
-def _stance(doc, overlay, kind, common, notes, path):
+def _stance(doc, overlay, kind, common, notes):
     """``stance`` and ``fall_height``: the overlay's, a pose's, or the defaults."""
     given = dict(overlay.get('stance', {}))
     leg = sum(common[k] for k in HEIGHT_BASE[kind])
     base = {'body_height': _r(HEIGHT_SHARE[kind] * leg, 4)}
     how = f'default: body height {HEIGHT_SHARE[kind]:g} x {" + ".join(HEIGHT_BASE[kind])}'
     if 'pose' in given and 'body_height' not in given:
-        trial = dict(doc, stance=base, fall_height=0.0)
-        base = _standing(trial, given['pose'], path)
+        base = _standing(doc, given['pose'])
         how = 'overlay: the standing pose; body height and feet where the pose puts them'
     elif given:
         how = 'overlay' + ('' if 'body_height' in given else f'; {how}')
@@ -412,9 +443,8 @@ def _shaping(overlay, kind, common, notes):
     return out
 
 
-def profile_document(text, overlay=None, source='<urdf>', overlay_source='overlay'):
-    """The profile document (a mapping for ``parse_profile``) of the URDF ``text`` with the
-    ``overlay`` mapping, and the notes (field -> where its values came from)."""
+def _document(text, overlay, source, overlay_source):
+    """The document, the notes and the URDF's tree."""
     overlay = _check_overlay(overlay, overlay_source)
     tree = urdf_tree.read_tree(text, source, overlay.get('ignore', ()))
     kind = _kind(tree, overlay.get('leg_kind'), source)
@@ -452,12 +482,19 @@ def profile_document(text, overlay=None, source='<urdf>', overlay_source='overla
            f'default: kp = torque / {KP_ERROR:g} rad, kd = {KD_TIME:g} s x kp'))
     notes['legs'] = ('URDF: cell order (pairs from the rear, left first), names from the '
                      'joints, hips/mounts and offsets from the joint origins')
-    doc['stance'], doc['fall_height'] = _stance(doc, overlay, kind, common, notes, source)
+    doc['stance'], doc['fall_height'] = _stance(doc, overlay, kind, common, notes)
     doc['shaping'] = _shaping(overlay, kind, common, notes)
     if overlay.get('gaits'):
         doc['gaits'] = overlay['gaits']
         notes['gaits'] = 'overlay'
-    return doc, notes
+    return doc, notes, tree
+
+
+def profile_document(text, overlay=None, source='<urdf>', overlay_source='overlay'):
+    """The profile document (a mapping for ``parse_profile``) of the URDF ``text`` with the
+    ``overlay`` mapping, validated and checked against the URDF's chains, and the notes
+    (field -> where its values came from)."""
+    return generate(text, overlay, source, overlay_source)[1:]
 
 
 def _header(tree, overlay, kind, names, order, fits, notes):
@@ -500,24 +537,25 @@ def _header(tree, overlay, kind, names, order, fits, notes):
     return doc
 
 
-def check_fit(tree_legs, prof, source, samples=24, seed=0):
-    """Refuse a profile whose kinematics put a foot elsewhere than the URDF's chain does:
+def check_fit(tree_legs, doc, source, samples=24, seed=0):
+    """Refuse a document whose kinematics put a foot elsewhere than the URDF's chain does:
     the largest distance, over random joint angles within the limits and the zero pose,
     must be within ``FIT_TOL``."""
+    model, sign, zero, lower, upper = _model(doc)
     rng = np.random.default_rng(seed)
-    lo, hi = prof.lower, prof.upper
-    q = np.concatenate([np.zeros((1,) + lo.shape), rng.uniform(lo, hi, (samples,) + lo.shape)])
-    model = prof.kinematics().fk(prof.to_kinematic(q))
-    by_name = {leg.joints[0].name: leg for leg in tree_legs}
-    for i, spec in enumerate(prof.legs):
-        leg = by_name[spec.joints[0].name]
-        err = float(np.max(np.linalg.norm(leg.foot_at(q[:, i]) - model[:, i], axis=-1)))
+    q = np.concatenate([np.zeros((1,) + lower.shape),
+                        rng.uniform(lower, upper, (samples,) + lower.shape)])
+    feet = model.fk((q - zero) / sign)
+    by_first = {leg.joints[0].name: leg for leg in tree_legs}
+    for i, entry in enumerate(doc['legs']):
+        names = [j if isinstance(j, str) else j['name'] for j in entry['joints']]
+        leg = by_first[names[0]]
+        err = float(np.max(np.linalg.norm(leg.foot_at(q[:, i]) - feet[:, i], axis=-1)))
         if err > FIT_TOL:
-            raise UrdfError(f'{source}: leg {spec.name!r} (joints '
-                            f'{", ".join(j.name for j in spec.joints)}): the {prof.leg_kind} '
-                            f'leg model puts the foot {1000 * err:.1f} mm from the URDF\'s '
-                            f'{leg.foot_link!r} at some joint angles (an offset the model '
-                            'lacks?)')
+            raise UrdfError(f'{source}: leg {entry["name"]!r} (joints {", ".join(names)}): the '
+                            f'{doc["leg_kind"]} leg model puts the foot {1000 * err:.1f} mm '
+                            f'from the URDF\'s {leg.foot_link!r} at some joint angles (an '
+                            'offset the model lacks?)')
 
 
 def profile_from_urdf(text, overlay=None, source='<urdf>', overlay_source='overlay'):
@@ -528,10 +566,9 @@ def profile_from_urdf(text, overlay=None, source='<urdf>', overlay_source='overl
 
 def generate(text, overlay=None, source='<urdf>', overlay_source='overlay'):
     """(profile, document, notes) of the URDF ``text`` and the ``overlay`` mapping."""
-    doc, notes = profile_document(text, overlay, source, overlay_source)
+    doc, notes, tree = _document(text, overlay, source, overlay_source)
     prof = parse_profile(doc, source)
-    ignore = (overlay or {}).get('ignore', ())
-    check_fit(urdf_tree.read_tree(text, source, ignore).legs, prof, source)
+    check_fit(tree.legs, doc, source)
     return prof, doc, notes
 
 
