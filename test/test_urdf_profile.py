@@ -48,60 +48,65 @@ HEX_GEN = from_urdf(HEX_TEXT, overlay_of(HEX_RAW))
 
 def test_go2_urdf_gives_the_hand_written_facts():
     gen, raw = GO2_GEN, GO2_RAW
-    assert gen.leg_kind == 'mammal'
-    assert gen.leg_names() == ['RL', 'RR', 'FL', 'FR']         # the URDF lists FL first
-    assert gen.joint_names() == GO2.joint_names()
-    for attr in ('sign', 'zero', 'torque', 'kp', 'kd'):
-        assert np.array_equal(getattr(gen, attr), getattr(GO2, attr)), attr
+    assert gen.body.leg_kind == 'mammal'
+    assert gen.body.leg_names() == ['RL', 'RR', 'FL', 'FR']         # the URDF lists FL first
+    assert gen.body.joint_names() == GO2.body.joint_names()
+    for part, attr in (('body', 'sign'), ('body', 'zero'), ('controller', 'torque'),
+                       ('controller', 'kp'), ('controller', 'kd')):
+        assert np.array_equal(getattr(getattr(gen, part), attr),
+                              getattr(getattr(GO2, part), attr)), attr
     # the URDF's limits to 4-5 digits, the profile's to 3
-    assert np.allclose(gen.lower, GO2.lower, atol=6e-4)
-    assert np.allclose(gen.upper, GO2.upper, atol=6e-4)
+    assert np.allclose(gen.body.lower, GO2.body.lower, atol=6e-4)
+    assert np.allclose(gen.body.upper, GO2.body.upper, atol=6e-4)
     kin = raw['kinematics']
-    for leg, spec in zip(gen.legs, raw['legs']):
+    for leg, spec in zip(gen.body.legs, raw['legs']):
         assert leg.dims == {'thigh': kin['thigh'], 'calf': kin['calf']}
         assert leg.origin == tuple(spec['hip']) and leg.lateral == spec['lateral']
-    assert gen.foot_radius == kin['foot_radius'] and gen.knee == kin['knee']
-    assert gen.body_length == pytest.approx(raw['body_length'], abs=5e-4)
-    assert gen.link_masses == raw['link_masses']
-    assert gen.trunk_size == tuple(raw['trunk']['size'])
+    assert gen.body.foot_radius == kin['foot_radius'] and gen.body.knee == kin['knee']
+    assert gen.body.body_length == pytest.approx(raw['body_length'], abs=5e-4)
+    assert gen.body.link_masses == raw['link_masses']
+    assert gen.body.trunk.size == tuple(raw['trunk']['size'])
     # the trunk link and two 1 g head links; its centre of mass as the public model has it
-    assert gen.trunk_mass == pytest.approx(raw['trunk']['mass'] + 0.002)
-    assert np.allclose(gen.trunk_com, raw['trunk']['com'], atol=2e-4)
+    assert gen.body.trunk.mass == pytest.approx(raw['trunk']['mass'] + 0.002)
+    assert np.allclose(gen.body.trunk.com, raw['trunk']['com'], atol=2e-4)
     # every link: the trunk and four legs of the hand-written parts (its 15.2 kg total is
     # the public MJCF model's, whose calves are heavier)
     parts = raw['trunk']['mass'] + 0.002 + 4 * sum(raw['link_masses'].values())
-    assert gen.mass == pytest.approx(parts) and gen.mass == pytest.approx(raw['mass'], rel=0.015)
+    assert gen.body.mass == pytest.approx(parts)
+    assert gen.body.mass == pytest.approx(raw['mass'], rel=0.015)
 
 
 def test_hexapod_urdf_gives_the_hand_written_facts():
     gen, raw = HEX_GEN, HEX_RAW
-    assert gen.leg_kind == 'insect'
-    assert gen.leg_names() == ['LH', 'RH', 'LM', 'RM', 'LF', 'RF']   # the URDF: front first
-    assert gen.joint_names() == HEX.joint_names()
+    assert gen.body.leg_kind == 'insect'
+    assert gen.body.leg_names() == ['LH', 'RH', 'LM', 'RM', 'LF', 'RF']   # the URDF: front first
+    assert gen.body.joint_names() == HEX.body.joint_names()
     # the mirrored coxa servos (-1 on the left), the tibia at a right angle at 0
-    assert np.array_equal(gen.sign, HEX.sign)
-    assert np.allclose(gen.zero, HEX.zero, atol=1e-4)
-    for attr in ('lower', 'upper', 'torque', 'kp', 'kd'):
-        assert np.array_equal(getattr(gen, attr), getattr(HEX, attr)), attr
+    assert np.array_equal(gen.body.sign, HEX.body.sign)
+    assert np.allclose(gen.body.zero, HEX.body.zero, atol=1e-4)
+    for part, attr in (('body', 'lower'), ('body', 'upper'), ('controller', 'torque'),
+                       ('controller', 'kp'), ('controller', 'kd')):
+        assert np.array_equal(getattr(getattr(gen, part), attr),
+                              getattr(getattr(HEX, part), attr)), attr
     kin = raw['kinematics']
-    for leg, spec in zip(gen.legs, raw['legs']):
+    for leg, spec in zip(gen.body.legs, raw['legs']):
         assert leg.dims == {k: kin[k] for k in ('coxa', 'femur', 'tibia')}
         assert leg.origin == tuple(spec['mount'])
         assert leg.mount_yaw == pytest.approx(spec['mount_yaw'], abs=1e-9)
-    assert gen.foot_radius == kin['foot_radius'] and gen.knee == kin['knee']
-    assert gen.body_length == raw['body_length']
-    assert gen.link_masses == raw['link_masses']
-    assert gen.mass == pytest.approx(raw['mass'])
-    assert gen.trunk_size == tuple(raw['trunk']['size'])
+    assert gen.body.foot_radius == kin['foot_radius'] and gen.body.knee == kin['knee']
+    assert gen.body.body_length == raw['body_length']
+    assert gen.body.link_masses == raw['link_masses']
+    assert gen.body.mass == pytest.approx(raw['mass'])
+    assert gen.body.trunk.size == tuple(raw['trunk']['size'])
 
 
 @pytest.mark.parametrize('gen, ref', [(GO2_GEN, GO2), (HEX_GEN, HEX)])
 def test_the_generated_legs_move_as_the_hand_written_ones(gen, ref):
     """The same robot joint angles put the feet at the same places."""
     rng = np.random.default_rng(5)
-    q = rng.uniform(ref.lower, ref.upper, (20,) + ref.lower.shape)
-    feet = gen.kinematics().fk(gen.to_kinematic(q))
-    assert np.allclose(feet, ref.kinematics().fk(ref.to_kinematic(q)), atol=1e-4)
+    q = rng.uniform(ref.body.lower, ref.body.upper, (20,) + ref.body.lower.shape)
+    feet = gen.body.kinematics().fk(gen.body.to_kinematic(q))
+    assert np.allclose(feet, ref.body.kinematics().fk(ref.body.to_kinematic(q)), atol=1e-4)
 
 
 def test_tree_walk_of_the_go2():
@@ -128,12 +133,12 @@ def test_signs_and_zeros_from_flipped_axes_and_turned_frames():
     text = text.replace(knee, knee.replace('rpy="0 0 0"', 'rpy="0 -1.0 0"').replace(
         '<axis xyz="0 1 0"/>', '<axis xyz="0 -1 0"/>'))
     gen = from_urdf(text, overlay_of(GO2_RAW))       # checked against the URDF's chain
-    fl = gen.leg_names().index('FL')
+    fl = gen.body.leg_names().index('FL')
     # q_robot = sign * q_kin + zero; at the URDF's zero the knee is bent to q_kin = -1
-    assert gen.sign[fl].tolist() == [-1, 1, -1]
-    assert gen.zero[fl].tolist() == [0.0, 0.0, -1.0]
-    assert gen.sign[fl - 1].tolist() == [1, 1, 1]      # RR as before
-    assert gen.legs[fl].dims == {'thigh': 0.213, 'calf': 0.213}
+    assert gen.body.sign[fl].tolist() == [-1, 1, -1]
+    assert gen.body.zero[fl].tolist() == [0.0, 0.0, -1.0]
+    assert gen.body.sign[fl - 1].tolist() == [1, 1, 1]      # RR as before
+    assert gen.body.legs[fl].dims == {'thigh': 0.213, 'calf': 0.213}
 
 
 def test_the_stance_from_a_standing_pose():
@@ -253,8 +258,8 @@ def test_bad_urdfs_are_refused_in_one_line_naming_the_link_or_joint(text, words)
 def test_a_chain_that_is_no_leg_is_ignored_by_the_overlay():
     text = GO2_TEXT.replace('</robot>', HEAD)
     gen = from_urdf(text, dict(overlay_of(GO2_RAW), ignore=['neck_joint']))
-    assert gen.joint_names() == GO2.joint_names()
-    assert gen.mass == pytest.approx(GO2_GEN.mass + 0.5)        # the head: the trunk's load
+    assert gen.body.joint_names() == GO2.body.joint_names()
+    assert gen.body.mass == pytest.approx(GO2_GEN.body.mass + 0.5)   # the head: the trunk's load
     with pytest.raises(UrdfError, match="ignore: no joint 'neck'"):
         from_urdf(text, {'ignore': ['neck']})
 
@@ -284,18 +289,18 @@ def test_a_two_joint_leg_is_yaw_pitch():
             + ''.join(ANT_LEG.format(k=k, x=x, y=y, yaw=yaw, ay=ay)
                       for k, x, y, yaw, ay in legs) + '</robot>')
     prof = from_urdf(text, {'stance': {'body_height': 0.4}})
-    assert prof.leg_kind == 'yaw_pitch'
+    assert prof.body.leg_kind == 'yaw_pitch'
     # no common prefix of the joints' names: the foot links'
-    assert prof.leg_names() == ['shin_2', 'shin_3', 'shin_1', 'shin_4']
-    assert [leg.mount_yaw for leg in prof.legs] == pytest.approx(
+    assert prof.body.leg_names() == ['shin_2', 'shin_3', 'shin_1', 'shin_4']
+    assert [leg.mount_yaw for leg in prof.body.legs] == pytest.approx(
         [2.356194, -2.356194, 0.785398, -0.785398])
     assert all(leg.dims == {'coxa': 0.2, 'tibia': pytest.approx(0.28 * math.sqrt(2))}
-               for leg in prof.legs)
+               for leg in prof.body.legs)
     # the model's pitch axis is -y in the leg frame: an axis along -y has sign 1
-    assert prof.sign.tolist() == [[1, 1], [1, -1], [1, -1], [1, 1]]
+    assert prof.body.sign.tolist() == [[1, 1], [1, -1], [1, -1], [1, 1]]
     # at the URDF's zero the shin points 45 deg down: the kinematic angle -pi/4
-    assert prof.zero[:, 1] == pytest.approx(prof.sign[:, 1] * math.pi / 4)
-    assert prof.foot_radius == 0.08
+    assert prof.body.zero[:, 1] == pytest.approx(prof.body.sign[:, 1] * math.pi / 4)
+    assert prof.body.foot_radius == 0.08
 
 
 def test_cell_order_and_the_yaml_file_round_trip(tmp_path):
@@ -304,10 +309,11 @@ def test_cell_order_and_the_yaml_file_round_trip(tmp_path):
     path = tmp_path / 'hexapod_urdf.yaml'
     path.write_text(text, encoding='utf-8')
     again = load_profile(str(path))
-    assert again.joint_names() == HEX_GEN.joint_names()
-    assert np.array_equal(again.zero, HEX_GEN.zero) and again.gaits == HEX_GEN.gaits
-    assert parse_profile(yaml.safe_load(text), str(path)).stance_pose() == pytest.approx(
-        HEX_GEN.stance_pose())
+    assert again.body.joint_names() == HEX_GEN.body.joint_names()
+    assert np.array_equal(again.body.zero, HEX_GEN.body.zero)
+    assert again.shaping == HEX_GEN.shaping
+    assert parse_profile(yaml.safe_load(text), str(path)).body.stance_pose() == \
+        pytest.approx(HEX_GEN.body.stance_pose())
 
 
 # -- the command -----------------------------------------------------------------------
@@ -338,7 +344,8 @@ def test_cpg_profile_writes_a_file_with_the_overlay(capsys, tmp_path):
     assert out.startswith(f'wrote {out_path}: unitree_go2, 4 mammal legs (RL, RR, FL, FR), '
                           '12 joints, 15.019 kg')
     prof = load_profile(str(out_path))
-    assert prof.gaits == GO2.gaits and prof.body_height == GO2.body_height
+    assert prof.shaping == GO2.shaping
+    assert prof.body.stance.body_height == GO2.body.stance.body_height
     assert '# gaits: overlay' in out_path.read_text(encoding='utf-8')
 
 
@@ -369,16 +376,16 @@ def test_the_go2_from_its_urdf_trots_as_the_hand_written_profile():
     from cpg_ros.sim.world import simulate
     ref = simulate(GO2, 'trot', 2.0, 4.0)
     gen = simulate(GO2_GEN, 'trot', 2.0, 4.0)
-    assert not ref['fell'] and not gen['fell']
-    assert gen['speed'] == pytest.approx(ref['speed'], rel=0.1)       # 0.529 m/s both
+    assert not ref.fell and not gen.fell
+    assert gen.speed == pytest.approx(ref.speed, rel=0.1)       # 0.529 m/s both
 
 
 def test_the_hexapod_from_its_urdf_walks_the_tripod_as_the_hand_written_profile():
     from cpg_ros.sim.world import simulate
     ref = simulate(HEX, 'tripod', 1.5, 4.0)
     gen = simulate(HEX_GEN, 'tripod', 1.5, 4.0)
-    assert not ref['fell'] and not gen['fell']
-    assert gen['speed'] == pytest.approx(ref['speed'], rel=0.1)       # 0.305 m/s both
+    assert not ref.fell and not gen.fell
+    assert gen.speed == pytest.approx(ref.speed, rel=0.1)       # 0.305 m/s both
 
 
 def test_the_go2_from_its_urdf_alone_walks():
@@ -386,4 +393,4 @@ def test_the_go2_from_its_urdf_alone_walks():
     fall and goes forward."""
     from cpg_ros.sim.world import simulate
     r = simulate(from_urdf(GO2_TEXT), 'trot', 2.0, 4.0, kp='profile', kd='profile')
-    assert not r['fell'] and r['speed'] > 0.2                         # 0.37 m/s measured
+    assert not r.fell and r.speed > 0.2                         # 0.37 m/s measured

@@ -43,7 +43,7 @@ def cmd_profile(args):
             fh.write(out)
     except OSError as exc:
         raise CliError(f'{args.out}: cannot write: {exc.strerror or exc}') from None
-    print(f'wrote {args.out}: {prof.name}, {prof.n_legs} {prof.leg_kind} legs '
-          f'({", ".join(prof.leg_names())}), {len(prof.joint_names())} joints, '
-          f'{prof.mass:g} kg')
+    print(f'wrote {args.out}: {prof.name}, {prof.body.n_legs} {prof.body.leg_kind} legs '
+          f'({", ".join(prof.body.leg_names())}), {len(prof.body.joint_names())} joints, '
+          f'{prof.body.mass:g} kg')
     return 0
