@@ -19,77 +19,46 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
 
-from cpg_ros.body.locomotion import Locomotion
-from cpg_ros.body.robot_profile import ProfileError, load_profile
-from cpg_ros.cycles.cycle_supply import CycleJob, CycleSupply, first, gait_jobs
-from cpg_ros.model.gaits import STAND, GaitFileError, load_library
-from cpg_ros.rhythm.pattern_generator import PatternGenerator
-from cpg_ros.rhythm.setpoints import FIELDS, SetpointMap
+from cpg_ros.cycles.cycle_supply import CycleJob, CycleSupply, first
+from cpg_ros.rhythm.setpoints import FIELDS
 from cpg_ros.scheduling.deferred import Deferred, warm_logging
 from cpg_ros.scheduling.gait_control import GaitController
 from cpg_ros.scheduling.lookahead import Lookahead
-from cpg_ros.scheduling.sources import RobotSource, SignalSource
+from cpg_ros.scheduling.sources import make_source
 from cpg_ros.scheduling.ticker import TickCounters, Ticker
-from cpg_ros.ros.controller_outputs import Outputs, command_index
+from cpg_ros.ros.controller_outputs import Outputs
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.gait_interface import GaitInterface
-from cpg_ros.ros.node_parameters import BASE, default_gait, legs_spec, node_specs
+from cpg_ros.ros.node_parameters import configure
 from cpg_ros.ros.node_status import generator_status
-from cpg_ros.ros.parameters import ConfigError, declare, refusal
+from cpg_ros.ros.parameters import ConfigError, refusal
 from cpg_ros.ros.robot_io import OVERRIDE_PARAMS, CommandInput
 
 POLL_S = 0.05     # how often arrived limit cycles are taken over while some are missing
-OFFSET_READ_NS = 20_000  # a clock offset read taking longer is not trusted
 
 
 class CpgNode(LifecycleNode):
 
     def __init__(self, node_name='cpg_node', **kwargs):
         super().__init__(node_name, **kwargs)
-        base = declare(self, BASE)
-        self.profile = None
-        if base['robot']:
-            try:
-                self.profile = load_profile(base['robot'])
-            except ProfileError as exc:
-                raise ConfigError(f'parameter robot={base["robot"]!r}: {exc}') from None
-        legs = legs_spec(self.profile.body.n_legs if self.profile else 4)
-        self.legs = declare(self, [legs])['legs']
-        if self.profile and self.legs != self.profile.body.n_legs:
-            raise ConfigError(f'parameter legs={self.legs}: robot {self.profile.name!r} has '
-                              f'{self.profile.body.n_legs} legs')
-        try:
-            library = load_library(base['gaits_file'] or None)
-        except GaitFileError as exc:
-            raise ConfigError(str(exc)) from None
-        jobs, designed = gait_jobs(library, self.legs)
-        self.gait_names = [job.name for job in jobs] + [STAND]
-        default = jobs[0].name if designed else default_gait(library, self.legs)
-        self.specs = BASE + [legs] + node_specs(self.legs, self.gait_names, default,
-                                                self.profile)
-        values = declare(self, self.specs[len(BASE) + 1:])
-        self.values = values      # the read-only ones are read at configure
-        self.leg_names = list(values['leg_names'])
-        self.joints = ([[j.name for j in leg.joints] for leg in self.profile.body.legs]
-                       if self.profile else [[f'{leg}_hip', f'{leg}_knee']
-                                             for leg in self.leg_names])
-        self.command, why = command_index([j for leg in self.joints for j in leg],
-                                          values['command_joints'])
-        if why:
-            raise ConfigError(why)
+        config = configure(self)
+        self.profile, self.legs, self.specs = config.profile, config.legs, config.specs
+        self.values = values = config.values    # the read-only ones are read at configure
+        self.leg_names, self.joints = list(values['leg_names']), config.joints
+        self.command, self.gait_names = config.command, config.gait_names
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._after_set_parameters)
 
-        start = values['gait'] if values['gait'] != STAND else default
         self.later = Deferred(self.get_logger())    # what callbacks leave for after a tick
         self.gaits = GaitController(
-            CycleSupply(first(jobs, start)), library, self.legs, designed, values['gait'],
-            values['design_timeout'], self.later, lambda: self.gait_io.changed(),
-            gaits_file_given=bool(base['gaits_file']))
-        if designed:
+            CycleSupply(first(config.jobs, config.start)), config.library, self.legs,
+            config.designed, values['gait'], values['design_timeout'], self.later,
+            lambda: self.gait_io.changed(), gaits_file_given=bool(values['gaits_file']))
+        if config.designed:
             self.get_logger().info(
-                f'the gait library {library.path} has no gaits for {self.legs} legs: '
-                f'designing {", ".join(self.gait_names[:-1])} at start ({start} first)')
+                f'the gait library {config.library.path} has no gaits for {self.legs} legs: '
+                f'designing {", ".join(self.gait_names[:-1])} at start ({config.start} '
+                'first)')
         self.source = self.lookahead = self.ticker = self.outputs = self.timer = None
         self.active = False
         self.refusal = None     # why the node could not configure (autostart exits with it)
@@ -205,7 +174,10 @@ class CpgNode(LifecycleNode):
         gaits = {n: j.gait for n, j in supply.jobs.items() if isinstance(j, CycleJob)}
         gaits.update({n: g for n, (g, _) in supply.ready.items()})
         cycles = {n: c for n, (_, c) in supply.ready.items()}
-        self.source = self._make_source(gaits, cycles, gait)
+        self.source = make_source(
+            self.profile, self.legs, gaits, cycles, gait, self.stride_frequency(),
+            {p: self.get_parameter(p).value for p in (OVERRIDE_PARAMS if self.profile
+                                                      else FIELDS)})
         self.lookahead = Lookahead(self.source, self._period_ns(), theta=self.generator.theta)
         self.lookahead.rehearse()    # the first switch's first-use work, now
         self.gaits.attach(self.source, self._rewind)
@@ -216,18 +188,6 @@ class CpgNode(LifecycleNode):
                              counters=self.counters, after=self.outputs.after)
         self.gait_io.publish()
         return TransitionCallbackReturn.SUCCESS
-
-    def _make_source(self, gaits, cycles, gait):
-        """The engine: the network's signals through the setpoint map, or (with a robot)
-        the whole chain to the robot's joints."""
-        f = self.stride_frequency()
-        if self.profile is None:
-            generator = PatternGenerator(gaits, cycles, gait, stride_frequency=f)
-            setpoints = SetpointMap(self.legs, *(self.get_parameter(p).value for p in FIELDS))
-            return SignalSource(generator, setpoints)
-        loco = Locomotion(self.profile, gait, f, gaits=gaits, cycles=cycles)
-        loco.set_overrides(**{p: self.get_parameter(p).value for p in OVERRIDE_PARAMS})
-        return RobotSource(loco)
 
     def on_activate(self, state):
         self.lookahead.reanchor()
@@ -302,19 +262,9 @@ class CpgNode(LifecycleNode):
         self.later.run_all()
 
     def _refresh(self, now_ns):
-        """At a new batch, at most every 25 ms (the ticker): the node clock's offset from
-        the tick clock, and which setpoint topics have subscribers."""
-        tick_clock, ros_clock = self.ticker.clock, self.get_clock()
-        topics = self.outputs.topics
-        offset = 0
-        if tick_clock is not ros_clock:   # read between two reads of the tick clock: a
-            before = tick_clock.now().nanoseconds     # read interrupted by more than
-            offset = ros_clock.now().nanoseconds      # 20 us keeps the last offset
-            after = tick_clock.now().nanoseconds
-            offset -= (before + after) // 2
-            if after - before > OFFSET_READ_NS and topics.offset_ns:
-                offset = topics.offset_ns
-        topics.refresh(offset)
+        """At a new batch, at most every 25 ms (the ticker): the stamps' clock offset, and
+        which setpoint topics have subscribers."""
+        self.outputs.topics.refresh(self.ticker.clock, self.get_clock())
 
     def _publish_diagnostics(self):
         arr = DiagnosticArray(status=[generator_status(self)])

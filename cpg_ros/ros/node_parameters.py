@@ -6,10 +6,15 @@ and which parameters exist (with a robot: ``step_length``, ``swing_height``,
 the library decides the gaits.
 """
 
+from dataclasses import dataclass
+
+from cpg_ros.body.robot_profile import ProfileError, load_profile
+from cpg_ros.cycles.cycle_supply import gait_jobs
+from cpg_ros.model.gaits import STAND, GaitFileError, load_library
 from cpg_ros.rhythm.setpoints import FIELDS
 from cpg_ros.model.legs import MAX_LEGS, MIN_LEGS, leg_names as default_leg_names
-from cpg_ros.ros.controller_outputs import OUTPUTS
-from cpg_ros.ros.parameters import Spec
+from cpg_ros.ros.controller_outputs import OUTPUTS, command_index
+from cpg_ros.ros.parameters import ConfigError, Spec, declare
 from cpg_ros.ros.robot_io import robot_specs
 
 DEFAULT_GAIT = {4: 'walk', 6: 'tripod'}
@@ -111,3 +116,62 @@ def output_specs():
         Spec('trajectory_horizon_s', 0.1, 'how far ahead a trajectory reaches, s (points '
              'every 10 ms)', 0.01, 2.0),
     ]
+
+
+@dataclass
+class NodeConfig:
+    """What a cpg_node is started with, checked: its robot (or None), leg count, gait
+    library and the gaits' limit-cycle jobs, the parameter specs and their start values,
+    the legs' joints and the controllers' joint order."""
+
+    profile: object
+    legs: int
+    library: object
+    jobs: list
+    designed: bool
+    gait_names: list
+    default: str
+    specs: list
+    values: dict
+    joints: list
+    command: tuple
+
+    @property
+    def start(self):
+        """The gait whose limit cycle comes first."""
+        gait = self.values['gait']
+        return gait if gait != STAND else self.default
+
+
+def configure(node):
+    """Declare every parameter of ``node`` and check the values it starts with (the robot
+    first: it decides the legs and which parameters exist); ``ConfigError`` naming the
+    value otherwise."""
+    base = declare(node, BASE)
+    profile = None
+    if base['robot']:
+        try:
+            profile = load_profile(base['robot'])
+        except ProfileError as exc:
+            raise ConfigError(f'parameter robot={base["robot"]!r}: {exc}') from None
+    legs_param = legs_spec(profile.body.n_legs if profile else 4)
+    legs = declare(node, [legs_param])['legs']
+    if profile and legs != profile.body.n_legs:
+        raise ConfigError(f'parameter legs={legs}: robot {profile.name!r} has '
+                          f'{profile.body.n_legs} legs')
+    try:
+        library = load_library(base['gaits_file'] or None)
+    except GaitFileError as exc:
+        raise ConfigError(str(exc)) from None
+    jobs, designed = gait_jobs(library, legs)
+    gait_names = [job.name for job in jobs] + [STAND]
+    default = jobs[0].name if designed else default_gait(library, legs)
+    specs = BASE + [legs_param] + node_specs(legs, gait_names, default, profile)
+    values = dict(base, legs=legs, **declare(node, specs[len(BASE) + 1:]))
+    joints = ([[j.name for j in leg.joints] for leg in profile.body.legs] if profile else
+              [[f'{leg}_hip', f'{leg}_knee'] for leg in values['leg_names']])
+    command, why = command_index([j for leg in joints for j in leg], values['command_joints'])
+    if why:
+        raise ConfigError(why)
+    return NodeConfig(profile, legs, library, jobs, designed, gait_names, default, specs,
+                      values, joints, command)

@@ -10,6 +10,8 @@ by ``refresh`` (the node calls it at a new batch, at most every 25 ms).
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 
+OFFSET_READ_NS = 20_000  # a clock offset read taking longer is not trusted
+
 
 class SetpointTopics:
     """The lifecycle publishers of one node's setpoints: legs ``leg_names`` with the joints
@@ -40,9 +42,20 @@ class SetpointTopics:
         self.legs_heard = []      # (publisher, message, first index) of legs with listeners
         self.offset_ns = 0        # node clock minus tick clock
 
-    def refresh(self, offset_ns):
-        """Which topics have subscribers now, and the clock offset of the stamps."""
-        self.offset_ns = offset_ns
+    def refresh(self, tick_clock, ros_clock):
+        """Which topics have subscribers now, and the stamps' offset (``ros_clock`` less
+        ``tick_clock``: the node clock's time of a sample on the tick grid). The offset is
+        read between two reads of the tick clock: a read interrupted by more than
+        ``OFFSET_READ_NS`` keeps the last offset."""
+        offset = 0
+        if tick_clock is not ros_clock:
+            before = tick_clock.now().nanoseconds
+            offset = ros_clock.now().nanoseconds
+            after = tick_clock.now().nanoseconds
+            offset -= (before + after) // 2
+            if after - before > OFFSET_READ_NS and self.offset_ns:
+                offset = self.offset_ns
+        self.offset_ns = offset
         self.heard = self.all is not None and self.all.get_subscription_count() > 0
         self.phases_heard = bool(self.phases and self.phases.get_subscription_count())
         w = self.width

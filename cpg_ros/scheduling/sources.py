@@ -15,7 +15,10 @@ from typing import NamedTuple, Optional
 
 import numpy as np
 
+from cpg_ros.body.locomotion import Locomotion
 from cpg_ros.rhythm import batching
+from cpg_ros.rhythm.pattern_generator import PatternGenerator
+from cpg_ros.rhythm.setpoints import SetpointMap
 
 
 class Block(NamedTuple):
@@ -172,3 +175,15 @@ def rehearse(source, generator, dt):
             source.resume(saved, source.compute(dt, 2), 1)
             source.restore(saved)
     generator.resets, generator.skipped_periods, generator.diverged = counters
+
+
+def make_source(profile, legs, gaits, cycles, gait, stride_frequency, settings):
+    """The engine for ``legs`` legs: the network's signals through the setpoint map
+    (``settings``: its ``FIELDS``), or with a robot ``profile`` the whole chain to the
+    robot's joints (``settings``: the shaping overrides)."""
+    if profile is None:
+        generator = PatternGenerator(gaits, cycles, gait, stride_frequency=stride_frequency)
+        return SignalSource(generator, SetpointMap(legs, **settings))
+    loco = Locomotion(profile, gait, stride_frequency, gaits=gaits, cycles=cycles)
+    loco.set_overrides(**settings)
+    return RobotSource(loco)
