@@ -3,7 +3,10 @@
 # `/**` applies it to the node whatever its name and namespace. Ranges and meanings: README.
 /**:
   ros__parameters:
-    robot: ''                   # a profile (unitree_go2) or a path; empty: the cells' signals
+    robot: ''                   # a profile (unitree_go2), a path, a .urdf, or robot_description
+    robot_description: ''       # a URDF, for robot:=robot_description (else the topic's)
+    robot_overlay: ''           # with a URDF: what it cannot know (cpg profile --help)
+    robot_description_timeout: 10.0   # s, 0.1..600: wait for the robot_description topic
     legs: 4                     # even, 2..200, read-only (with a robot: the profile's)
     gait: walk                  # a gait of the library for `legs`, or stand
     gaits_file: ''              # empty: the package's config/gaits.yaml; read-only

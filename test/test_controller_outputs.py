@@ -1,19 +1,23 @@
-"""cpg_node's outputs for ros2_control's leg controllers: forward_command
+"""cpg_node as ros2_control users have it: the outputs for the leg controllers, forward_command
 (Float64MultiArray in the order of command_joints) and joint_trajectory (the lookahead's
-future as a JointTrajectory), carrying the samples of ~/joint_setpoints (in-process)."""
+future as a JointTrajectory), carrying the samples of ~/joint_setpoints; and the robot from
+its URDF (in-process)."""
 
 import time
+from pathlib import Path
 
 import numpy as np
 import pytest
+import rclpy
 from rclpy.parameter import Parameter
-from std_msgs.msg import Float64MultiArray
+from std_msgs.msg import Float64MultiArray, String
 from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
 
 from cpg_ros.body.robot_profile import load_profile
 from cpg_ros.ros.cpg_node import CpgNode
 from cpg_ros.ros.parameters import ConfigError
+from cpg_ros.ros.robot_description import LATCHED_DESCRIPTION
 from rosharness import JointState, started
 
 pytestmark = pytest.mark.usefixtures('ros')
@@ -127,3 +131,36 @@ def test_without_joint_state_no_setpoint_topics():
 def test_bad_outputs_are_refused_with_one_line(params, words):
     with pytest.raises(ConfigError, match=words):
         make(**params)
+
+
+GO2_URDF = Path(__file__).resolve().parent.parent / 'config' / 'urdf' / 'unitree_go2.urdf'
+
+
+def test_a_robot_from_its_urdf_parameter_or_the_latched_topic():
+    """robot:=robot_description: the profile from the robot_description parameter's URDF,
+    else from the latched robot_description topic of the node's namespace (as
+    robot_state_publisher serves it); the robot's joints as in its hand-written profile."""
+    text = GO2_URDF.read_text(encoding='utf-8')
+    node = CpgNode(namespace='/urdf_param', parameter_overrides=[
+        Parameter('robot', value='robot_description'),
+        Parameter('robot_description', value=text), Parameter('autostart', value=False)])
+    try:
+        assert node.profile.body.joint_names() == GO2.body.joint_names()
+        assert node.leg_names == ['RL', 'RR', 'FL', 'FR']
+    finally:
+        node.destroy_node()
+    pub_node = rclpy.create_node('state_publisher', namespace='/urdf_topic')
+    pub = pub_node.create_publisher(String, 'robot_description', LATCHED_DESCRIPTION)
+    pub.publish(String(data=text))
+    try:
+        node = CpgNode(namespace='/urdf_topic', parameter_overrides=[
+            Parameter('robot', value='robot_description'), Parameter('autostart', value=False)])
+        assert node.profile.body.joint_names() == GO2.body.joint_names()
+        node.destroy_node()
+    finally:
+        pub_node.destroy_node()
+    with pytest.raises(ConfigError, match='no URDF on /nobody/robot_description within '
+                       'robot_description_timeout=0.5 s'):
+        CpgNode(namespace='/nobody', parameter_overrides=[
+            Parameter('robot', value='robot_description'),
+            Parameter('robot_description_timeout', value=0.5)])

@@ -22,8 +22,17 @@ ANGLE = 3.14159
 
 BASE = [
     Spec('robot', '', 'robot profile: a name of the package\'s config/robots/ (e.g. '
-         'unitree_go2) or a path; empty = the network\'s own signals (<leg>_hip, '
-         '<leg>_knee)', read_only=True),
+         'unitree_go2), a profile\'s path, a URDF file (.urdf), or robot_description (the '
+         'URDF of the robot_description parameter, else of the latched robot_description '
+         'topic); empty = the network\'s own signals (<leg>_hip, <leg>_knee)',
+         read_only=True),
+    Spec('robot_description', '', 'the robot\'s URDF (as robot_state_publisher takes it), '
+         'for robot:=robot_description', read_only=True),
+    Spec('robot_overlay', '', 'with a URDF: the overlay file of what a URDF cannot know '
+         '(stance, shaping, gains: cpg profile --help); empty = stated defaults',
+         read_only=True),
+    Spec('robot_description_timeout', 10.0, 'longest wait, s, for the robot_description '
+         'topic at start', 0.1, 600.0, read_only=True),
     Spec('gaits_file', '', 'gait library YAML; empty = the package\'s config/gaits.yaml',
          read_only=True),
 ]
@@ -149,7 +158,10 @@ def configure(node):
     value otherwise."""
     base = declare(node, BASE)
     profile = None
-    if base['robot']:
+    if base['robot'] == 'robot_description' or base['robot'].endswith('.urdf'):
+        from cpg_ros.ros.robot_description import urdf_profile     # the URDF parser
+        profile = urdf_profile(node, base)
+    elif base['robot']:
         try:
             profile = load_profile(base['robot'])
         except ProfileError as exc:
