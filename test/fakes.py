@@ -30,3 +30,19 @@ class HeldWorker:
 
     def close(self):
         pass
+
+
+class Log:
+    """A logger that keeps its lines: (severity, text)."""
+
+    def __init__(self):
+        self.lines = []
+
+    def info(self, text):
+        self.lines.append(('info', text))
+
+    def warning(self, text):
+        self.lines.append(('warning', text))
+
+    def error(self, text):
+        self.lines.append(('error', text))

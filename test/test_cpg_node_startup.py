@@ -15,7 +15,7 @@ from cpg_ros.cycles.cycle_supply import CycleSupply, first, gait_jobs
 from cpg_ros.model.gaits import load_library
 from cpg_ros.model.symmetry import circular_distance
 from cpg_ros.ros.cpg_node import CpgNode
-from fakes import HeldWorker
+from fakes import HeldWorker, Log
 from rosharness import LATCHED, Harness, JointState, String, joint_series, \
     measured_leg_phases
 
@@ -150,19 +150,6 @@ def test_without_autostart_a_design_that_cannot_finish_is_refused(tmp_path, monk
 
 def test_deferred_items_wait_for_a_tick_and_run_at_once_without_ticks():
     from cpg_ros.scheduling.deferred import Deferred
-
-    class Log:
-        def __init__(self):
-            self.lines = []
-
-        def info(self, text):
-            self.lines.append(('info', text))
-
-        def warning(self, text):
-            self.lines.append(('warning', text))
-
-        def error(self, text):
-            self.lines.append(('error', text))
     log = Log()
     later = Deferred(log)
     later.info('now')                       # not ticking: at once

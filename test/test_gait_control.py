@@ -16,26 +16,10 @@ from cpg_ros.scheduling.gait_control import GaitController
 from cpg_ros.scheduling.lookahead import Lookahead
 from cpg_ros.scheduling.sources import RobotSource, SignalSource
 from cpg_ros.scheduling.ticker import REFRESH_NS, Ticker
-from fakes import HeldWorker
+from fakes import HeldWorker, Log
 
 LIB = load_library()
 PERIOD_NS = 5_000_000
-
-
-class Log:
-    """A logger that keeps its lines."""
-
-    def __init__(self):
-        self.lines = []
-
-    def info(self, text):
-        self.lines.append(('info', text))
-
-    def warning(self, text):
-        self.lines.append(('warning', text))
-
-    def error(self, text):
-        self.lines.append(('error', text))
 
 
 class Clock:

@@ -49,12 +49,8 @@ class JointTargets:
         if len(positions) != n or len(velocities) not in (0, n) or n == 0:
             self.dropped['length_mismatch'] += 1
             return False
-        idx = [self.index.get(nm) for nm in names]
-        if any(i is None for i in idx):
-            self.dropped['unknown_names'] += 1
-            return False
-        if len(set(idx)) != n:
-            self.dropped['duplicate_names'] += 1
+        idx = self._indices(names)
+        if idx is None:
             return False
         q = np.asarray(positions, dtype=float)
         qd = np.asarray(velocities, dtype=float) if len(velocities) else np.zeros(n)
@@ -66,6 +62,17 @@ class JointTargets:
         self.last = now
         self.accepted += 1
         return True
+
+    def _indices(self, names):
+        """The indices of ``names``, or None (counted) if one is unknown or twice."""
+        idx = [self.index.get(nm) for nm in names]
+        if any(i is None for i in idx):
+            self.dropped['unknown_names'] += 1
+            return None
+        if len(set(idx)) != len(idx):
+            self.dropped['duplicate_names'] += 1
+            return None
+        return idx
 
     def holding(self, now):
         """No setpoint yet, or none for ``timeout`` seconds: the stance is held."""
@@ -108,12 +115,8 @@ class TrajectoryTargets(JointTargets):
 
     def _accept_trajectory(self, names, start, times, positions, velocities, now):
         n = len(names)
-        idx = [self.index.get(nm) for nm in names]
-        if any(i is None for i in idx):
-            self.dropped['unknown_names'] += 1
-            return False
-        if len(set(idx)) != n:
-            self.dropped['duplicate_names'] += 1
+        idx = self._indices(names)
+        if idx is None:
             return False
         if not len(times) or any(len(p) != n for p in positions) or len(positions) != len(
                 times) or any(len(v) not in (0, n) for v in velocities):
