@@ -48,12 +48,17 @@ def ns(m):
     return m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
 
 
+def outputs(rig):
+    """What the node sends on its three outputs (the default topics), as it comes."""
+    return (rig.collect(JointState, rig.space + '/cpg_node/joint_setpoints', 1000),
+            rig.collect(Float64MultiArray,
+                        rig.space + '/forward_position_controller/commands', 1000),
+            rig.collect(JointTrajectory,
+                        rig.space + '/joint_trajectory_controller/joint_trajectory', 100))
+
+
 def test_the_three_outputs_carry_the_same_samples(rig):
-    sp = rig.collect(JointState, rig.space + '/cpg_node/joint_setpoints', 1000)
-    fc = rig.collect(Float64MultiArray, rig.space + '/forward_position_controller/commands',
-                     1000)
-    jt = rig.collect(JointTrajectory,
-                     rig.space + '/joint_trajectory_controller/joint_trajectory', 100)
+    sp, fc, jt = outputs(rig)
     assert rig.spin_until(lambda: len(sp) > 400 and len(fc) > 300 and len(jt) > 5, 30.0)
     by_stamp = {ns(m): np.array(m.position) for m in sp}
     # every forward command is one tick's positions (the profile's joint order), led by
@@ -83,11 +88,7 @@ def test_the_three_outputs_carry_the_same_samples(rig):
                                   'command_joints': ['FL_calf_joint', 'RL_hip_joint']}],
                          indirect=True)
 def test_a_trajectory_goes_out_at_once_after_a_switch_in_the_command_joints_order(rig):
-    sp = rig.collect(JointState, rig.space + '/cpg_node/joint_setpoints', 1000)
-    fc = rig.collect(Float64MultiArray, rig.space + '/forward_position_controller/commands',
-                     1000)
-    jt = rig.collect(JointTrajectory,
-                     rig.space + '/joint_trajectory_controller/joint_trajectory', 100)
+    sp, fc, jt = outputs(rig)
     assert rig.spin_until(lambda: len(jt) >= 1 and len(fc) > 50, 30.0)
     names = GO2.body.joint_names()
     order = [names.index('FL_calf_joint'), names.index('RL_hip_joint')]
