@@ -66,7 +66,7 @@ class PatternGenerator:
         self.skipped_periods = 0
         self.diverged = False
         self.z = None
-        self._fz = None     # (network, state bytes, rhs): the last vector field evaluated
+        self._fields = RememberedField()
         self._norm = None   # (shape, mid, half): the steady normalisation of output()
         self._steer_at = None  # (transition, progress, theta, gain, reference) at the state
         self.start(gait)
@@ -170,22 +170,22 @@ class PatternGenerator:
         self.theta += tau / self.shape.period
         steps = max(1, math.ceil(tau / self.h_max - 1e-9))
         with np.errstate(over='ignore', invalid='ignore'):
-            self.z, fz = self.network.rk4(self.z, tau / steps, steps, self._field(self.z),
+            self.z, fz = self.network.rk4(self.z, tau / steps, steps, self.field(),
                                           field=True)
-        self._fz = (self.network, self.z.tobytes(), fz)
+        self._fields.put(self.network, self.z, fz)
         self._guard()
 
     def save(self):
         tr = self.transition
         return GeneratorState(self.z.copy(), self.theta, self.gait, self.network, self.shape,
-                              tr, None if tr is None else (tr.progress, tr.theta), self._fz,
-                              self._norm)
+                              tr, None if tr is None else (tr.progress, tr.theta),
+                              self._fields.last, self._norm)
 
     def restore(self, saved):
         self.z = saved.z.copy()
         self.theta, self.gait, self.network = saved.theta, saved.gait, saved.network
         self.shape, self.transition = saved.shape, saved.transition
-        self._fz, self._norm = saved.field, saved.norm
+        self._fields.last, self._norm = saved.field, saved.norm
         if saved.transition is not None:
             saved.transition.progress, saved.transition.theta = saved.progress
 
@@ -193,24 +193,12 @@ class PatternGenerator:
         """Put the state at ``z`` (with the field ``field`` there) and the reference phase
         at ``theta``: for ``batching``, which integrates a steady gait itself."""
         self.z = z
-        self._fz = (self.network, z.tobytes(), field)
+        self._fields.put(self.network, z, field)
         self.theta = theta
 
     def field(self):
-        """The vector field at the current state (remembered, see ``_field``)."""
-        return self._field(self.z)
-
-    def _field(self, z):
-        """``network.rhs(z)``, remembered for the last state: the velocities of
-        ``output()`` and the next step's k1 are the same evaluation. Keyed by the state's
-        bytes, so a state changed in place is evaluated afresh."""
-        key = z.tobytes()
-        c = self._fz
-        if c is not None and c[0] is self.network and c[1] == key:
-            return c[2]
-        fz = self.network.rhs(z)
-        self._fz = (self.network, key, fz)
-        return fz
+        """The vector field at the current state (remembered: ``RememberedField``)."""
+        return self._fields(self.network, self.z)
 
     def _steer(self, strides):
         """Steer for up to ``strides`` strides; returns the strides left after the end."""
@@ -262,7 +250,7 @@ class PatternGenerator:
             return np.zeros_like(self.z)
         tr = self.transition
         if tr is None:
-            dz = self._field(self.z)
+            dz = self.field()
         else:
             at = self._steer_at
             if at is not None and at[0] is tr and at[1] == tr.progress and at[2] == tr.theta:
@@ -300,6 +288,27 @@ class PatternGenerator:
         u = self.z.reshape(self.dim, self.cells)[:, :legs]
         du = self.derivative().reshape(self.dim, self.cells)[:, :legs]
         return (u - mid) / half, du / half
+
+
+class RememberedField:
+    """``network.rhs(z)`` remembered for the last state: the velocities of ``output()`` and
+    the next step's k1 are the same evaluation. Keyed by the network and the state's bytes,
+    so a state changed in place is evaluated afresh; ``last`` is what save/restore keep."""
+
+    def __init__(self):
+        self.last = None        # (network, state bytes, rhs)
+
+    def __call__(self, network, z):
+        key = z.tobytes()
+        c = self.last
+        if c is not None and c[0] is network and c[1] == key:
+            return c[2]
+        fz = network.rhs(z)
+        self.last = (network, key, fz)
+        return fz
+
+    def put(self, network, z, fz):
+        self.last = (network, z.tobytes(), fz)
 
 
 def normalisation(lo, hi):
