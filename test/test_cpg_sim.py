@@ -28,6 +28,9 @@ from rosharness import Harness
 pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module
 
 GO2 = load_profile('unitree_go2')
+# simulated time at half the wall clock's pace in the runs of cpg_node and cpg_sim as
+# processes: cpg_node ticks on /clock, and a loaded machine still keeps up with it
+RTF = 0.5
 
 
 @pytest.fixture
@@ -108,7 +111,7 @@ def test_reset_puts_it_back(sim):
     assert sim.spin_until(lambda: node.sim_time > 0.2, 30.0)
     d = node.world.data
     d.qpos[0] += 1.0                              # shove it a metre along
-    d.qpos[2] = 0.05                              # and onto its belly
+    d.qpos[3:7] = (0.0, 1.0, 0.0, 0.0)            # and onto its back: it stays there
     assert sim.spin_until(lambda: node.fallen, 30.0) and node.falls == 1
     res = sim.call(Trigger, '/cpg_sim_test/reset')
     assert res.success and not node.fallen and node.resets == 1
@@ -141,7 +144,7 @@ def test_cpg_node_walks_the_simulated_go2_in_simulated_time():
                   'robot:=unitree_go2', '-p', 'gait:=trot', '-p', 'stride_frequency_hz:=2.0',
                   '-p', 'use_sim_time:=true'])
     sim = start([sys.executable, '-m', 'cpg_ros.ros.cpg_sim', '--ros-args', '-p',
-                 'robot:=unitree_go2'])
+                 'robot:=unitree_go2', '-p', f'real_time_factor:={RTF}'])
     h = Harness()
     try:
         od = h.collect(Odometry, '/cpg_sim/odom', 1000)
@@ -193,7 +196,8 @@ def forward_distance(outputs, sim_input, strides=6):
                   'stride_frequency_hz:=2.0', '-p', 'use_sim_time:=true', '-p',
                   f'outputs:=[{",".join(outputs)}]'])
     sim = start([sys.executable, '-m', 'cpg_ros.ros.cpg_sim', '--ros-args', '-r',
-                 f'__ns:={space}', '-p', 'robot:=unitree_go2', '-p', f'input:={sim_input}'])
+                 f'__ns:={space}', '-p', 'robot:=unitree_go2', '-p', f'input:={sim_input}',
+                 '-p', f'real_time_factor:={RTF}'])
     h = Harness()
     try:
         od = h.collect(Odometry, f'{space}/cpg_sim/odom', 1000)
