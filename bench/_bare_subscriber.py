@@ -1,5 +1,5 @@
 """The floor for a subscriber: ``_bare_subscriber.py TOPIC``, a JointState subscription
-whose callback stores the stamp, spun as ``cpg_monitor`` is (``cpg_ros.executor.spin``:
+whose callback stores the stamp, spun as ``cpg_monitor`` is (``cpg_ros.ros.executor.spin``:
 the EventsExecutor in ``spin_once`` steps), with the monitor's QoS."""
 
 import sys

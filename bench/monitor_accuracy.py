@@ -1,4 +1,4 @@
-"""Worst phase error of cpg_ros.phase_tracking.PhaseTracker on noisy, jittered sinusoids.
+"""Worst phase error of cpg_ros.analysis.phase_tracking.PhaseTracker on noisy, jittered sinusoids.
 
 Issue 4's conditions: Gaussian noise with sigma = 5 % of the amplitude, sample times jittered
 uniformly by ±20 % of the nominal sample period; 100 samples per stride, a 3-stride window,

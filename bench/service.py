@@ -5,12 +5,13 @@ publishing rate under 100 calls a second.
 
 cpg_node (4 legs, ``rate_hz`` 1000) runs as a process; ``_listener.py`` (another process)
 measures the rate of ``~/joint_setpoints`` from the header stamps and the jitter from its
-receive times (the stamps are the samples' grid times, see ``cpg_ros/lookahead.py``); this
-process is the client (``std_srvs/Trigger``, an rclpy SingleThreadedExecutor spun until
-each answer). Each round has three windows, in turn: no calls; calls at 10/s; calls at 100/s. Every
-call switches gait (walk and trot alternately), so the node is steering most of the time at
-100/s. Round trip = ``call_async`` to the answer in this process. CPU of the node from
-/proc/<pid>/stat over each window.
+receive times (the stamps are the samples' grid times, see
+``cpg_ros/scheduling/lookahead.py``); this process is the client (``std_srvs/Trigger``, an
+rclpy SingleThreadedExecutor spun until each answer). Each round has three windows, in
+turn: no calls; calls at 10/s; calls at 100/s. Every call switches gait (walk and trot
+alternately), so the node is steering most of the time at 100/s. Round trip =
+``call_async`` to the answer in this process. CPU of the node from /proc/<pid>/stat over
+each window.
 """
 
 import argparse

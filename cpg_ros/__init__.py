@@ -1,7 +1,8 @@
 """cpg_ros: the modular CPG network of Golubitsky, Stewart, Buono and Collins (1998).
 
-The mathematical core (``cells``, ``network``, ``symmetry``, ``gaits``, ``stability``,
-``simulation``, ``phases``) is plain numpy/scipy and imports no rclpy.
+Layers (docs/design.md): ``model`` (the paper), ``analysis``, ``rhythm``, ``cycles``,
+``body``, ``scheduling`` and ``sim`` are plain numpy/scipy (MuJoCo for ``sim``) and import no
+rclpy; ``ros`` holds the nodes, ``cli`` the ``cpg`` command.
 """
 
 __version__ = '0.1.0'   # as setup.py and package.xml

@@ -60,7 +60,7 @@ def test_text_output_with_a_switch_and_a_command(capsys):
     (['--robot', 'hexapod', '--gait', 'tripod', '--switch', 'pace@99'], 'after the end'),
     (['--robot', 'hexapod', '--gait', 'tripod', '--cmd-vel', '1,2'], 'VX,VY,WZ'),
     (['--robot', 'hexapod', '--gait', 'tripod', '--cmd-vel', 'nan,0,0'], 'finite'),
-    # the speed is bounded whatever its direction, as cpg_node's ~/cmd_vel bounds it
+    # the speed is bounded whatever its direction, as cpg_node's cmd_vel bounds it
     (['--robot', 'hexapod', '--gait', 'tripod', '--cmd-vel', '8,8,0'], 'faster than 10 m/s'),
     (['--robot', 'hexapod', '--gait', 'tripod', '--cmd-vel', '0,0,-25'], 'faster than 20 rad'),
     (['--robot', 'hexapod', '--gait', 'tripod', '--seconds', '0'], 'positive'),

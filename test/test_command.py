@@ -1,5 +1,5 @@
 """The body velocity command's bounds (``body/command.py``), which ``cpg_node``'s
-``~/cmd_vel`` and ``cpg sim --cmd-vel`` both apply."""
+``cmd_vel`` and ``cpg sim --cmd-vel`` both apply."""
 
 import math
 

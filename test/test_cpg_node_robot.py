@@ -1,4 +1,4 @@
-"""cpg_node with a robot profile (unitree_go2): the robot's joints, ~/leg_phases, ~/cmd_vel,
+"""cpg_node with a robot profile (unitree_go2): the robot's joints, ~/leg_phases, cmd_vel,
 the shaping parameters, the stand, and the refusals (in-process, rclpy)."""
 
 import math

@@ -1,4 +1,4 @@
-"""Gait naming (cpg_ros.gait_recognition) against the paper's tables, without ROS."""
+"""Gait naming (cpg_ros.analysis.gait_recognition) against the paper's tables, without ROS."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""Streaming phase estimation (cpg_ros.phase_tracking), without ROS.
+"""Streaming phase estimation (cpg_ros.analysis.phase_tracking), without ROS.
 
 The accuracy targets are issue 4's: within 0.02 cycle on sinusoids with noise of 5 % of
 the amplitude and sample times jittered by ±20 % of the nominal sample period; the patterns

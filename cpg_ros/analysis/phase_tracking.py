@@ -12,9 +12,9 @@ with the length of the stream). ``estimate`` then works on the buffer only:
   the piecewise-linear signal exactly against e^{-2 pi i f t} (non-uniform sample times are
   exact, and over a whole period the mean and every harmonic of the waveform drop out).
   Leg j relative to leg 1 is phi_j = arg(Z_j conj Z_1) / 2 pi, so x_j(t) = x_1(t + phi_j T),
-  the convention of ``cpg_ros.phases`` and Table 4 of the paper. Strides are taken from the
-  newest back, up to the window, while each agrees with the newer ones; right after a gait
-  change the estimate therefore rests on the strides of the new gait only.
+  the convention of ``cpg_ros.analysis.phases`` and Table 4 of the paper. Strides are taken
+  from the newest back, up to the window, while each agrees with the newer ones; right after
+  a gait change the estimate therefore rests on the strides of the new gait only.
 * With two or more strides the frequency is refined from the rotation of the coefficients
   from one stride to the next.
 """

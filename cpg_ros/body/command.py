@@ -1,5 +1,5 @@
 """The body velocity command (vx forward, vy sideways, m/s; wz the turn rate, rad/s), as
-``cpg_node``'s ``~/cmd_vel`` and ``cpg sim --cmd-vel`` take it: a command that is not finite,
+``cpg_node``'s ``cmd_vel`` and ``cpg sim --cmd-vel`` take it: a command that is not finite,
 or absurd, is refused. The bounds are on the speed (vx, vy as a vector, whatever the
 direction) and the turn rate; the output stage clamps the step to the legs' reach far below
 them."""

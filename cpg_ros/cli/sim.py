@@ -20,7 +20,7 @@ def _switch_at(value):
 
 def _cmd_vel(value):
     """``--cmd-vel vx,vy,wz``: three numbers (m/s, m/s, rad/s) that ``cpg_node``'s
-    ``~/cmd_vel`` would take (``body.command``)."""
+    ``cmd_vel`` would take (``body.command``)."""
     parts = value.split(',')
     if len(parts) != 3:
         raise argparse.ArgumentTypeError(f'expected VX,VY,WZ (three numbers: m/s, m/s, '

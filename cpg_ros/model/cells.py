@@ -21,7 +21,7 @@ whose field is linear in its state and a few nonlinear features offers
   B @ phi(u)``, A (dim, dim), k (dim,), B (dim, m), where ``features(u, out)`` writes the m
   features phi(u) of cells ``u`` (dim, N) into ``out`` (m, N).
 
-The network (``cpg_ros.network``) only uses this interface, so another cell type can be
+The network (``cpg_ros.model.network``) only uses this interface, so another cell type can be
 added here without touching it.
 """
 

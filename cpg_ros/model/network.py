@@ -46,7 +46,7 @@ def paper_couplings(alpha, beta, gamma, delta):
 
 
 class Network:
-    """Eq. (15) for any number of leg pairs n >= 1 and any cell model (``cpg_ros.cells``).
+    """Eq. (15) for any number of leg pairs n >= 1 and any cell model (``cpg_ros.model.cells``).
 
     State vectors are flat, variable-major: ``z.reshape(cell.dim, 4n)``; for FitzHugh–Nagumo
     cells ``z = (x_1..x_4n, y_1..y_4n)``.

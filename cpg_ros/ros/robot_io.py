@@ -1,7 +1,7 @@
-"""The robot-profile side of ``cpg_node``: its parameters and ``~/cmd_vel``.
+"""The robot-profile side of ``cpg_node``: its parameters and ``cmd_vel``.
 
-With a ``robot`` profile the node publishes the robot's joints (``engine.sources.
-RobotSource``) and takes a body velocity on ``~/cmd_vel`` (``geometry_msgs/Twist``:
+With a ``robot`` profile the node publishes the robot's joints (``scheduling.sources.
+RobotSource``) and takes a body velocity on ``cmd_vel`` (``geometry_msgs/Twist``:
 linear.x forward, linear.y sideways, angular.z the turn rate; the other fields are not a
 legged robot's to follow and are ignored). A command ramps in over a stride (the output
 stage's ramp). After ``cmd_vel_timeout`` seconds without a command the robot steps in
@@ -38,7 +38,7 @@ OVERRIDE_PARAMS = ('step_length', 'swing_height', 'body_height')
 
 
 class CommandInput:
-    """``~/cmd_vel`` for a node: ``apply(vx, vy, wz)`` is called (in the subscription's or
+    """``cmd_vel`` for a node: ``apply(vx, vy, wz)`` is called (in the subscription's or
     the timer's callback) with each accepted command, and with (0, 0, 0) once the commands
     stop for ``timeout`` seconds."""
 

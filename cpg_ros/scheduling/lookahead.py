@@ -37,7 +37,7 @@ import numpy as np
 class Lookahead:
 
     def __init__(self, source, period_ns, horizon=0.025, max_depth=64, theta=0.0):
-        self.source = source                 # engine.sources: SignalSource, RobotSource
+        self.source = source                 # sources: SignalSource, RobotSource
         self.horizon, self.max_depth = float(horizon), int(max_depth)
         self.cursor, self.count = 0, 0
         self._served_theta = theta

@@ -2,8 +2,8 @@
 
 ``simulate`` builds the robot from its profile (``model``), stands it on the ground in the
 stance pose, holds that for ``settle`` seconds, then runs ``Locomotion`` (the network on
-the gait's limit cycle, the shaping blended in from the stand over one stride: a standing
-start) and tracks its joint targets with a plain joint-space PD controller,
+the gait's limit cycle, the shaping blended in from the stand over ``start_strides``: a
+standing start) and tracks its joint targets with a plain joint-space PD controller,
 
     tau = kp (q* - q) + kd (qd* - qd),   clipped to each joint's torque limit,
 
