@@ -23,14 +23,17 @@ from std_srvs.srv import Trigger
 
 from cpg_ros.body.robot_profile import load_profile
 from cpg_ros.ros.cpg_sim import CpgSim
+from cpg_ros.ros.parameters import ConfigError
 from rosharness import Harness
 
 pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module
 
 GO2 = load_profile('unitree_go2')
-# simulated time at half the wall clock's pace in the runs of cpg_node and cpg_sim as
-# processes: cpg_node ticks on /clock, and a loaded machine still keeps up with it
-RTF = 0.5
+# the runs of cpg_node and cpg_sim as processes: simulated time waits for cpg_node's
+# setpoints, so that a loaded machine slows the run down instead of feeding the robot stale
+# targets: at most 7 ms of it past the last one's arrival (a tick is 5 ms at 200 Hz); a
+# trajectory (50 Hz) carries its own future: 25 ms
+LOCKSTEP = {'joint_state': 0.007, 'forward_command': 0.007, 'joint_trajectory': 0.025}
 
 
 @pytest.fixture
@@ -144,7 +147,7 @@ def test_cpg_node_walks_the_simulated_go2_in_simulated_time():
                   'robot:=unitree_go2', '-p', 'gait:=trot', '-p', 'stride_frequency_hz:=2.0',
                   '-p', 'use_sim_time:=true'])
     sim = start([sys.executable, '-m', 'cpg_ros.ros.cpg_sim', '--ros-args', '-p',
-                 'robot:=unitree_go2', '-p', f'real_time_factor:={RTF}'])
+                 'robot:=unitree_go2', '-p', f'lockstep_lead:={LOCKSTEP["joint_state"]}'])
     h = Harness()
     try:
         od = h.collect(Odometry, '/cpg_sim/odom', 1000)
@@ -184,6 +187,7 @@ def test_cpg_node_walks_the_simulated_go2_in_simulated_time():
     assert np.all(rms < 0.15), rms
     for code, err_text in codes:
         assert code == 0, err_text[-2000:]
+        assert 'Exception in' not in err_text, err_text[-2000:]   # a clean stop on SIGINT
 
 
 def forward_distance(outputs, sim_input, strides=6):
@@ -197,7 +201,7 @@ def forward_distance(outputs, sim_input, strides=6):
                   f'outputs:=[{",".join(outputs)}]'])
     sim = start([sys.executable, '-m', 'cpg_ros.ros.cpg_sim', '--ros-args', '-r',
                  f'__ns:={space}', '-p', 'robot:=unitree_go2', '-p', f'input:={sim_input}',
-                 '-p', f'real_time_factor:={RTF}'])
+                 '-p', f'lockstep_lead:={LOCKSTEP[sim_input]}'])
     h = Harness()
     try:
         od = h.collect(Odometry, f'{space}/cpg_sim/odom', 1000)
@@ -227,3 +231,10 @@ def test_the_go2_trots_through_each_controller_input():
                                (['joint_trajectory'], 'joint_trajectory')):
         d, up = forward_distance(outputs, sim_input)
         assert up and d >= 0.9 * ref, (sim_input, d, ref)
+
+
+def test_an_unknown_command_joint_is_refused_at_start():
+    with pytest.raises(ConfigError, match="no joint 'FL_knee'"):
+        CpgSim(node_name='cpg_sim_bad_joints', parameter_overrides=[
+            Parameter('input', value='forward_command'),
+            Parameter('command_joints', value=['FL_calf_joint', 'FL_knee'])])

@@ -30,7 +30,7 @@ from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
 
 from cpg_ros.body.robot_profile import ProfileError, load_profile
-from cpg_ros.ros.controller_outputs import OUTPUTS
+from cpg_ros.ros.controller_outputs import OUTPUTS, command_index
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.parameters import ConfigError, Spec, declare, refusal
 from cpg_ros.ros.qos import sensor_data
@@ -67,7 +67,12 @@ PARAMS = [
          'stance is held', 0.01, 60.0),
     Spec('state_rate_hz', 200.0, 'rate of joint_states, ~/odom and ~/contacts, Hz of '
          'simulated time', 1.0, 1000.0),
+    Spec('lockstep_lead', 0.0, 'once setpoints flow, simulated time runs at most this far '
+         '(s) past the last one\'s arrival: it waits for a controller slower than the wall '
+         'clock (a loaded machine), and runs on after 1 s of wall time without any; 0 = '
+         'off', 0.0, 1.0, read_only=True),
 ]
+LOCKSTEP_WAIT = 1.0       # s of wall time a lockstep waits for setpoints, then runs on
 
 
 def _stamp(t):
@@ -88,6 +93,7 @@ class CpgSim(Node):
         self.world = World(self.profile, timestep=v['physics_step'])
         self._gains(v['kp'], v['kd'])
         self.rtf = float(v['real_time_factor'])
+        self.lockstep_lead, self._arrival_wall = float(v['lockstep_lead']), 0.0
         body = self.profile.body
         self.targets = TrajectoryTargets(body.joint_names(),
                                          body.stance_pose(self.profile.shaping.default),
@@ -147,12 +153,14 @@ class CpgSim(Node):
         """The input's subscription (sensor data: the latest setpoints matter)."""
         kind = v['input']
         if kind == 'forward_command':
-            command = list(v['command_joints'])
-            if command == ['']:
-                command = self.profile.body.joint_names()
+            found, why = command_index(self.profile.body.joint_names(), v['command_joints'])
+            if why:
+                raise ConfigError(why)
+            command = found[0]
             return self.create_subscription(
                 Float64MultiArray, v['forward_command_topic'],
-                lambda m: self.targets.accept(command, m.data, (), self.sim_time),
+                lambda m: self._arrived(self.targets.accept(command, m.data, (),
+                                                            self.sim_time)),
                 sensor_data(depth=10))
         if kind == 'joint_trajectory':
             return self.create_subscription(JointTrajectory, v['trajectory_topic'],
@@ -161,15 +169,21 @@ class CpgSim(Node):
                                         sensor_data(depth=10))
 
     def _setpoint(self, msg):
-        self.targets.accept(msg.name, msg.position, msg.velocity, self.sim_time)
+        self._arrived(self.targets.accept(msg.name, msg.position, msg.velocity,
+                                          self.sim_time))
+
+    def _arrived(self, taken):
+        if taken:
+            self._arrival_wall = time.monotonic()
 
     def _trajectory(self, msg):
         s = msg.header.stamp
         pts = msg.points
-        self.targets.accept_trajectory(
+        taken = self.targets.accept_trajectory(
             msg.joint_names, s.sec + 1e-9 * s.nanosec,
             [p.time_from_start.sec + 1e-9 * p.time_from_start.nanosec for p in pts],
             [p.positions for p in pts], [p.velocities for p in pts], self.sim_time)
+        self._arrived(taken)
 
     def _reset(self, request, response):
         self._put_back()
@@ -197,8 +211,19 @@ class CpgSim(Node):
                 steps, self._wall_anchor = MAX_STEPS, None
         else:
             steps = MAX_STEPS
-        for _ in range(max(steps, 0)):
-            self._step()
+        lead, last = self.lockstep_lead, self.targets.last
+        if lead > 0 and last is not None and wall - self._arrival_wall < LOCKSTEP_WAIT:
+            ahead = int((last + lead - self.sim_time) / self.world.dt)
+            if ahead < steps:       # waiting for the controller: start the pace afresh
+                steps, self._wall_anchor = ahead, None
+        try:
+            for _ in range(max(steps, 0)):
+                self._step()
+        except Exception:  # noqa: BLE001
+            if self.context.ok():
+                raise
+            # SIGINT or SIGTERM shut the context down while stepping: the publishers are
+            # gone with it, and this is the normal way out
 
     def _step(self):
         w, dt = self.world, self.world.dt

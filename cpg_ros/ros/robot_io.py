@@ -29,7 +29,7 @@ def robot_specs(profile):
              'profile\'s); ramped over a stride', 0.0, round(0.5 * reach, 3)),
         Spec('body_height', 0.0, 'trunk above the ground, m; 0 = the profile\'s; ramped over '
              'a stride', 0.0, round(reach, 3)),
-        Spec('cmd_vel_timeout', 0.5, 'seconds without ~/cmd_vel after which the robot steps '
+        Spec('cmd_vel_timeout', 0.5, 'seconds without cmd_vel after which the robot steps '
              'in place', 0.05, 60.0),
     ]
 
@@ -58,7 +58,7 @@ class CommandInput:
         if reason:
             self.dropped += 1
             self.node.get_logger().warning(
-                f'~/cmd_vel dropped: linear ({v[0]!r}, {v[1]!r}) m/s, angular {v[2]!r} rad/s: '
+                f'cmd_vel dropped: linear ({v[0]!r}, {v[1]!r}) m/s, angular {v[2]!r} rad/s: '
                 f'{reason}', throttle_duration_sec=5.0)
             return
         self.last = time.monotonic()
@@ -71,7 +71,7 @@ class CommandInput:
             return
         if time.monotonic() - self.last > self.timeout:
             self.timed_out = True
-            self.node.get_logger().info(f'no ~/cmd_vel for {self.timeout:g} s: stepping in '
+            self.node.get_logger().info(f'no cmd_vel for {self.timeout:g} s: stepping in '
                                         'place')
             self.apply(0.0, 0.0, 0.0)
 
