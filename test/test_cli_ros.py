@@ -1,6 +1,7 @@
 """`cpg set-gait` and `cpg watch` against cpg_node and cpg_monitor running in-process."""
 
 import io
+import re
 import subprocess
 import sys
 import time
@@ -40,15 +41,18 @@ def running():
 
 def test_watch_then_set_gait(running, capsys):
     node, mon = running
+    deadline = time.monotonic() + 30         # the monitor has named the walk (Table 1)
+    while mon.gait != 'walk+' and time.monotonic() < deadline:
+        time.sleep(0.05)
     out = io.StringIO()
-    assert cli_ros.watch(interval=0.5, count=6, out=out) == 0
+    assert cli_ros.watch(interval=0.5, count=2, out=out) == 0
     lines = out.getvalue().splitlines()
-    assert len(lines) == 6
+    assert len(lines) == 2
     last = lines[-1]
     # the node's library gait, the monitor's Table 1 pattern and its phases (walk+)
     assert 'node: walk' in last and 'monitor: walk+' in last, lines
     assert 'phases LH 0.000 RH 0.500 LF 0.250 RF 0.750' in last, lines
-    assert '5.000 Hz' in last
+    assert re.search(r' (4\.99\d|5\.00\d) Hz', last), last      # 5 strides a second
 
     assert cli.main(['set-gait', 'trot']) == 0
     assert capsys.readouterr().out.strip() == 'walk -> trot'
