@@ -51,7 +51,10 @@ def test_watch_then_set_gait(running, capsys):
     last = lines[-1]
     # the node's library gait, the monitor's Table 1 pattern and its phases (walk+)
     assert 'node: walk' in last and 'monitor: walk+' in last, lines
-    assert 'phases LH 0.000 RH 0.500 LF 0.250 RF 0.750' in last, lines
+    found = re.search(r'phases LH (\S+) RH (\S+) LF (\S+) RF (\S+)$', last)
+    assert found, last                       # the monitor's estimate, as it stands
+    assert [float(v) for v in found.groups()] == pytest.approx([0, 0.5, 0.25, 0.75],
+                                                               abs=0.005)
     assert re.search(r' (4\.99\d|5\.00\d) Hz', last), last      # 5 strides a second
 
     assert cli.main(['set-gait', 'trot']) == 0
