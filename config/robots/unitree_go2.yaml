@@ -24,10 +24,17 @@ link_masses:             # kg, per leg, for the generated model
   thigh: 1.152
   calf: 0.154
   foot: 0.04
-# The generated model's joints (cpg_ros.sim.model): rotor armature (kg m^2), viscous
-# damping (N m s/rad) and dry friction (N m) of a small geared motor, the same on every
-# joint; not measured on the Go2.
-joint_dynamics: {armature: 0.01, damping: 0.1, friction_loss: 0.2}
+# The joints' dynamics, the same on every joint: rotor armature (kg m^2), viscous damping
+# (N m s/rad) and dry friction (N m). Those of the Go2's public MuJoCo model: MuJoCo
+# Menagerie, unitree_go2/go2.xml (google-deepmind/mujoco_menagerie, commit
+# 2ffe3e33bbf5785a4c5a2290dd909b7a051845bf), default class "go2":
+# <joint damping="2" armature="0.01" frictionloss="0.2"/>. The generated model
+# (cpg_ros.sim.model) takes them, and the output stage's compensation is told them
+# (cpg_ros.body.joint_follow).
+joint_dynamics: {armature: 0.01, damping: 2.0, friction_loss: 0.2}
+# The leg controller the joint targets are for: the project's joint PD (cpg_ros.sim.world,
+# kp 100 N m/rad, kd 2 N m s/rad), clipped to the motors' torque limits (the same file's
+# motor ctrlrange: 23.7 N m abduction and hip pitch, 45.43 N m knee).
 joint_defaults:          # chain order: abduction, hip pitch (thigh), knee (calf)
   - {sign: 1, zero: 0.0, range: [-1.047, 1.047], torque: 23.7, kp: 100.0, kd: 2.0}
   - {sign: 1, zero: 0.0, range: [-1.571, 3.491], torque: 23.7, kp: 100.0, kd: 2.0}

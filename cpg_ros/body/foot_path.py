@@ -14,9 +14,27 @@ Cheetah's swing, seen from the moving body), lifted by the swing height times a 
 is 0 with zero slope at both ends and 1 with zero slope at the apex.
 """
 
+from typing import NamedTuple
+
 import numpy as np
 
 from cpg_ros.rhythm.ramp import smoothstep, smoothstep_slope
+
+
+class FootPath(NamedTuple):
+    """``foot_path``'s samples (n, legs): positions, d/dpsi, stance flags, the swing's
+    progress (0 at lift-off, 1 at touch-down; 0 in stance), and (if asked) the stance's
+    ends, the touch-down and lift-off points (n, legs, 3) of the stride each sample belongs
+    to, with the ground's velocity there (d/dpsi)."""
+
+    foot: np.ndarray
+    dfoot: np.ndarray
+    stance: np.ndarray
+    swing: np.ndarray
+    touchdown: np.ndarray = None
+    liftoff: np.ndarray = None
+    touchdown_velocity: np.ndarray = None
+    liftoff_velocity: np.ndarray = None
 
 
 def _bump(s, apex):
@@ -54,12 +72,13 @@ def _ground_point(px, py, sx, sy, syaw, sigma):
     return x, y, -(sx - syaw * y), -(sy + syaw * x)
 
 
-def foot_path(phase, col, px, py, foot_radius, strides):
-    """Foot positions (n, legs, 3) and their derivative by the phase, d foot / d psi, and
-    the stance flags (n, legs), for leg phases ``phase`` (n, legs; cycles, any real) with
-    the shaping columns ``col`` (name -> (n, 1): duty, body_height, body_pitch,
-    swing_height, swing_apex), stance points (``px``, ``py``), the foot sphere's radius and
-    the stride vectors (Sx, Sy, Syaw), each (n, 1) or (n, legs)."""
+def foot_path(phase, col, px, py, foot_radius, strides, ends=False):
+    """Foot positions (n, legs, 3) and their derivative by the phase, d foot / d psi, the
+    stance flags (n, legs) and the stance's ends (a ``FootPath``), for leg phases
+    ``phase`` (n, legs; cycles, any real) with the shaping columns ``col`` (name -> (n, 1):
+    duty, body_height, body_pitch, swing_height, swing_apex), stance points (``px``,
+    ``py``), the foot sphere's radius and the stride vectors (Sx, Sy, Syaw), each (n, 1) or
+    (n, legs); ``ends``: with the stance's ends."""
     duty = col['duty']
     sx, sy, syaw = strides
     n, legs = phase.shape
@@ -96,4 +115,10 @@ def foot_path(phase, col, px, py, foot_radius, strides):
     dfoot[..., 0] = np.where(stance, dx[0], wdx)
     dfoot[..., 1] = np.where(stance, dy[0], wdy)
     dfoot[..., 2] = np.where(stance, 0.0, col['swing_height'] * dlift / span)
-    return foot, dfoot, stance
+    if not ends:
+        return FootPath(foot, dfoot, stance, s)
+    ground = np.broadcast_to(pz, (n, legs))
+    at = [np.stack(np.broadcast_arrays(x[i], y[i], ground), axis=-1) for i in (2, 1)]
+    slopes = [np.stack(np.broadcast_arrays(dx[i], dy[i], 0.0 * ground), axis=-1)
+              for i in (2, 1)]
+    return FootPath(foot, dfoot, stance, s, at[0], at[1], slopes[0], slopes[1])

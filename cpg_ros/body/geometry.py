@@ -41,6 +41,17 @@ TRUNK_FIELDS = (
 )
 LINK_FIELDS = tuple(Field(k, 'number', 'kg, per leg, for the generated model', positive=True)
                     for k in ('hip', 'thigh', 'calf', 'foot', 'coxa', 'femur', 'tibia'))
+# the link masses (kg) of a leg whose profile gives none: a Go2-class leg (its public model's),
+# a small insect's and a yaw-pitch leg's
+DEFAULT_LINKS = {'mammal': {'hip': 0.678, 'thigh': 1.152, 'calf': 0.154, 'foot': 0.04},
+                 'insect': {'coxa': 0.05, 'femur': 0.08, 'tibia': 0.04, 'foot': 0.01},
+                 'yaw_pitch': {'coxa': 0.05, 'tibia': 0.05, 'foot': 0.01}}
+# where a mammal leg's links have their centres of mass, as a share of the link from its
+# joint (the hip link's along the hip pitch joint's lateral offset): the generated model's,
+# close to the Go2's public model (thigh 0.0327 m of 0.213 below the hip pitch axis, calf
+# 0.141 of 0.213 below the knee: the knee motor sits at the hip)
+LINK_COM = {'hip': 0.3, 'thigh': 0.15, 'calf': 0.55}
+THIGH_ROD = 0.6       # the thigh's own inertia: a rod of this share of its length
 MJCF_FIELDS = (
     Field('package', 'text', 'a Python package holding the model (located, not imported)'),
     Field('file', 'text', 'the model\'s path inside that package'),
@@ -153,6 +164,18 @@ class BodyGeometry:
 
     def leg_names(self):
         return [leg.name for leg in self.legs]
+
+    def leg_link_masses(self):
+        """kg per link of a leg: the profile's ``link_masses`` over ``DEFAULT_LINKS``."""
+        masses = dict(DEFAULT_LINKS[self.leg_kind])
+        masses.update(self.link_masses)
+        return masses
+
+    def robot_mass(self):
+        """kg, the whole robot: ``mass``, or (not given, or less than the legs) the trunk's
+        and the legs' (the generated model's total)."""
+        legs = self.n_legs * sum(self.leg_link_masses().values())
+        return self.mass if self.mass > legs else self.trunk.mass + legs
 
     def joint_names(self):
         """All joints, leg by leg in cell order, chain order within a leg."""

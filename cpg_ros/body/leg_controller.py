@@ -15,9 +15,15 @@ like the gains::
 The defaults (0.01 kg m^2, 0.1 N m s/rad, 0.2 N m) are those the generated model has
 always had: a small geared motor's. A robot's own model (the profile's ``mjcf``) keeps its
 file's joint dynamics.
+
+The gains and torque limits are those of the joint PD the output stage's targets are for,
+tau = clip(kp (q* - q) + kd (qd* - q'), -torque, torque): with the dynamics they tell the
+output stage how the joints follow its targets (``body/joint_follow.py``). A profile that
+states the dynamics (``joint_dynamics``, or a dynamics field of a joint: ``dynamics_stated``)
+gets that compensation by default; one that leaves them to the defaults does not.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Tuple
 
 import numpy as np
@@ -47,20 +53,48 @@ class JointDrive:
     friction_loss: float       # N m
 
 
+def dynamics_stated(data):
+    """Whether a profile document (its mapping, legs generated) states joint dynamics: a
+    ``joint_dynamics`` section, or a dynamics field in ``joint_defaults`` or a leg's joint."""
+    keys = {f.name for f in DYNAMICS_FIELDS}
+    if data.get('joint_dynamics'):
+        return True
+    joints = list(data.get('joint_defaults') or [])
+    for leg in data.get('legs') or []:
+        if isinstance(leg, dict):
+            joints += list(leg.get('joints') or [])
+    return any(isinstance(j, dict) and keys & set(j) for j in joints)
+
+
 @dataclass(frozen=True)
 class LegController:
     """The drives of every joint, leg by leg in cell order, chain order within a leg.
     The attributes named after ``JointDrive``'s fields are (legs, joints) arrays."""
 
     drives: Tuple[Tuple[JointDrive, ...], ...]
+    dynamics_stated: bool = False     # the profile gives the joints' dynamics
 
     @classmethod
-    def from_values(cls, joints):
+    def from_values(cls, joints, dynamics_stated=False):
         """From validated joint fields: (legs, joints) of mappings holding
         ``DRIVE_FIELDS``."""
         names = [f.name for f in DRIVE_FIELDS]
         return cls(tuple(tuple(JointDrive(**{k: j[k] for k in names}) for j in leg)
-                         for leg in joints))
+                         for leg in joints), bool(dynamics_stated))
+
+    def with_dynamics(self, **values):
+        """The same drives with the dynamics ``values`` (armature, damping, friction_loss:
+        numbers, every joint) replacing theirs; ValueError for another name or a negative
+        or non-finite value."""
+        names = [f.name for f in DYNAMICS_FIELDS]
+        for key, value in values.items():
+            if key not in names:
+                raise ValueError(f'joint dynamics: {key!r} is not one of {", ".join(names)}')
+            if not (np.isfinite(value) and value >= 0.0):
+                raise ValueError(f'joint dynamics: {key} must be >= 0, got {value!r}')
+        vals = {k: float(v) for k, v in values.items()}
+        return replace(self, drives=tuple(tuple(replace(d, **vals) for d in leg)
+                                          for leg in self.drives))
 
     def _array(self, attr):
         return np.array([[getattr(d, attr) for d in leg] for leg in self.drives])

@@ -25,6 +25,13 @@ its stance foot still moves with the ground; the reference is the stride frequen
 the fastest leg's rate if that is slower (legs slowing together into the stand keep their
 strides). In a steady gait every factor is 1. The velocity targets leave out the (small)
 rate of change of this factor and of the blends and ramps.
+
+Two corrections for how a robot follows the path (``Locomotion`` turns them on with its
+joint compensation, ``body/joint_follow.py``): ``foot_roll`` lets a mammal's stance foot
+sphere roll (``foot_roll``: without it the body walks about 8 % faster than the path says),
+and ``set_duty_limit`` draws every gait with at most a given duty factor, blended like the
+overrides (``duty_governor``: a swing shorter than the joints' torque can drive is followed
+late whatever the targets, so it gets more of the stride).
 """
 
 from dataclasses import dataclass
@@ -34,11 +41,12 @@ import numpy as np
 from cpg_ros.model.gaits import STAND
 
 from cpg_ros.body.foot_path import foot_path
+from cpg_ros.body.foot_roll import roll_inputs, roll_offsets
 from cpg_ros.rhythm.ramp import Ramp
 
 PARAMS = ('duty', 'swing_height', 'body_height', 'stance_width', 'foot_forward', 'reach_x',
           'reach_y', 'max_yaw_step', 'step_length', 'moving', 'swing_apex', 'body_pitch')
-_I = {name: i for i, name in enumerate(PARAMS)}
+SHAPE_INDEX = {name: i for i, name in enumerate(PARAMS)}   # a shaping vector's entries
 OVERRIDES = ('step_length', 'swing_height', 'body_height')   # settable on the node
 
 
@@ -55,11 +63,24 @@ class Targets:
     clamped: int           # joint values clamped to their limits in this batch
     unreachable: int       # foot targets outside the workspace in this batch
     limited: np.ndarray = None   # (n,) bool: some target of the sample clamped or out of reach
+    # what the leg controller is sent for the path q, qd: the joint compensation's targets
+    # (``joint_follow``), or None: the path itself
+    q_cmd: np.ndarray = None     # (n, legs, 3)
+    qd_cmd: np.ndarray = None
 
     def flat(self):
-        """Positions and velocities (n, legs * 3), joints in the profile's order."""
+        """The path's positions and velocities (n, legs * 3), joints in the profile's
+        order."""
         n = self.q.shape[0]
         return self.q.reshape(n, -1), self.qd.reshape(n, -1)
+
+    def commanded(self):
+        """What the leg controller is sent (n, legs * 3): the compensated targets, or
+        (without compensation) the path."""
+        if self.q_cmd is None:
+            return self.flat()
+        n = self.q.shape[0]
+        return self.q_cmd.reshape(n, -1), self.qd_cmd.reshape(n, -1)
 
 
 class LegOutput:
@@ -68,14 +89,17 @@ class LegOutput:
     ``gait``: the starting gait (or ``stand``); ``stride_frequency``: strides a second (for
     a commanded velocity and the ramps); ``window``: strides of a gait switch's blend (the
     generator's ``transition_strides``); ``ramp_strides``: strides of a command ramp;
-    ``rate_compensation``: (lowest, highest) stride factor for legs off the beat, or None.
+    ``rate_compensation``: (lowest, highest) stride factor for legs off the beat, or None;
+    ``foot_roll``: let a mammal's stance foot sphere roll (see the module docstring).
     """
 
     def __init__(self, profile, gait=STAND, stride_frequency=1.0, window=1.0,
-                 ramp_strides=1.0, rate_compensation=(0.5, 2.0)):
+                 ramp_strides=1.0, rate_compensation=(0.5, 2.0), foot_roll=False):
         self.profile = profile
         self.rate_compensation = rate_compensation
         body = profile.body
+        self.foot_roll = bool(foot_roll) and body.leg_kind == 'mammal'
+        self.duty_limit = None                       # the largest duty factor drawn
         self.kin = body.kinematics()
         self.legs = body.n_legs
         self.window, self.ramp_strides = float(window), float(ramp_strides)
@@ -104,14 +128,16 @@ class LegOutput:
                 like = self._vector(self.profile.shaping.default)
             v = np.array(like)
             if 'body_height' in self.overrides:
-                v[_I['body_height']] = self.overrides['body_height']
-            v[_I['swing_height']] = 0.0
-            v[_I['step_length']] = 0.0
-            v[_I['moving']] = 0.0
+                v[SHAPE_INDEX['body_height']] = self.overrides['body_height']
+            v[SHAPE_INDEX['swing_height']] = 0.0
+            v[SHAPE_INDEX['step_length']] = 0.0
+            v[SHAPE_INDEX['moving']] = 0.0
             return v
         v = self._vector(self.profile.shaping.gait_shape(gait))
         for name, value in self.overrides.items():
-            v[_I[name]] = value
+            v[SHAPE_INDEX[name]] = value
+        if self.duty_limit is not None:
+            v[SHAPE_INDEX['duty']] = min(v[SHAPE_INDEX['duty']], self.duty_limit)
         return v
 
     def set_overrides(self, **values):
@@ -128,6 +154,24 @@ class LegOutput:
                 self.overrides[name] = float(value)
             else:
                 self.overrides.pop(name, None)
+        self._reshape()
+
+    def set_duty_limit(self, limit):
+        """Draw every gait with a duty factor of at most ``limit`` (None: the gaits' own),
+        blending like ``set_overrides``. Returns False if it is the limit already."""
+        if limit is not None:
+            limit = float(limit)
+            if not 0.05 <= limit <= 0.95:
+                raise ValueError(f'duty limit must be in 0.05..0.95, got {limit!r}')
+        if limit == self.duty_limit:
+            return False
+        self.duty_limit = limit
+        self._reshape()
+        return True
+
+    def _reshape(self):
+        """Blend from the present shape to the gait's as now overridden, over
+        ``ramp_strides`` strides (or what is left of a switch, if longer)."""
         now = self.current_shape()
         self._shape.retarget(self.shape_vector(self.gait, like=now),
                              max(self._shape.remaining, self.ramp_strides), start=now)
@@ -165,24 +209,10 @@ class LegOutput:
         cmd = None if vx is None else (float(vx), float(vy), float(wz))
         if cmd is not None and not np.all(np.isfinite(cmd)):
             raise ValueError(f'command velocity must be finite, got {cmd!r}')
-        self._cmd = (Ramp(self._command_now(), cmd, self.ramp_strides) if ramp else
+        now = command_now(self._cmd, self.stride_frequency,
+                          self.current_shape()[SHAPE_INDEX['step_length']])
+        self._cmd = (Ramp(now, cmd, self.ramp_strides) if ramp else
                      Ramp.held(cmd, self.ramp_strides))
-
-    def _command_now(self):
-        """The command ramp's present value as a velocity triple or None."""
-        ramp = self._cmd
-        r = ramp.weight
-        if r >= 1.0 or ramp.start == ramp.end:
-            return ramp.end
-        if ramp.start is None or ramp.end is None:
-            # mixing the gait's own step with a velocity: freeze the mix as a velocity
-            f = self.stride_frequency
-            step = self.current_shape()[_I['step_length']]
-            a = (step * f, 0.0, 0.0) if ramp.start is None else ramp.start
-            b = (step * f, 0.0, 0.0) if ramp.end is None else ramp.end
-        else:
-            a, b = ramp.start, ramp.end
-        return tuple((1.0 - r) * x + r * y for x, y in zip(a, b))
 
     @property
     def stride_frequency(self):
@@ -193,27 +223,21 @@ class LegOutput:
             raise ValueError(f'stride frequency must be > 0, got {f!r}')
         self._freq.retarget(float(f))
 
-    def _strides(self, shapes, f, cmd_r):
-        """Stride vectors (n, 3): (Sx, Sy, Syaw) a stride, limited by the reach."""
-        n = shapes.shape[0]
-        step = shapes[:, _I['step_length']]
+    @property
+    def target_frequency(self):
+        """The stride frequency a ramp in progress goes to."""
+        return self._freq.end
 
-        def of(cmd):
-            if cmd is None:
-                return np.stack([step, np.zeros(n), np.zeros(n)], axis=1)
-            return np.asarray(cmd)[None, :] / f[:, None]
-
-        a, b = of(self._cmd.start), of(self._cmd.end)
-        s = (1.0 - cmd_r)[:, None] * a + cmd_r[:, None] * b
-        duty = shapes[:, _I['duty']]
-        s[:, 0] = np.clip(s[:, 0], -2.0 * shapes[:, _I['reach_x']] / duty,
-                          2.0 * shapes[:, _I['reach_x']] / duty)
-        s[:, 1] = np.clip(s[:, 1], -2.0 * shapes[:, _I['reach_y']] / duty,
-                          2.0 * shapes[:, _I['reach_y']] / duty)
-        lim = shapes[:, _I['max_yaw_step']]
-        s[:, 2] = np.clip(s[:, 2], -lim, lim)
-        s *= shapes[:, _I['moving'], None]
-        return s
+    def asked_stride(self):
+        """The stride vector (Sx, Sy, Syaw) a stride that the command a ramp in progress
+        goes to asks at the target stride frequency (the target shape's own step forward
+        without a command; none when it does not move), before the reach's limit."""
+        shape = self._shape.end
+        if self._cmd.end is None:
+            out = np.array([shape[SHAPE_INDEX['step_length']], 0.0, 0.0])
+        else:
+            out = np.asarray(self._cmd.end, dtype=float) / self._freq.end
+        return out * shape[SHAPE_INDEX['moving']]
 
     # -- the batch ----------------------------------------------------------------------
 
@@ -234,7 +258,8 @@ class LegOutput:
         f = self._freq.value_at(f_prog)
         adv = np.cumsum(dt * f)
         shapes = self._shape.value_at(self._shape.progress + adv)
-        strides = self._strides(shapes, f, self._cmd.weight_at(self._cmd.progress + adv))
+        strides = stride_vectors(shapes, f, self._cmd.start, self._cmd.end,
+                                 self._cmd.weight_at(self._cmd.progress + adv))
         self._freq.move_to(f_prog[-1])
         self._shape.advance(adv[-1])
         self._cmd.advance(adv[-1])
@@ -252,19 +277,36 @@ class LegOutput:
 
     def targets(self, phase, rate, shapes, strides, scale=None):
         """Targets for given shaping vectors (n, len(PARAMS)), stride vectors (n, 3) and
-        per-leg stride factors (n, legs) or None (``run`` computes them)."""
+        per-leg stride factors (n, legs) or None (``run`` computes them); the clamped
+        targets and the feet out of reach counted."""
+        out = self.draw(phase, rate, shapes, strides, scale)
+        self.clamped_total += out.clamped
+        self.unreachable_total += out.unreachable
+        return out
+
+    def draw(self, phase, rate, shapes, strides, scale=None, roll=None):
+        """``targets`` without counting (the output stage's state untouched); ``roll``:
+        with the rolling foot or not (None: ``foot_roll``)."""
+        roll = self.foot_roll if roll is None else roll
         n, legs = phase.shape
-        col = {name: shapes[:, i, None] for name, i in _I.items()}
+        col = {name: shapes[:, i, None] for name, i in SHAPE_INDEX.items()}
         sx, sy, syaw = (strides[:, i, None] for i in range(3))
         if scale is not None:
             sx, sy, syaw = sx * scale, sy * scale, syaw * scale
         # stance points of this sample's shape
         px = self._feet0[:, 0] + col['foot_forward']
         py = self._feet0[:, 1] + self._side * col['stance_width']
-        foot, dfoot, stance = foot_path(phase, col, px, py, self.profile.body.foot_radius,
-                                        (sx, sy, syaw))
-        vel = dfoot * rate[..., None]
+        radius = self.profile.body.foot_radius
+        path = foot_path(phase, col, px, py, radius, (sx, sy, syaw), ends=roll)
+        foot, dfoot, stance = path.foot, path.dfoot, path.stance
+        if roll:
+            q3, dq3, _ = roll_inputs(self.kin, path)
+            dx, ddx = roll_offsets(radius, q3, dq3, path, 1.0 - col['duty'])
+            foot, dfoot = foot.copy(), dfoot.copy()
+            foot[..., 0] += dx
+            dfoot[..., 0] += ddx
         q_kin, unreachable = self.kin.ik(foot)
+        vel = dfoot * rate[..., None]
         qd_kin = self.kin.joint_velocity(q_kin, vel)
         q = self._sign * q_kin + self._zero
         qd = self._sign * qd_kin
@@ -273,8 +315,6 @@ class LegOutput:
         q = np.clip(q, lo, hi)
         qd = np.where(out | unreachable[..., None], 0.0, qd)   # not following: no speed
         clamped, unreach = int(np.count_nonzero(out)), int(np.count_nonzero(unreachable))
-        self.clamped_total += clamped
-        self.unreachable_total += unreach
         limited = np.any(out, axis=(1, 2)) | np.any(unreachable, axis=1)
         return Targets(q, qd, foot, vel, stance, strides, clamped, unreach, limited)
 
@@ -287,11 +327,51 @@ class LegOutput:
 
     def save(self):
         return (self._shape.save(), self._freq.save(), self._cmd.save(), self.gait,
-                dict(self.overrides))
+                dict(self.overrides), self.duty_limit)
 
     def restore(self, saved):
-        shape, freq, cmd, self.gait, overrides = saved
+        shape, freq, cmd, self.gait, overrides, self.duty_limit = saved
         self._shape.restore(shape)
         self._freq.restore(freq)
         self._cmd.restore(cmd)
         self.overrides = dict(overrides)
+
+
+def command_now(ramp, f, step):
+    """A command ramp's present value as a velocity triple or None (``f``: the stride
+    frequency, ``step``: the shape's own step, for a ramp from or to None)."""
+    r = ramp.weight
+    if r >= 1.0 or ramp.start == ramp.end:
+        return ramp.end
+    if ramp.start is None or ramp.end is None:
+        # mixing the gait's own step with a velocity: freeze the mix as a velocity
+        a = (step * f, 0.0, 0.0) if ramp.start is None else ramp.start
+        b = (step * f, 0.0, 0.0) if ramp.end is None else ramp.end
+    else:
+        a, b = ramp.start, ramp.end
+    return tuple((1.0 - r) * x + r * y for x, y in zip(a, b))
+
+
+def stride_vectors(shapes, f, start, end, weight):
+    """Stride vectors (n, 3): (Sx, Sy, Syaw) a stride for shaping vectors (n, len(PARAMS)) at
+    stride frequencies ``f`` (n,), the command ramp from ``start`` to ``end`` (velocity
+    triples, or None: the shape's own step forward) at ``weight`` (n,), limited by the
+    reach."""
+    n = shapes.shape[0]
+    step = shapes[:, SHAPE_INDEX['step_length']]
+
+    def of(cmd):
+        if cmd is None:
+            return np.stack([step, np.zeros(n), np.zeros(n)], axis=1)
+        return np.asarray(cmd)[None, :] / f[:, None]
+
+    s = (1.0 - weight)[:, None] * of(start) + weight[:, None] * of(end)
+    duty = shapes[:, SHAPE_INDEX['duty']]
+    s[:, 0] = np.clip(s[:, 0], -2.0 * shapes[:, SHAPE_INDEX['reach_x']] / duty,
+                      2.0 * shapes[:, SHAPE_INDEX['reach_x']] / duty)
+    s[:, 1] = np.clip(s[:, 1], -2.0 * shapes[:, SHAPE_INDEX['reach_y']] / duty,
+                      2.0 * shapes[:, SHAPE_INDEX['reach_y']] / duty)
+    lim = shapes[:, SHAPE_INDEX['max_yaw_step']]
+    s[:, 2] = np.clip(s[:, 2], -lim, lim)
+    s *= shapes[:, SHAPE_INDEX['moving'], None]
+    return s

@@ -7,6 +7,12 @@ phase map's blend and the shaping blend at the same instant over the same window
 stride frequency change reaches all three. ``run(dt, n)`` gives the joint targets of the
 next n samples, ``dt`` seconds apart: what a ROS node calls once per batch of ticks (or a
 simulator once per control period).
+
+With the joint compensation (on by default when the profile states its joints' dynamics,
+``LegController.dynamics_stated``), the targets are made for the joints to follow the path
+through the profile's leg controller (``joint_follow``: ``Targets.q_cmd``, ``qd_cmd``, what
+``Targets.commanded`` gives), the stance feet roll (``foot_roll``) and every gait is drawn
+with the largest duty factor whose swing the joints can follow (``duty_governor``).
 """
 
 from dataclasses import dataclass
@@ -14,6 +20,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from cpg_ros.rhythm import batching
+from cpg_ros.body.duty_governor import DutyGovernor
+from cpg_ros.body.joint_follow import JointFollow
 from cpg_ros.body.leg_output import LegOutput
 from cpg_ros.body.leg_phase import LegPhase, maps_for
 from cpg_ros.rhythm.limit_cycle import for_gait
@@ -49,12 +57,15 @@ class Locomotion:
     start's blend (default: one switch window). ``library``: a ``GaitLibrary``
     (default the package's), or ``gaits`` (name -> ``Gait``) and their limit ``cycles``
     (those ready: the others may be ``add``-ed later); ``generator_options``: passed to
-    ``PatternGenerator``.
+    ``PatternGenerator``. ``compensation``: the joint compensation (None: if the profile
+    states its joints' dynamics); ``joint_dynamics``: the armature, damping and friction
+    loss it is told instead of the profile's (``joint_follow.told_dynamics``); ``gains``:
+    (kp, kd) of the controller the targets are for, if not the profile's.
     """
 
     def __init__(self, profile, gait='trot', stride_frequency=1.0, library=None,
                  start='cycle', start_strides=None, generator_options=None, cycles=None,
-                 gaits=None):
+                 gaits=None, compensation=None, joint_dynamics=None, gains=None):
         self.profile = profile
         if gaits is None:     # the library's for the robot's leg count
             gaits = (library or load_library()).gaits(profile.body.n_legs)
@@ -73,12 +84,23 @@ class Locomotion:
                                           stride_frequency=stride_frequency, **opts)
         window = self.generator.transition_strides
         self.phases = LegPhase(maps_for(self.cycles), profile.body.n_legs, first)
+        if compensation is None:
+            compensation = profile.controller.dynamics_stated
         self.output = LegOutput(profile, gait if start == 'gait' else STAND,
-                                stride_frequency, window=window)
+                                stride_frequency, window=window, foot_roll=compensation)
+        self.follow = self.governor = None
+        if compensation:
+            self.follow = JointFollow(profile, joint_dynamics, gains)
+            self.governor = DutyGovernor(self.output, self.follow, {
+                name: c.phases[:profile.body.n_legs] for name, c in self.cycles.items()})
         if standing:
             self.generator.start(STAND)
         elif start == 'cycle':
             self.output.switch(gait, window=start_strides)
+
+    @property
+    def compensated(self):
+        return self.follow is not None
 
     @property
     def gait(self):
@@ -118,10 +140,31 @@ class Locomotion:
         self.cycles[name] = cycle
         self.generator.add(name, gait, cycle)
         self.phases.maps.update(maps_for({name: cycle}))
+        if self.governor is not None:
+            self.governor.offsets[name] = cycle.phases[:self.profile.body.n_legs]
+            self.governor.prepare(name)
+
+    def prepare(self):
+        """The duty governor's tables of every gait for the present shaping, drawn now
+        (otherwise at a gait's first use: a node calls this before it ticks)."""
+        if self.governor is not None:
+            self.governor.prepare()
+
+    def set_joint_damping(self, damping):
+        """The joints' damping (a number or (legs, joints), N m s/rad) the compensation
+        uses from now on, reached smoothly (an online estimate); None: the told one."""
+        if self.follow is None:
+            return
+        if damping is None:
+            self.follow.reset_damping()
+        else:
+            self.follow.set_damping(damping)
 
     def set_overrides(self, **values):
-        """The shaping the node's parameters override (``LegOutput.set_overrides``)."""
+        """The shaping the node's parameters override (``LegOutput.set_overrides``; the
+        duty governor's tables drawn again for it)."""
         self.output.set_overrides(**values)
+        self.prepare()
 
     def run(self, dt, n):
         """The next ``n`` samples, ``dt`` seconds apart: a ``Batch``."""
@@ -144,7 +187,11 @@ class Locomotion:
                 weight[i] = 1.0 if tr is None else tr.weight()
                 theta[i] = gen.theta
         phase, prate = self.phases.update(value, rate, weight)
+        if self.governor is not None:
+            self.governor.update()
         targets = self.output.run(phase, prate, dt)
+        if self.follow is not None:
+            targets.q_cmd, targets.qd_cmd = self.follow.apply(targets, dt)
         return Batch(targets, phase, prate, gen.gait, self.switching, theta)
 
     # -- rewinding (for a node that computes ahead, like ``Lookahead``) ----------------
@@ -153,14 +200,16 @@ class Locomotion:
         """Everything ``run``, ``switch``, ``set_command`` and ``set_stride_frequency``
         change, for ``restore``."""
         return (self.generator.save(), self.generator.stride_frequency, self.phases.save(),
-                self.output.save())
+                self.output.save(), None if self.follow is None else self.follow.save())
 
     def restore(self, saved):
         """Back to a ``save()``: a node that computed a batch ahead and must act (a switch,
         a command) at its k-th sample restores the state saved before the batch and runs
         k samples again (the chain is deterministic)."""
-        gen, f, phases, output = saved
+        gen, f, phases, output, follow = saved
         self.generator.restore(gen)
         self.generator.stride_frequency = f
         self.phases.restore(phases)
         self.output.restore(output)
+        if follow is not None:
+            self.follow.restore(follow)

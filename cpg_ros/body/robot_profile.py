@@ -60,7 +60,8 @@ from cpg_ros.body import geometry, schema
 from cpg_ros.body import segments as segments_mod
 from cpg_ros.body.gait_shaping import Shaping, parse_shaping
 from cpg_ros.body.geometry import BodyGeometry, Trunk
-from cpg_ros.body.leg_controller import DRIVE_FIELDS, DYNAMICS_FIELDS, LegController
+from cpg_ros.body.leg_controller import (DRIVE_FIELDS, DYNAMICS_FIELDS, LegController,
+                                         dynamics_stated)
 from cpg_ros.body.schema import Field, ProfileError
 from cpg_ros.body.sim_criteria import CRITERIA_FIELDS, SimCriteria, parse_criteria
 from cpg_ros.errors import CpgError
@@ -143,7 +144,8 @@ def parse_profile(data, path='<data>', pairs=None):
     criteria = parse_criteria(path, {f.name: top[f.name] for f in CRITERIA_FIELDS},
                               stance.body_height)
     return RobotProfile(name=top['name'], path=path, description=top['description'],
-                        body=body, controller=LegController.from_values(joints),
+                        body=body,
+                        controller=LegController.from_values(joints, dynamics_stated(data)),
                         shaping=parse_shaping(path, top['shaping'], top['gaits']),
                         criteria=criteria)
 

@@ -82,10 +82,11 @@ class RunMetrics:
     path_speed: float             # m/s along the path (for turns)
     clamped: int                  # joint targets clamped to their limits
     unreachable: int              # foot targets outside the workspace
-    tracking_rms: float           # rad, the joints' distance from their targets, RMS
+    tracking_rms: float           # rad, the joints' distance from the path's targets, RMS
     tracking_max: float           # rad, and the largest
     segments: List[SegmentMetrics]
     wall: float                   # s of wall time, building the model included
+    joint_damping: Optional[list] = None   # N m s/rad per joint: the compensation's at the end
     snapshots: Optional[List[Tuple[float, np.ndarray]]] = None   # (t, qpos) if asked
     trace: Optional[Series] = None    # if recorded
 
@@ -201,7 +202,7 @@ def _segments(run, path, warm, body_length):
     return out
 
 
-def measure(profile, trace, run, wall, snapshots=None, record=False):
+def measure(profile, trace, run, wall, snapshots=None, record=False, joint_damping=None):
     """``RunMetrics`` of ``run`` (its ``RunTrace``) on ``profile``."""
     dt, f, done, warm = run.dt, run.stride_frequency, run.done, trace.warm
     path = _Path(trace, done, dt)
@@ -243,4 +244,4 @@ def measure(profile, trace, run, wall, snapshots=None, record=False):
         tracking_rms=float(np.sqrt(np.mean(trace.err2) / n_err)) if n_err else float('nan'),
         tracking_max=float(np.max(trace.err_max)) if n_err else float('nan'),
         segments=_segments(run, path, warm, bl), wall=wall, snapshots=snapshots,
-        trace=series)
+        trace=series, joint_damping=joint_damping)

@@ -29,11 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
+from cpg_ros.body.geometry import LINK_COM, THIGH_ROD
 from cpg_ros.errors import CpgError
 
-DEFAULT_LINKS = {'mammal': {'hip': 0.678, 'thigh': 1.152, 'calf': 0.154, 'foot': 0.04},
-                 'insect': {'coxa': 0.05, 'femur': 0.08, 'tibia': 0.04, 'foot': 0.01},
-                 'yaw_pitch': {'coxa': 0.05, 'tibia': 0.05, 'foot': 0.01}}
 FRICTION = 0.8
 TIMESTEP = 0.002
 
@@ -81,17 +79,11 @@ def _rod_inertia(mass, length, radius, axis):
     return tuple(out)
 
 
-def link_masses(profile):
-    masses = dict(DEFAULT_LINKS[profile.body.leg_kind])
-    masses.update(profile.body.link_masses)
-    return masses
-
-
 def trunk_mass(profile):
     """The trunk's mass: the profile's total less the legs (or the profile's trunk mass if
     it gives no total)."""
     body = profile.body
-    legs = body.n_legs * sum(link_masses(profile).values())
+    legs = body.n_legs * sum(body.leg_link_masses().values())
     if body.mass > legs:
         return body.mass - legs
     return body.trunk.mass
@@ -112,25 +104,25 @@ def _mammal_leg(profile, leg, m, indent):
     r = profile.body.foot_radius
     side = 1.0 if leg.left else -1.0
     hip_i = _rod_inertia(m['hip'], 0.04, 0.046, 1)
-    th_i = _rod_inertia(m['thigh'], l1 * 0.6, 0.03, 2)
+    th_i = _rod_inertia(m['thigh'], l1 * THIGH_ROD, 0.03, 2)
     ca_i = _rod_inertia(m['calf'], l2, 0.012, 2)
     p = indent
     return '\n'.join([
         f'{p}<body name="{leg.name}_hip" pos="{_f(*leg.origin)}">',
-        f'{p}  <inertial pos="0 {0.3 * leg.lateral:.6g} 0" mass="{m["hip"]:.6g}" '
+        f'{p}  <inertial pos="0 {LINK_COM["hip"] * leg.lateral:.6g} 0" mass="{m["hip"]:.6g}" '
         f'diaginertia="{_f(*hip_i)}"/>',
         f'{p}  {_joint(j0, d0, (1, 0, 0))}',
         f'{p}  <geom name="{leg.name}_hip_geom" type="cylinder" size="0.046 0.02" '
         f'pos="0 {side * 0.02:.6g} 0" zaxis="0 1 0" class="link"/>',
         f'{p}  <body name="{leg.name}_thigh" pos="0 {leg.lateral:.6g} 0">',
-        f'{p}    <inertial pos="0 {-side * 0.02:.6g} {-0.15 * l1:.6g}" '
+        f'{p}    <inertial pos="0 {-side * 0.02:.6g} {-LINK_COM["thigh"] * l1:.6g}" '
         f'mass="{m["thigh"]:.6g}" diaginertia="{_f(*th_i)}"/>',
         f'{p}    {_joint(j1, d1, (0, 1, 0))}',
         f'{p}    <geom name="{leg.name}_thigh_geom" type="capsule" '
         f'fromto="0 0 0 0 0 {-l1:.6g}" size="0.022" class="link"/>',
         f'{p}    <body name="{leg.name}_calf" pos="0 0 {-l1:.6g}">',
-        f'{p}      <inertial pos="0 0 {-0.55 * l2:.6g}" mass="{m["calf"] + m["foot"]:.6g}" '
-        f'diaginertia="{_f(*ca_i)}"/>',
+        f'{p}      <inertial pos="0 0 {-LINK_COM["calf"] * l2:.6g}" '
+        f'mass="{m["calf"] + m["foot"]:.6g}" diaginertia="{_f(*ca_i)}"/>',
         f'{p}      {_joint(j2, d2, (0, 1, 0))}',
         f'{p}      <geom name="{leg.name}_calf_geom" type="capsule" '
         f'fromto="0 0 -0.02 0 0 {-(l2 - r - 0.005):.6g}" size="0.012" class="link"/>',
@@ -235,7 +227,7 @@ def mjcf(profile, timestep=TIMESTEP, friction=FRICTION):
     if path is not None:
         return path.read_text(encoding='utf-8')
     body = profile.body
-    masses = link_masses(profile)
+    masses = body.leg_link_masses()
     tm = trunk_mass(profile)
     size = body.trunk.size
     ti = _box_inertia(tm, size)

@@ -32,13 +32,16 @@ do not suit, e.g. Gymnasium's Ant).
                                          # fall tilt
 """
 
+import dataclasses
 import functools
 import math
 import time
 
 import numpy as np
 
+from cpg_ros.body.leg_dynamics import leg_inertia
 from cpg_ros.body.locomotion import Locomotion
+from cpg_ros.body.tracking_estimator import TrackingEstimator
 from cpg_ros.sim import metrics
 from cpg_ros.sim import model as sim_model
 from cpg_ros.sim.metrics import euler
@@ -78,17 +81,25 @@ def gains(profile, kp=KP, kd=KD):
 class World:
     """One robot on flat ground under PD control of its joints (see the module docstring).
 
-    ``kp``, ``kd``: numbers (every joint), arrays (per joint, flat) or ``'profile'``."""
+    ``kp``, ``kd``: numbers (every joint), arrays (per joint, flat) or ``'profile'``;
+    ``joint_dynamics``: the generated model's joint armature, damping and friction loss
+    instead of the profile's (a mapping of any of them, every joint)."""
 
-    def __init__(self, profile, kp=KP, kd=KD, timestep=sim_model.TIMESTEP):
+    def __init__(self, profile, kp=KP, kd=KD, timestep=sim_model.TIMESTEP,
+                 joint_dynamics=None):
         import mujoco
         self.mujoco = mujoco
         self.profile = profile
         path = sim_model.external_path(profile)
         self.external = path is not None
         if self.external:
+            if joint_dynamics:
+                raise ValueError(f'{profile.name}: its own model keeps its joint dynamics')
             self.model = _external_model(str(path), timestep)
         else:
+            if joint_dynamics:
+                profile = dataclasses.replace(
+                    profile, controller=profile.controller.with_dynamics(**joint_dynamics))
             xml = sim_model.mjcf(profile, timestep=timestep)
             self.model = _model_for((profile.path, profile.name, timestep), xml)
         self.data = mujoco.MjData(self.model)
@@ -255,10 +266,33 @@ def _stand(world, pose, seconds):
         world.step(q_stand, zeros)
 
 
+class OnlineDamping:
+    """``simulate``'s online adaptation: each batch's targets and the joint states measured
+    after each of its steps go to a ``TrackingEstimator`` at the batch's end, whose damping
+    the compensation uses from the next batch on (``estimator``: its options)."""
+
+    def __init__(self, loco, estimator=None):
+        self.loco = loco
+        self.estimator = TrackingEstimator.for_follow(loco.follow, **(estimator or {}))
+
+    def batch(self, targets, q, qd, dt):
+        """``targets`` (``Targets``, compensated) and the joint positions and velocities
+        measured after each step (n, joints, flat)."""
+        n = targets.q.shape[0]
+        shape = targets.q.shape
+        q, qd = q[:n].reshape(shape), qd[:n].reshape(shape)
+        follow = self.loco.follow
+        self.estimator.update(targets.q_cmd, targets.qd_cmd, q, qd, dt, swing=~targets.stance,
+                              q_ref=targets.q,
+                              mass=leg_inertia(follow.body, q, follow.armature))
+        self.loco.set_joint_damping(self.estimator.damping)
+
+
 def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None,
              settle=0.3, warmup=None, batch=12, kp=KP, kd=KD, library=None,
              start_strides=3.0, generator_options=None, record=False, stop_on_fall=True,
-             snapshots=()):
+             snapshots=(), joint_dynamics=None, compensation=None, told=None,
+             adaptation=False, estimator=None):
     """Run ``gait`` at ``stride_frequency`` strides/s for ``seconds`` (after ``settle``
     seconds standing) and measure: a ``metrics.RunMetrics``.
 
@@ -272,13 +306,26 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     ``kp``, ``kd``: numbers or ``'profile'`` (the profile's recommended gains);
     ``record``: keep the time series (``trace``); ``stop_on_fall``: end the run at a fall;
     ``snapshots``: times (s after the start) at which to keep the whole MuJoCo state
-    (``qpos``, for pictures).
+    (``qpos``, for pictures). ``joint_dynamics``: the model's joint armature, damping and
+    friction loss instead of the profile's (a mapping of any of them; the physics only:
+    the compensation is still told the profile's); ``compensation``: the output stage's
+    joint compensation (None: ``Locomotion``'s default, on where the profile states its
+    joints' dynamics), for the PD gains run here; ``told``: the dynamics the compensation
+    is told instead of the profile's; ``adaptation``: the compensation's damping estimated
+    online from the joint states measured (``OnlineDamping``, ``estimator``: its options).
+    The tracking figures are the joints' distance from the path.
     """
     wall0 = time.perf_counter()
-    world = World(profile, kp, kd)
+    world = World(profile, kp, kd, joint_dynamics=joint_dynamics)
+    shape = profile.controller.kp.shape
     switches = sorted(((g, float(t)) for g, t in switches), key=lambda s: s[1])
     loco = Locomotion(profile, gait, stride_frequency, library=library, start='cycle',
-                      start_strides=start_strides, generator_options=generator_options)
+                      start_strides=start_strides, generator_options=generator_options,
+                      compensation=compensation, joint_dynamics=told,
+                      gains=(world.kp.reshape(shape), world.kd.reshape(shape)))
+    if adaptation and not loco.compensated:
+        raise ValueError('simulate: the adaptation needs the joint compensation')
+    adapt = OnlineDamping(loco, estimator) if adaptation else None
     if cmd_vel is not None:
         loco.set_command(*cmd_vel, ramp=False)
     pose = loco.output.stance_pose()
@@ -291,9 +338,29 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     trace = metrics.RunTrace(world, steps, min(int(round(warmup / dt)), steps - 1))
     events = [(int(round(t / dt)), g) for g, t in switches]
     keep = {int(round(t / dt)): float(t) for t in snapshots if 0.0 <= t <= seconds}
+    done, fell_at, counts, kept = _walk(world, loco, trace, steps, events, keep, batch,
+                                        adapt, stop_on_fall)
+    gen = loco.generator
+    run = metrics.Run(gait=gait, stride_frequency=stride_frequency, seconds=seconds,
+                      cmd_vel=cmd_vel, switches=switches, dt=dt, steps=steps,
+                      done=done if fell_at is not None and stop_on_fall else steps,
+                      fell_at=fell_at, settle_strides=gen.transition_strides + gen.hold_strides,
+                      clamped=counts[0], unreachable=counts[1])
+    damping = None if loco.follow is None else loco.follow.damping.reshape(-1).tolist()
+    return metrics.measure(profile, trace, run, time.perf_counter() - wall0,
+                           snapshots=kept if keep else None, record=record,
+                           joint_damping=damping)
+
+
+def _walk(world, loco, trace, steps, events, keep, batch, adapt, stop_on_fall):
+    """``simulate``'s loop: (steps run, fall time or None, (clamped, unreachable), the
+    snapshots kept)."""
+    dt = world.dt
+    criteria = world.profile.criteria
     kept = [(0.0, world.data.qpos.copy())] if 0 in keep else []
     clamped = unreachable = 0
     fell_at, i = None, 0
+    q_meas, qd_meas = (np.empty((batch, len(world.qadr))) for _ in range(2))
     while i < steps:
         while events and events[0][0] <= i:
             loco.switch(events.pop(0)[1])
@@ -301,25 +368,22 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
         if events:
             n = max(1, min(n, events[0][0] - i))
         b = loco.run(dt, n)
-        q_t, qd_t = b.targets.flat()
+        q_t, _ = b.targets.flat()
+        q_s, qd_s = b.targets.commanded()
         clamped += b.targets.clamped
         unreachable += b.targets.unreachable
         for k in range(n):
-            world.step(q_t[k], qd_t[k])
+            world.step(q_s[k], qd_s[k])
+            q_meas[k], qd_meas[k] = world.data.qpos[world.qadr], world.data.qvel[world.vadr]
             trace.sample(i + k + 1, world, q_t[k], b.targets.stance[k])
             if i + k + 1 in keep:
                 kept.append((keep[i + k + 1], world.data.qpos.copy()))
+        if adapt is not None:
+            adapt.batch(b.targets, q_meas, qd_meas, dt)
         i += n
-        fall = trace.first_fall(i - n + 1, i + 1, profile.criteria) if fell_at is None else None
+        fall = trace.first_fall(i - n + 1, i + 1, criteria) if fell_at is None else None
         if fall is not None:
             fell_at = fall * dt
             if stop_on_fall:
                 break
-    gen = loco.generator
-    run = metrics.Run(gait=gait, stride_frequency=stride_frequency, seconds=seconds,
-                      cmd_vel=cmd_vel, switches=switches, dt=dt, steps=steps,
-                      done=i if fell_at is not None and stop_on_fall else steps,
-                      fell_at=fell_at, settle_strides=gen.transition_strides + gen.hold_strides,
-                      clamped=clamped, unreachable=unreachable)
-    return metrics.measure(profile, trace, run, time.perf_counter() - wall0,
-                           snapshots=kept if keep else None, record=record)
+    return i, fell_at, (clamped, unreachable), kept
