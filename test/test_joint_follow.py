@@ -127,23 +127,53 @@ def test_differentiator_across_batches():
     assert np.all(np.abs(out[~inner] - exact[~inner]) <= 3.0 * dt + 1e-9)
 
 
-def test_stance_load_is_the_virtual_work_of_the_foot_force():
+def test_stance_load_is_the_virtual_work_of_the_feet_forces():
     body = GO2.body
     load = StanceLoad(body)
     q = body.stance_pose()[None]                    # (1, legs, 3)
-    stance = np.array([[True, False, False, True]])
-    tau = load(q, stance)[0]
     kin = body.kinematics()
-    fz = body.mass * 9.81 / 2
-    for leg in range(4):
-        for j in range(3):
-            dq = np.zeros((4, 3))
-            dq[leg, j] = 1e-6
-            lift = (kin.fk(body.to_kinematic(q[0] + dq))[leg, 2]
-                    - kin.fk(body.to_kinematic(q[0] - dq))[leg, 2]) / 2e-6
-            # the joint holds the foot against the ground pushing up: tau = -dz/dq F
-            want = -lift * fz if stance[0, leg] else 0.0
-            assert tau[leg, j] == pytest.approx(want, abs=1e-6)
+    feet = kin.fk(body.to_kinematic(q[0]))
+    for flags in ([True, False, True, True], [True, False, False, True]):
+        stance = np.array([flags])
+        tau = load(q, stance)[0]
+        f = load.forces(feet[None], stance)[0]
+        assert np.sum(f) == pytest.approx(body.mass * 9.81)
+        assert np.all(f[~stance[0]] == 0.0) and np.all(f >= 0.0)
+        for leg in range(4):
+            for j in range(3):
+                dq = np.zeros((4, 3))
+                dq[leg, j] = 1e-6
+                lift = (kin.fk(body.to_kinematic(q[0] + dq))[leg, 2]
+                        - kin.fk(body.to_kinematic(q[0] - dq))[leg, 2]) / 2e-6
+                # the joint holds the foot against the ground pushing up: tau = -dz/dq F
+                assert tau[leg, j] == pytest.approx(-lift * f[leg], abs=1e-6)
+
+
+def test_stance_forces_are_the_statics_of_the_feet():
+    """Three feet around the centre of mass: the forces that hold the weight and its
+    moments about it (FR, diagonal to the lifted RL, carries little: the centre of mass lies
+    near the diagonal RR-FL); two diagonal feet: nearly half each; the centre of mass
+    estimated within 12 mm of the generated model's."""
+    import mujoco
+    from cpg_ros.sim.world import World
+    body = GO2.body
+    load = StanceLoad(body)
+    feet = body.stance_feet()
+    w = body.mass * 9.81
+    three = np.array([False, True, True, True])             # RL lifted
+    f = load.forces(feet, three)
+    rel = feet[:, :2] - load.com
+    np.testing.assert_allclose([np.sum(f), f @ rel[:, 0], f @ rel[:, 1]], [w, 0.0, 0.0],
+                               atol=1e-6 * w)
+    assert f[3] < 0.1 * w and f[1] == pytest.approx(f[2], rel=0.2)
+    two = load.forces(feet, np.array([True, False, False, True]))
+    np.testing.assert_allclose(two[[0, 3]], 0.5 * w, rtol=0.1)
+    world = World(GO2)
+    world.reset_stance()
+    mujoco.mj_forward(world.model, world.data)
+    trunk = mujoco.mj_name2id(world.model, mujoco.mjtObj.mjOBJ_BODY, 'trunk')
+    com = world.data.subtree_com[trunk] - world.data.xpos[trunk]
+    np.testing.assert_allclose(load.com, com[:2], atol=0.012)
 
 
 def test_leg_inertia_against_mujocos_mass_matrix():

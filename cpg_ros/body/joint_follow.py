@@ -210,7 +210,7 @@ class JointFollow:
         if targets.limited is not None:      # a clamped target's velocity dropped to 0
             acc = np.where(targets.limited[:, None, None], 0.0, acc)
         load = (None if self.stance_load is None
-                else self.stance_load(targets.q, targets.stance))
+                else self.stance_load(targets.q, targets.stance, targets.foot))
         return comp.apply(targets.q, targets.qd, acc, load, self.inertial(targets.q, acc))
 
     def save(self):

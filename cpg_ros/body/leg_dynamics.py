@@ -82,21 +82,46 @@ def inertial_torque(mass, acc):
 
 class StanceLoad:
     """The torque a stance leg's joints give to carry its share of the body's weight:
-    -J^T (0, 0, F), F = ``share`` m g / (legs in stance), in the robot's convention (m: the
-    robot's mass, ``BodyGeometry.robot_mass``)."""
+    -J^T (0, 0, F_i) in the robot's convention, with the feet's vertical forces F_i those
+    that hold the weight ``share`` m g (m: the robot's mass, ``BodyGeometry.robot_mass``)
+    and its moments about the centre of mass with the least squares (the statics of the
+    feet in stance: with three feet, the exact solution; with two, the forces along the
+    line through them; with more, the smallest), no foot pulling."""
 
     def __init__(self, body, share=1.0):
         self.body = body
         self.kin = body.kinematics()
-        self.weight = float(share) * GRAVITY * body.robot_mass()
+        total = body.robot_mass()
+        self.weight = float(share) * GRAVITY * total
         self.sign = body.sign
+        leg = sum(body.leg_link_masses().values())
+        hips = np.array([leg_.origin for leg_ in body.legs])[:, :2]
+        trunk = total - body.n_legs * leg
+        self.com = (trunk * np.array(body.trunk.com[:2]) + leg * hips.sum(axis=0)) / total
+        self.scale = max(0.5 * body.body_length, 1e-3)     # the moments' rows in metres
 
-    def __call__(self, q, stance):
-        """Torques (..., legs, J) at joint angles ``q`` (..., legs, J) for the stance flags
-        (..., legs)."""
-        q = np.asarray(q, dtype=float)
+    def forces(self, feet, stance):
+        """The vertical forces (..., legs) on feet at ``feet`` (..., legs, >= 2: x, y in the
+        body frame) with the stance flags (..., legs)."""
         stance = np.asarray(stance, dtype=bool)
-        jac = self.kin.jacobian(self.body.to_kinematic(q))     # (..., legs, 3, J)
-        count = np.maximum(np.sum(stance, axis=-1, keepdims=True), 1)
-        fz = np.where(stance, self.weight / count, 0.0)
+        rel = (np.asarray(feet, dtype=float)[..., :2] - self.com) / self.scale
+        a = np.stack([np.ones(stance.shape), rel[..., 0], rel[..., 1]], axis=-2)
+        a = a * stance[..., None, :]                          # (..., 3, legs)
+        m = a @ np.swapaxes(a, -1, -2) + 1e-9 * np.eye(3)
+        b = np.zeros(stance.shape[:-1] + (3, 1))
+        b[..., 0, 0] = self.weight
+        f = np.maximum((np.swapaxes(a, -1, -2) @ np.linalg.solve(m, b))[..., 0], 0.0)
+        total = np.sum(f, axis=-1, keepdims=True)
+        return np.where(total > 0.0, f * self.weight / np.maximum(total, 1e-12), 0.0)
+
+    def __call__(self, q, stance, feet=None):
+        """Torques (..., legs, J) at joint angles ``q`` (..., legs, J) for the stance flags
+        (..., legs); ``feet``: the feet's positions (..., legs, 3, body frame; default: by
+        forward kinematics)."""
+        q = np.asarray(q, dtype=float)
+        qk = self.body.to_kinematic(q)
+        jac = self.kin.jacobian(qk)                               # (..., legs, 3, J)
+        if feet is None:
+            feet = self.kin.fk(qk)
+        fz = self.forces(feet, stance)
         return -jac[..., 2, :] * fz[..., None] * self.sign
