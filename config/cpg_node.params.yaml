@@ -24,3 +24,12 @@
     autostart: true             # configure and activate once spinning; read-only
     design_timeout: 60.0        # s, 0..3600: longest wait for the first limit cycle; read-only
     use_sim_time: false         # follow /clock
+    # With a robot profile (robot: unitree_go2) the node declares these instead of the four
+    # hip_/knee_ parameters (defaults shown; ranges from the profile):
+    # step_length: 0.0          # m a stride without ~/cmd_vel; 0: each gait's own
+    # swing_height: 0.0         # m; 0: each gait's own
+    # body_height: 0.0          # m; 0: the profile's
+    # cmd_vel_timeout: 0.5      # s, 0.05..60
+    # joint_compensation: true  # targets made for the joints to follow; read-only
+    # joint_adaptation: true    # the joints' damping estimated from joint_states
+    # joint_states_timeout: 0.1 # s, 0.01..10: older joint_states adapt nothing

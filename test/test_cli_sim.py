@@ -76,9 +76,11 @@ def test_bad_arguments_are_one_line_errors(capsys, argv, match):
 
 
 def test_a_fall_is_reported_with_exit_status_1(capsys, tmp_path):
-    # the hexapod with joints too weak to carry it collapses
+    # the hexapod with joints too weak to carry it collapses (the path as it is: the
+    # compensation would give the weak PD the torque it needs)
     code, out, _ = run(capsys, 'sim', '--robot', 'hexapod', '--gait', 'tripod',
-                       '--seconds', '3', '--kp', '0.5', '--kd', '0', '--json')
+                       '--seconds', '3', '--kp', '0.5', '--kd', '0', '--compensation', 'off',
+                       '--json')
     r = json.loads(out)
     assert code == 1 and r['fell'] and 0.0 < r['fell_at'] < 3.0
 

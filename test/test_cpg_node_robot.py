@@ -1,5 +1,7 @@
 """cpg_node with a robot profile (unitree_go2): the robot's joints, ~/leg_phases, ~/cmd_vel,
-the shaping parameters, the stand, and the refusals (in-process, rclpy)."""
+the shaping parameters, the stand, joint_states and the adaptation, and the refusals
+(in-process, rclpy). The tests of the foot paths' geometry run without the joint
+compensation (joint_compensation false: the setpoints are the paths' joint angles)."""
 
 import math
 
@@ -103,7 +105,8 @@ def unwrap(p):
     return np.unwrap(2 * np.pi * p, axis=0) / (2 * np.pi)
 
 
-@pytest.mark.parametrize('rig', [{'rate_hz': 400.0}], indirect=True)
+@pytest.mark.parametrize('rig', [{'rate_hz': 400.0, 'joint_compensation': False}],
+                         indirect=True)
 def test_leg_phases_run_on_through_a_switch_and_give_the_profiles_duty_factors(rig):
     """~/leg_phases: every leg's phase grows, never steps back and never jumps, through a
     switch trot -> walk; and the share of the samples a foot target is on the ground
@@ -219,7 +222,8 @@ def test_shaping_parameters_ramp_and_are_bounded_by_the_profile(rig):
     assert np.ptp(thigh(sp)) < 0.6 * before     # a third of the step: a smaller sweep
 
 
-@pytest.mark.parametrize('rig', [{'gait': 'walk'}], indirect=True)
+@pytest.mark.parametrize('rig', [{'gait': 'walk', 'joint_compensation': False}],
+                         indirect=True)
 def test_stand_holds_the_stance_pose(rig):
     sp = rig.collect(JointState, rig.ns + '/joint_setpoints', 1000)
     rig.spin_for(1.5)                     # past the standing start's blend (two strides)
@@ -233,6 +237,7 @@ def test_stand_holds_the_stance_pose(rig):
     assert np.allclose([m.velocity for m in sp], 0.0, atol=1e-9)
 
 
+@pytest.mark.parametrize('rig', [{'joint_compensation': False}], indirect=True)
 def test_a_divergence_puts_the_whole_robot_in_the_stand(rig):
     """The network diverges (its state made infinite): the node resets it to the stand,
     and the output stage follows: no foot stays lifted or swept by the trot's stride, the
@@ -258,3 +263,128 @@ def test_a_divergence_puts_the_whole_robot_in_the_stand(rig):
 def test_bad_robot_configuration_names_the_value(params, words):
     with pytest.raises(ConfigError, match=words):
         make(**params)
+
+
+# -- joint_states: how the joints follow ---------------------------------------------------
+
+
+class Joints:
+    """Joints that follow the node's setpoints, published on the node's ``joint_states``:
+    for every setpoint, the positions less ``offset`` (per leg, rad), its velocities and the
+    efforts of joints of damping ``damping`` (M a + b v + f tanh(v / 0.5), the profile's
+    friction loss f: what an effort sensor measures), stamped as the setpoint, or ``age``
+    seconds before it. ``every``-th message a NaN position (0: none)."""
+
+    def __init__(self, rig, damping=0.5, offset=(0.0, 0.0, 0.0, 0.0), age=0.0, every=0):
+        from cpg_ros.body.leg_dynamics import leg_inertia
+        self.inertia = leg_inertia
+        self.pub = rig.probe.create_publisher(JointState, rig.space + '/joint_states', 10)
+        self.sub = rig.probe.create_subscription(JointState, rig.ns + '/joint_setpoints',
+                                                 self.on_setpoint, 10)
+        self.b, self.age, self.every = damping, age, every
+        self.offset = np.repeat(np.asarray(offset, dtype=float), 3)
+        self.prev, self.sent, self.on = None, 0, True
+
+    def on_setpoint(self, m):
+        if not self.on:
+            return
+        t = m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec
+        q, v = np.array(m.position) - self.offset, np.array(m.velocity)
+        a = np.zeros(12) if self.prev is None else (v - self.prev[1]) / (t - self.prev[0])
+        self.prev = (t, v)
+        mass = self.inertia(GO2.body, q.reshape(4, 3), GO2.controller.armature)
+        effort = (np.einsum('lij,lj->li', mass, a.reshape(4, 3)).reshape(-1) + self.b * v
+                  + 0.2 * np.tanh(v / 0.5))
+        msg = JointState(name=list(m.name), position=q.tolist(), velocity=v.tolist(),
+                         effort=effort.tolist())
+        self.sent += 1
+        if self.every and self.sent % self.every == 0:
+            msg.position[4] = math.nan
+        stamp = t - self.age
+        msg.header.stamp.sec = int(stamp)
+        msg.header.stamp.nanosec = int(round((stamp - int(stamp)) * 1e9)) % 1_000_000_000
+        self.pub.publish(msg)
+
+
+def chain(text):
+    """'a / b / c N m s/rad' -> [a, b, c]."""
+    return [float(x) for x in text.split(' N m')[0].split(' / ')]
+
+
+def status_of(node):
+    from cpg_ros.ros.node_status import generator_status
+    return {kv.key: kv.value for kv in generator_status(node).values}
+
+
+def test_joint_states_adapt_the_damping_and_the_diagnostics_say_so(rig):
+    """The profile tells damping 2, the joints have 0.5: from their joint_states (effort
+    included) the node's estimate of the hip pitch and knee damping comes to 0.5 and the
+    compensation uses it; when the stream stops the adaptation pauses and the estimate
+    stays; with joint_adaptation false the compensation goes back to the profile's."""
+    node = rig.node
+    follow = node.source.locomotion.follow
+    np.testing.assert_array_equal(follow.damping, 2.0)
+    diags = rig.collect(DiagnosticArray, '/diagnostics')
+    joints = Joints(rig, damping=0.5)
+    rig.spin_for(1.5)                                   # the standing start
+    assert rig.spin_until(lambda: chain(status_of(node)['joint_damping_estimate'])[1] < 0.6,
+                          30.0)
+    rig.spin_for(2.0)
+    s = status_of(node)
+    est = chain(s['joint_damping_estimate'])
+    assert est[0] == pytest.approx(2.0)                 # the abduction hardly moves: its prior
+    assert est[1] == pytest.approx(0.5, rel=0.15) and est[2] == pytest.approx(0.5, rel=0.15)
+    assert np.all(follow.damping[:, 1:] < 0.7)          # in use
+    assert s['joint_states'] == 'fresh' and s['joint_adaptation'] == 'on'
+    assert all(float(s[f'tracking_rms_{leg}']) >= 0.0 for leg in GO2.body.leg_names())
+    assert int(s['joint_states_used']) > 300
+    assert rig.spin_until(lambda: any('joint_damping' in {kv.key for kv in st.values}
+                                      for d in diags for st in d.status), 5.0)
+    joints.on = False                                   # the stream stops
+    rig.spin_for(0.3)
+    s = status_of(node)
+    assert s['joint_adaptation'] == 'paused: no fresh joint_states'
+    assert s['joint_states'].startswith('stale')
+    assert chain(s['joint_damping_estimate']) == est or np.allclose(
+        chain(s['joint_damping_estimate']), est, atol=2e-3)
+    assert node.set_parameters([Parameter('joint_adaptation', value=False)])[0].successful
+    rig.spin_for(0.6)                                   # back to the told at 5 N m s/rad/s
+    np.testing.assert_allclose(follow.damping, 2.0)
+    assert status_of(node)['joint_adaptation'] == 'off'
+
+
+@pytest.mark.parametrize('rig', [{'joint_compensation': False}], indirect=True)
+def test_joint_states_give_the_tracking_error_per_leg_and_bad_ones_are_dropped(rig):
+    """Joints that stay a known distance behind the setpoints (without the compensation the
+    setpoints are the path): the tracking error per leg is that distance. Non-finite
+    messages are dropped with a WARN; stale ones (stamped 1 s ago) are not used."""
+    node = rig.node
+    offset = (0.01, 0.02, 0.0, 0.03)
+    joints = Joints(rig, offset=offset, every=10)
+    rig.spin_for(3.0)
+    s = status_of(node)
+    for leg, want in zip(GO2.body.leg_names(), offset):
+        assert float(s[f'tracking_rms_{leg}']) == pytest.approx(want, abs=5e-4), leg
+    assert s['joint_adaptation'] == 'off (no compensation)'
+    dropped = node.joint_states.dropped['non_finite']
+    assert dropped > 0 and dropped == pytest.approx(joints.sent / 10, abs=2)
+    assert 'non_finite' in s['joint_states_dropped']
+    joints.on = False
+    rig.spin_for(0.2)
+    used = int(status_of(node)['joint_states_used'])
+    Joints(rig, offset=offset, age=1.0)
+    rig.spin_for(1.0)
+    s = status_of(node)
+    assert int(s['joint_states_used']) == used and int(s['joint_states_stale']) > 50
+    assert s['joint_states'].startswith('stale')
+
+
+def test_compensated_setpoints_are_the_path_plus_the_torque_it_needs_over_kp():
+    """With the compensation (the Go2's default) the node sends what Locomotion gives the
+    controller (Targets.commanded), not the path."""
+    from cpg_ros.body.locomotion import Locomotion
+    assert make().values['joint_compensation'] is True
+    loco = Locomotion(GO2, 'trot', FREQ)
+    t = loco.run(0.005, 400).targets
+    sent, path = t.commanded()[0], t.flat()[0]
+    assert np.max(np.abs(sent - path)) > 0.05            # the stance load alone: ~0.1 rad

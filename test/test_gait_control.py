@@ -162,5 +162,5 @@ def test_the_tick_takes_the_robot_row_and_counts_limited_samples(tmp_path):
         clock.nanoseconds = k * PERIOD_NS
         t.tick()
     pos, vel, stamp, extra = sent[-1]
-    assert len(pos) == len(vel) == 12 and len(extra) == 2 * 4 + 1
+    assert len(pos) == len(vel) == 12 and len(extra) == 2 * 4 + 12 + 1
     assert t.counters.limited == sum(1 for s in sent if s[3][-1])

@@ -2,79 +2,23 @@
 legs (cpg_ros.body.leg_dynamics).
 
 The expectations come from physics the tests carry themselves: a 1-DOF joint simulated
-here (inertia, viscous damping, a smooth Coulomb friction, a constant load, under a torque-
-clipped PD, integrated implicitly in the damping like MuJoCo's implicitfast), virtual work
-for the stance load, MuJoCo's own mass matrix for the leg inertia.
+(``fakes.Joint``: inertia, viscous damping, a smooth Coulomb friction, a constant load,
+under a torque-clipped PD, integrated implicitly in the damping like MuJoCo's
+implicitfast), virtual work and statics for the stance load, MuJoCo's own mass matrix for
+the leg inertia.
 """
 
 import numpy as np
 import pytest
 
-from cpg_ros.body.joint_follow import (Differentiator, JointCompensation, JointFollow,
+from cpg_ros.body.joint_follow import (Differentiator, JointFollow,
                                        told_dynamics)
 from cpg_ros.body.leg_dynamics import StanceLoad, leg_inertia
 from cpg_ros.body.locomotion import Locomotion
 from cpg_ros.body.robot_profile import load_profile
+from fakes import KD, KP, TAU_MAX, Joint, compensation, track
 
-KP, KD, TAU_MAX = 100.0, 2.0, 23.7
-DT = 0.002
 GO2 = load_profile('unitree_go2')
-
-
-class Joint:
-    """A 1-DOF joint: I q'' + b q' + f tanh(q'/0.05) + load = clip(kp e + kd e')."""
-
-    def __init__(self, inertia=0.02, damping=2.0, friction=0.2, load=0.0, q=0.0, v=0.0):
-        self.I, self.b, self.f, self.load = inertia, damping, friction, load
-        self.q, self.v = q, v
-
-    def step(self, q_t, qd_t, dt=DT):
-        tau = np.clip(KP * (q_t - self.q) + KD * (qd_t - self.v), -TAU_MAX, TAU_MAX)
-        rhs = self.I * self.v + dt * (tau - self.f * np.tanh(self.v / 0.05) - self.load)
-        self.v = rhs / (self.I + dt * self.b)
-        self.q += dt * self.v
-        return tau
-
-
-def reference(t, amp=0.5, hz=2.0):
-    w = 2 * np.pi * hz
-    return amp * np.sin(w * t), amp * w * np.cos(w * t)
-
-
-def track(comp, joint, seconds=3.0, batch=12, amp=0.5, hz=2.0, estimator=None):
-    """Follow the reference a batch at a time (the sample sent at t is the path at t, held
-    for a step, as a node sends it); the RMS error after the first second, the path less
-    the joint at the end of each step. With an estimator the compensation uses its
-    damping."""
-    diff = Differentiator()
-    n_steps = int(round(seconds / DT))
-    errors = []
-    k = 0
-    while k < n_steps:
-        t = np.arange(k, k + batch) * DT
-        r, rd = reference(t, amp, hz)
-        shape = (batch, 1, 1)
-        r, rd = r.reshape(shape), rd.reshape(shape)
-        if comp is None:
-            q_c, qd_c = r, rd
-        else:
-            if estimator is not None:
-                comp.damping = estimator.damping
-            q_c, qd_c = comp.apply(r, rd, diff(rd, DT))
-        for i in range(batch):
-            joint.step(float(q_c[i, 0, 0]), float(qd_c[i, 0, 0]))
-            if estimator is not None:
-                estimator.update(q_c[i], qd_c[i], np.array([[joint.q]]),
-                                 np.array([[joint.v]]), DT)
-            if (k + i) * DT > 1.0:
-                errors.append(reference((k + i + 1) * DT, amp, hz)[0] - joint.q)
-        k += batch
-    return float(np.sqrt(np.mean(np.square(errors))))
-
-
-def compensation(damping=2.0, inertia=0.02, friction=0.2, margin=0.9):
-    one = np.ones((1, 1))
-    return JointCompensation(KP * one, KD, TAU_MAX, inertia, damping, friction, margin)
 
 
 def plain_error(inertia, damping, amp=0.5, hz=2.0):
@@ -113,18 +57,17 @@ def test_feedforward_never_asks_more_than_the_margin_of_the_torque_limit():
     assert np.all(np.isfinite(q_c))
 
 
-def test_differentiator_across_batches():
+def test_differentiator_is_the_same_in_batches_of_any_size():
     dt = 0.01
-    diff = Differentiator()
     t = np.arange(1, 61) * dt
     v = 3.0 * t * t                                 # a' = 6 t
-    out = np.concatenate([diff(v[i:i + 12, None], dt) for i in range(0, 60, 12)])[:, 0]
-    exact = 6.0 * t
-    inner = np.ones(60, dtype=bool)
-    inner[11::12] = False                           # each batch's last sample: backward
-    inner[0] = False
-    np.testing.assert_allclose(out[inner], exact[inner], rtol=1e-9)
-    assert np.all(np.abs(out[~inner] - exact[~inner]) <= 3.0 * dt + 1e-9)
+    exact = 6.0 * (t - 0.5 * dt)                    # a backward difference: half a step late
+    for size in (1, 7, 12, 60):
+        diff = Differentiator()
+        out = np.concatenate([diff(v[i:i + size, None], dt)
+                              for i in range(0, 60, size)])[:, 0]
+        assert out[0] == 0.0
+        np.testing.assert_allclose(out[1:], exact[1:], rtol=1e-9)
 
 
 def test_stance_load_is_the_virtual_work_of_the_feet_forces():
@@ -234,7 +177,7 @@ def test_compensated_targets_lead_the_path_by_the_torque_it_needs():
     t = loco.run(0.002, 250).targets
     swing = ~t.stance
     offset = (t.q_cmd - t.q) * 100.0                         # N m
-    acc = np.gradient(t.qd, 0.002, axis=0)
+    acc = np.diff(t.qd, axis=0, prepend=t.qd[:1]) / 0.002      # backward: half a step late
     limit = 0.9 * GO2.controller.torque                       # the feedforward's margin
     want = np.clip(2.0 * t.qd + loco.follow.comp.inertia * acc, -limit, limit)
     inner = swing.copy()

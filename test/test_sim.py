@@ -116,9 +116,17 @@ def go2_data():
 def test_model_joints_take_the_profiles_dynamics():
     from cpg_ros.body.robot_profile import parse_profile
     m = sim_model.build(GO2)
-    # the profile's: a geared motor's, as the generated model always had
-    assert np.allclose(m.dof_armature[6:], 0.01) and np.allclose(m.dof_damping[6:], 0.1)
+    # the profile's: the Go2's public model's (MuJoCo Menagerie's go2.xml)
+    assert np.allclose(m.dof_armature[6:], 0.01) and np.allclose(m.dof_damping[6:], 2.0)
     assert np.allclose(m.dof_frictionloss[6:], 0.2)
+    # a World's model may take other dynamics (the physics only: the profile keeps its own)
+    world = World(GO2, joint_dynamics={'damping': 0.5, 'armature': 0.02})
+    assert np.allclose(world.model.dof_damping[6:], 0.5)
+    assert np.allclose(world.model.dof_armature[6:], 0.02)
+    assert np.allclose(world.model.dof_frictionloss[6:], 0.2)
+    np.testing.assert_array_equal(world.profile.controller.damping, 2.0)
+    with pytest.raises(ValueError, match="'stiffness' is not one of"):
+        World(GO2, joint_dynamics={'stiffness': 1.0})
     data = go2_data()
     data['joint_dynamics'] = {'armature': 0.03, 'damping': 0.2, 'friction_loss': 0.1}
     data['legs'][3]['joints'][2] = {'name': 'FR_calf_joint', 'damping': 0.7}

@@ -1,11 +1,11 @@
 """The online estimate of the joints' damping and of the legs' tracking error
-(cpg_ros.body.tracking_estimator), against a 1-DOF joint simulated here
-(test_joint_follow's), and in MuJoCo on the Go2 with a profile told the wrong damping."""
+(cpg_ros.body.tracking_estimator), against a 1-DOF joint simulated under a PD
+(fakes.Joint)."""
 
 import numpy as np
 
 from cpg_ros.body.tracking_estimator import TrackingEstimator
-from test_joint_follow import DT, KD, KP, TAU_MAX, Joint, compensation, reference, track
+from fakes import DT, KD, KP, TAU_MAX, Joint, compensation, reference, track
 
 
 def estimator(prior, shape=(1, 1), **options):

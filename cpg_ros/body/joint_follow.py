@@ -106,28 +106,20 @@ class JointCompensation:
 
 
 class Differentiator:
-    """Accelerations of a stream of velocity batches (n, ...), ``dt`` apart: central
-    differences, the batch's last sample backward (the previous batch's last sample kept);
-    the very first sample forward."""
+    """Accelerations of a stream of velocity batches (n, ...), ``dt`` apart: backward
+    differences, the previous batch's last sample kept (0 at the very first sample). A
+    stream drawn in batches of any size gives the same accelerations (the node's lookahead
+    changes its batches' size, and previews on its tick grid); they lag the velocities by
+    half a sample (2.5 ms at 200 Hz)."""
 
     def __init__(self):
         self.last = None
 
     def __call__(self, qd, dt):
         qd = np.asarray(qd, dtype=float)
-        n = qd.shape[0]
-        first = self.last is None
-        prev = qd[:1] if first else self.last[None]
-        ext = np.concatenate([prev, qd], axis=0)          # n + 1 samples
-        acc = np.empty_like(qd)
-        if dt > 0.0:
-            if n > 1:
-                acc[:-1] = (ext[2:] - ext[:-2]) / (2.0 * dt)
-            acc[-1] = (ext[-1] - ext[-2]) / dt
-            if first and n > 1:
-                acc[0] = (qd[1] - qd[0]) / dt
-        else:
-            acc[:] = 0.0
+        prev = qd[:1] if self.last is None else self.last[None]
+        acc = (np.diff(np.concatenate([prev, qd], axis=0), axis=0) / dt if dt > 0.0
+               else np.zeros_like(qd))
         self.last = qd[-1].copy()
         return acc
 
@@ -201,7 +193,7 @@ class JointFollow:
 
     def apply(self, targets, dt):
         """Position and velocity targets (n, legs, joints) for a batch's path (``Targets``,
-        ``dt`` seconds apart)."""
+        ``dt`` seconds apart), the positions within the joints' limits."""
         n = targets.q.shape[0]
         step = self.damping_rate * n * max(dt, 0.0)
         comp = self.comp
@@ -211,7 +203,8 @@ class JointFollow:
             acc = np.where(targets.limited[:, None, None], 0.0, acc)
         load = (None if self.stance_load is None
                 else self.stance_load(targets.q, targets.stance, targets.foot))
-        return comp.apply(targets.q, targets.qd, acc, load, self.inertial(targets.q, acc))
+        q, qd = comp.apply(targets.q, targets.qd, acc, load, self.inertial(targets.q, acc))
+        return np.clip(q, self.body.lower, self.body.upper), qd     # what drives accept
 
     def save(self):
         last = self.diff.last

@@ -74,6 +74,18 @@ def setup_sim(p):
                    help='PD stiffness of every joint, N m/rad (default: the profile\'s)')
     p.add_argument('--kd', type=number(float, 0.0), default=None,
                    help='PD damping of every joint, N m s/rad (default: the profile\'s)')
+    p.add_argument('--joint-damping', type=number(float, 0.0), default=None, metavar='D',
+                   help='viscous damping of every joint of the simulated model, N m s/rad '
+                   '(default: the profile\'s; the compensation is still told the profile\'s)')
+    p.add_argument('--compensation', choices=('on', 'off'), default=None,
+                   help='the output stage compensates for how the joints follow its targets '
+                   '(default: on where the profile states its joints\' dynamics)')
+    p.add_argument('--told-damping', type=number(float, 0.0), default=None, metavar='D',
+                   help='the joint damping the compensation is told, N m s/rad (default: '
+                   'the profile\'s)')
+    p.add_argument('--adaptation', choices=('on', 'off'), default='off',
+                   help='estimate the joints\' damping online from the measured joint states '
+                   'and compensate with it (default off)')
     p.add_argument('--gaits-file', default=None, help='gait library (default: the package\'s)')
     p.add_argument('--json', action='store_true', help='print one JSON object')
     p.add_argument('--png', type=out_png, default=None,
@@ -100,6 +112,12 @@ def _gain_text(values):
     return f'{v[0]:g}' if np.all(v == v[0]) else f'{v.min():g}..{v.max():g}'
 
 
+def _per_chain(values, n_joints):
+    """Per-joint values (flat) as the mean over the legs of each chain joint: 'a / b / c'."""
+    v = np.asarray(values, dtype=float).reshape(-1, n_joints).mean(axis=0)
+    return ' / '.join(f'{x:.3g}' for x in v) + (' (per chain joint)' if n_joints > 1 else '')
+
+
 def _sim_inputs(args):
     """The profile, the library and the checked switches of ``cpg sim``."""
     import importlib.util
@@ -121,7 +139,25 @@ def _sim_inputs(args):
         if t >= args.seconds:
             raise CliError(f'--switch {g}@{t:g}: after the end of the run '
                            f'({args.seconds:g} s)')
+    if args.joint_damping is not None and profile.body.mjcf:
+        raise CliError(f'--joint-damping: {profile.name} has its own model, which keeps its '
+                       'joint dynamics')
+    compensated = (profile.controller.dynamics_stated if args.compensation is None
+                   else args.compensation == 'on')
+    if not compensated and (args.adaptation == 'on' or args.told_damping is not None):
+        raise CliError('--adaptation and --told-damping need the compensation (--compensation '
+                       'on)')
     return profile, lib, sorted(args.switch, key=lambda s: s[1])
+
+
+def _joint_options(args):
+    """simulate's keyword arguments for the joints' dynamics and their compensation."""
+    return dict(
+        joint_dynamics=(None if args.joint_damping is None else
+                        {'damping': args.joint_damping}),
+        compensation=None if args.compensation is None else args.compensation == 'on',
+        told=None if args.told_damping is None else {'damping': args.told_damping},
+        adaptation=args.adaptation == 'on')
 
 
 def _num(value, spec):
@@ -137,6 +173,12 @@ def _print_sim(profile, r, kp, kd):
     print(f"{profile.name}: {r['gait']} at {f:g} strides/s for {r['seconds']:g} s (PD kp "
           f"{_gain_text(kp)}, kd {_gain_text(kd)}; 2 ms physics); measured from "
           f"{r['measured_from']:.2f} s")
+    used = r['joint_damping']
+    comp = ('off' if used is None else
+            f"on, damping in use at the end {_per_chain(used, profile.body.n_joints)} N m s/rad"
+            f"{' (adapted online)' if r['adaptation'] else ''}")
+    print(f"  joints          damping {_gain_text(r['model_damping'])} N m s/rad (the model's);"
+          f" compensation {comp}")
     print(f"  forward speed   {_num(r['speed'], '+.3f')} m/s = {_num(r['bl_per_stride'], '+.3f')}"
           f" body lengths a stride (body length {profile.body.body_length:g} m)")
     print(f"  sideways drift  {_num(r['lateral_speed'], '+.3f')} m/s "
@@ -170,16 +212,20 @@ def cmd_sim(args):
         from cpg_ros.sim import render
         os.environ.setdefault('MUJOCO_GL', 'egl')
         snapshots = render.snapshot_times(args.seconds)
+    joints = _joint_options(args)
     r = simulate(profile, args.gait, args.stride_frequency, args.seconds, switches=switches,
                  cmd_vel=args.cmd_vel, kp=kp, kd=kd, library=lib, record=bool(args.png),
-                 snapshots=snapshots)
+                 snapshots=snapshots, **joints)
     kp_v, kd_v = gains(profile, kp, kd)
     if args.png:
         render.picture(profile, r, args.png)
     out = r.as_dict()
     out.update(kp=_finite(kp_v[0] if np.all(kp_v == kp_v[0]) else kp_v),
                kd=_finite(kd_v[0] if np.all(kd_v == kd_v[0]) else kd_v),
-               body_length=profile.body.body_length, legs=profile.body.n_legs, png=args.png)
+               body_length=profile.body.body_length, legs=profile.body.n_legs, png=args.png,
+               model_damping=(profile.controller.damping.reshape(-1).tolist()
+                              if args.joint_damping is None else args.joint_damping),
+               adaptation=joints['adaptation'])
     if args.json:
         print(json.dumps(_finite(out)))
     else:

@@ -131,9 +131,11 @@ class Outputs:
     ``~/legs/<leg>`` with ``joint_state``; ``~/leg_phases`` with a robot) and the
     controllers' (see the module docstring). ``values``: the node's parameter values;
     ``command``: (names, indices) of the command joints (``command_joints``); ``profile``:
-    the robot's (its gains lead a forward command) or None."""
+    the robot's (its gains lead a forward command) or None; ``record``: called with every
+    sample published, or None (the joint feedback's ring of the samples sent)."""
 
-    def __init__(self, node, values, leg_names, joints, lookahead, profile, command):
+    def __init__(self, node, values, leg_names, joints, lookahead, profile, command,
+                 record=None):
         kinds = values['outputs']
         self.topics = SetpointTopics(node, leg_names, joints, per_leg=values['per_leg_topics'],
                                      phases=profile is not None,
@@ -148,12 +150,17 @@ class Outputs:
                                             values['trajectory_horizon_s'],
                                             lambda: self.topics.offset_ns)
                            if 'joint_trajectory' in kinds else None)
-        if self.forward is None:
-            self.publish = self.topics.publish       # the hot path: one call, no wrapper
+        sinks = [self.topics.publish]
+        if self.forward is not None:
+            sinks.append(self.forward.publish)
+        if record is not None:
+            sinks.append(record)
+        if len(sinks) == 1:
+            self.publish = sinks[0]       # the hot path: one call, no wrapper
         else:
-            def publish(pos, vel, t_ns, extra):
-                self.topics.publish(pos, vel, t_ns, extra)
-                self.forward.publish(pos, vel, t_ns)
+            def publish(pos, vel, t_ns, extra, sinks=tuple(sinks)):
+                for sink in sinks:
+                    sink(pos, vel, t_ns, extra)
             self.publish = publish
         self.after = self.trajectory.tick if self.trajectory is not None else None
 

@@ -5,10 +5,10 @@ supply (``cycles.cycle_supply``), the gait controller (``scheduling.gait_control
 gait runs, which is waited for), the engine and its lookahead (``scheduling.sources``,
 ``scheduling.lookahead``) and the ticker (``scheduling.ticker``: the timer's hot path).
 Parameters in, ``sensor_msgs/JointState`` out (with a robot profile, the robot's joint
-targets). See the README for the interface. With ``autostart`` the node configures and
-activates itself from a one-shot timer, once the executor spins, as soon as the limit
-cycle of the gait to start with is there: construction does not block and the
-transitions can be observed.
+targets, and ``joint_states`` in: how the joints follow them, ``ros.body_inputs``). See the
+README for the interface. With ``autostart`` the node configures and activates itself
+from a one-shot timer, once the executor spins, as soon as the limit cycle of the gait to
+start with is there: construction does not block and the transitions can be observed.
 """
 
 import gc
@@ -26,6 +26,7 @@ from cpg_ros.scheduling.gait_control import GaitController
 from cpg_ros.scheduling.lookahead import Lookahead
 from cpg_ros.scheduling.sources import make_source
 from cpg_ros.scheduling.ticker import TickCounters, Ticker
+from cpg_ros.ros.body_inputs import JointStatesInput
 from cpg_ros.ros.controller_outputs import Outputs
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.gait_interface import GaitInterface
@@ -60,6 +61,7 @@ class CpgNode(LifecycleNode):
                 f'designing {", ".join(self.gait_names[:-1])} at start ({config.start} '
                 'first)')
         self.source = self.lookahead = self.ticker = self.outputs = self.timer = None
+        self.joint_states = None
         self.active = False
         self.refusal = None     # why the node could not configure (autostart exits with it)
         self.steady_clock = Clock(clock_type=ClockType.STEADY_TIME)
@@ -109,6 +111,10 @@ class CpgNode(LifecycleNode):
                 self.source.set_overrides(**{p.name: float(p.value)})
             elif p.name == 'cmd_vel_timeout':
                 self.commands.timeout = float(p.value)
+            elif p.name == 'joint_adaptation' and self.joint_states is not None:
+                self.joint_states.feedback.set_adapt(p.value)
+            elif p.name == 'joint_states_timeout' and self.joint_states is not None:
+                self.joint_states.feedback.timeout = float(p.value)
             elif p.name == 'use_sim_time' and self.ticker is not None:
                 self.ticker.clock = self._tick_clock()
                 self.ticker.restart()
@@ -177,12 +183,18 @@ class CpgNode(LifecycleNode):
         self.source = make_source(
             self.profile, self.legs, gaits, cycles, gait, self.stride_frequency(),
             {p: self.get_parameter(p).value for p in (OVERRIDE_PARAMS if self.profile
-                                                      else FIELDS)})
+                                                      else FIELDS)},
+            compensation=self.profile is not None and self.values['joint_compensation'])
         self.lookahead = Lookahead(self.source, self._period_ns(), theta=self.generator.theta)
         self.lookahead.rehearse()    # the first switch's first-use work, now
         self.gaits.attach(self.source, self._rewind)
+        if self.profile is not None:
+            self.joint_states = JointStatesInput.for_node(
+                self, self.source.locomotion, self.get_parameter('joint_adaptation').value,
+                self.get_parameter('joint_states_timeout').value)
         self.outputs = Outputs(self, self.values, self.leg_names, self.joints, self.lookahead,
-                               self.profile, self.command)
+                               self.profile, self.command, record=self.joint_states and
+                               self.joint_states.feedback.record)
         self.ticker = Ticker(self._tick_clock(), self.lookahead, self.outputs.publish,
                              self.gaits, self._refresh, self.later, robot=bool(self.profile),
                              counters=self.counters, after=self.outputs.after)
@@ -229,6 +241,9 @@ class CpgNode(LifecycleNode):
         if self.outputs is not None:
             self.outputs.destroy()
             self.outputs = None
+        if self.joint_states is not None:
+            self.joint_states.destroy()
+            self.joint_states = None
         self.gaits.detach()
         self.source = self.lookahead = self.ticker = None
 

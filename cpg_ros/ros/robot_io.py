@@ -31,6 +31,14 @@ def robot_specs(profile):
              'a stride', 0.0, round(reach, 3)),
         Spec('cmd_vel_timeout', 0.5, 'seconds without ~/cmd_vel after which the robot steps '
              'in place', 0.05, 60.0),
+        Spec('joint_compensation', True, 'the targets compensate for how the joints follow '
+             'them through the profile\'s leg controller (where the profile states its '
+             'joints\' dynamics); false: the foot paths\' joint angles as they are',
+             read_only=True),
+        Spec('joint_adaptation', True, 'estimate the joints\' damping from joint_states and '
+             'compensate with it (false: the profile\'s)'),
+        Spec('joint_states_timeout', 0.1, 'seconds after which joint_states are stale: no '
+             'adaptation', 0.01, 10.0),
     ]
 
 

@@ -145,18 +145,22 @@ class Lookahead:
         """The samples ``every``, 2 ``every``, ... ``n every`` ticks after the last one
         served, on its grid: (positions, velocities) each (n, width), and their times (ns).
         Computed from the engine at that sample and undone: the batch ahead is dropped
-        (the next tick computes its own), the generator's counters are kept."""
+        (the next tick computes its own), the generator's counters are kept. A source whose
+        values depend on the grid they are drawn on (``grid_bound``: a compensated robot,
+        whose acceleration feedforward differences the tick grid's samples) is run tick by
+        tick and sampled."""
         self.rewind()
         src = self.source
         gen = src.generator
         counters = (gen.resets, gen.skipped_periods, gen.diverged)
         saved = src.save()
-        block = src.compute(every * self.dt, n)
+        step = every if getattr(src, 'grid_bound', False) else 1
+        block = src.compute(self.dt * every / step, n * step)
         src.resume(saved, block, 0)
         gen.resets, gen.skipped_periods, gen.diverged = counters
         t0 = self._served_ns if self._served_ns is not None else self.base
         times = [t0 + k * every * self.period_ns for k in range(1, n + 1)]
-        return block.pos, block.vel, times
+        return block.pos[step - 1::step], block.vel[step - 1::step], times
 
     # -- computing -------------------------------------------------------------------
 

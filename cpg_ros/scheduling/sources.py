@@ -7,8 +7,9 @@ that a change acting between two ticks acts from the sample last published. Two 
 * ``SignalSource``: the network's own signals (``PatternGenerator`` and ``SetpointMap``:
   hip from x, knee from y), the node's output without a robot profile;
 * ``RobotSource``: the whole chain for a robot (``Locomotion``: leg phases, foot paths,
-  inverse kinematics), the node's output with a profile, with each leg's phase and
-  stance flag, and whether a target was clamped, as ``extra`` per sample.
+  inverse kinematics, the joint compensation), the node's output with a profile, with each
+  leg's phase and stance flag, the path's joint positions (what the joints should follow)
+  and whether a target was clamped, as ``extra`` per sample.
 """
 
 from typing import NamedTuple, Optional
@@ -105,9 +106,11 @@ class SignalSource(_Source):
 
 
 class RobotSource(_Source):
-    """A robot's joint targets from ``Locomotion``. ``extra`` per sample: every leg's phase
-    in [0, 1) (0 = touch-down) and stance flag (1.0 in stance), interleaved, then 1.0 if a
-    target of that sample was clamped to a joint limit or its foot was out of reach."""
+    """A robot's joint targets from ``Locomotion`` (what its leg controller is sent:
+    ``Targets.commanded``). ``extra`` per sample: every leg's phase in [0, 1) (0 =
+    touch-down) and stance flag (1.0 in stance), interleaved, then the path's joint
+    positions (the joints' order), then 1.0 if a target of that sample was clamped to a
+    joint limit or its foot was out of reach."""
 
     switching = False      # batches during switches too: the output stage's cost is per call
 
@@ -115,6 +118,11 @@ class RobotSource(_Source):
         self.locomotion = locomotion
         self.generator = locomotion.generator
         self.legs = locomotion.profile.body.n_legs
+
+    @property
+    def grid_bound(self):
+        """The values depend on the sampling grid (the compensation's accelerations)."""
+        return self.locomotion.compensated
 
     def save(self):
         return self.locomotion.save()
@@ -124,10 +132,13 @@ class RobotSource(_Source):
 
     def compute(self, dt, n):
         b = self.locomotion.run(dt, n)
-        q, qd = b.targets.flat()
-        extra = np.empty((n, 2 * self.legs + 1))
-        extra[:, 0:2 * self.legs:2] = np.mod(b.phase, 1.0)
-        extra[:, 1:2 * self.legs:2] = b.targets.stance
+        q, qd = b.targets.commanded()
+        path, _ = b.targets.flat()
+        legs = self.legs
+        extra = np.empty((n, 2 * legs + path.shape[1] + 1))
+        extra[:, 0:2 * legs:2] = np.mod(b.phase, 1.0)
+        extra[:, 1:2 * legs:2] = b.targets.stance
+        extra[:, 2 * legs:-1] = path
         extra[:, -1] = b.targets.limited
         return Block(q, qd, b.theta, extra, (dt, n))
 
@@ -154,6 +165,10 @@ class RobotSource(_Source):
     def set_overrides(self, **values):
         self.locomotion.set_overrides(**values)
 
+    def set_joint_damping(self, damping):
+        """Not a change to rewind for: it takes effect from the next batch computed."""
+        self.locomotion.set_joint_damping(damping)
+
     def add(self, name, gait, cycle):
         """A gait whose limit cycle arrived behind the first."""
         self.locomotion.add(name, gait, cycle)
@@ -177,13 +192,17 @@ def rehearse(source, generator, dt):
     generator.resets, generator.skipped_periods, generator.diverged = counters
 
 
-def make_source(profile, legs, gaits, cycles, gait, stride_frequency, settings):
+def make_source(profile, legs, gaits, cycles, gait, stride_frequency, settings,
+                compensation=True):
     """The engine for ``legs`` legs: the network's signals through the setpoint map
     (``settings``: its ``FIELDS``), or with a robot ``profile`` the whole chain to the
-    robot's joints (``settings``: the shaping overrides)."""
+    robot's joints (``settings``: the shaping overrides; ``compensation``: the joint
+    compensation where the profile states its joints' dynamics, or never), its duty
+    governor's tables drawn now."""
     if profile is None:
         generator = PatternGenerator(gaits, cycles, gait, stride_frequency=stride_frequency)
         return SignalSource(generator, SetpointMap(legs, **settings))
-    loco = Locomotion(profile, gait, stride_frequency, gaits=gaits, cycles=cycles)
-    loco.set_overrides(**settings)
+    loco = Locomotion(profile, gait, stride_frequency, gaits=gaits, cycles=cycles,
+                      compensation=None if compensation else False)
+    loco.set_overrides(**settings)        # (draws the tables)
     return RobotSource(loco)
