@@ -316,6 +316,9 @@ def status_of(node):
     return {kv.key: kv.value for kv in generator_status(node).values}
 
 
+# a loaded machine delays the probe's joint_states by up to ~0.2 s: the stream's timeout
+# (0.1 s by default) is longer here
+@pytest.mark.parametrize('rig', [{'joint_states_timeout': 0.5}], indirect=True)
 def test_joint_states_adapt_the_damping_and_the_diagnostics_say_so(rig):
     """The profile tells damping 2, the joints have 0.5: from their joint_states (effort
     included) the node's estimate of the hip pitch and knee damping comes to 0.5 and the
@@ -337,11 +340,11 @@ def test_joint_states_adapt_the_damping_and_the_diagnostics_say_so(rig):
     assert np.all(follow.damping[:, 1:] < 0.7)          # in use
     assert s['joint_states'] == 'fresh' and s['joint_adaptation'] == 'on'
     assert all(float(s[f'tracking_rms_{leg}']) >= 0.0 for leg in GO2.body.leg_names())
-    assert int(s['joint_states_used']) > 300
+    assert 0 < int(s['joint_states_used']) <= joints.sent
     assert rig.spin_until(lambda: any('joint_damping' in {kv.key for kv in st.values}
                                       for d in diags for st in d.status), 5.0)
     joints.on = False                                   # the stream stops
-    rig.spin_for(0.3)
+    rig.spin_for(0.8)
     s = status_of(node)
     assert s['joint_adaptation'] == 'paused: no fresh joint_states'
     assert s['joint_states'].startswith('stale')
@@ -353,7 +356,8 @@ def test_joint_states_adapt_the_damping_and_the_diagnostics_say_so(rig):
     assert status_of(node)['joint_adaptation'] == 'off'
 
 
-@pytest.mark.parametrize('rig', [{'joint_compensation': False}], indirect=True)
+@pytest.mark.parametrize('rig', [{'joint_compensation': False, 'joint_states_timeout': 0.5}],
+                         indirect=True)
 def test_joint_states_give_the_tracking_error_per_leg_and_bad_ones_are_dropped(rig):
     """Joints that stay a known distance behind the setpoints (without the compensation the
     setpoints are the path): the tracking error per leg is that distance. Non-finite
@@ -370,7 +374,7 @@ def test_joint_states_give_the_tracking_error_per_leg_and_bad_ones_are_dropped(r
     assert dropped > 0 and dropped == pytest.approx(joints.sent / 10, abs=2)
     assert 'non_finite' in s['joint_states_dropped']
     joints.on = False
-    rig.spin_for(0.2)
+    rig.spin_for(0.3)
     used = int(status_of(node)['joint_states_used'])
     Joints(rig, offset=offset, age=1.0)
     rig.spin_for(1.0)

@@ -19,6 +19,7 @@ from cpg_ros.body.leg_dynamics import leg_inertia
 from cpg_ros.body.tracking_estimator import TrackingEstimator
 
 RING = 256        # samples sent kept (at 1 kHz, a quarter of a second)
+SLACK_NS = 100_000    # a stamp's error through the clock offset (its read: < 20 us)
 
 
 class SentSamples:
@@ -47,11 +48,12 @@ class SentSamples:
         self.next = (i + 1) % self.size
 
     def find(self, t_ns):
-        """The index of the latest sample sent at or before ``t_ns``, or None (none yet, or
-        all later, or older than the ring)."""
+        """The index of the latest sample sent at or before ``t_ns`` (``SLACK_NS`` later
+        included: a stamp brought back through the clock offset may differ by the offset's
+        read), or None (none yet, or all later, or older than the ring)."""
         order = (np.arange(self.size) + self.next) % self.size       # oldest first
         times = self.t[order]
-        k = int(np.searchsorted(times, t_ns, side='right')) - 1
+        k = int(np.searchsorted(times, t_ns + SLACK_NS, side='right')) - 1
         if k < 0 or times[k] == np.iinfo(np.int64).min:
             return None
         return int(order[k])
