@@ -6,6 +6,14 @@ sequence) but measure the same way, after the standing start's blend of 3 stride
 one stride more (at 1 stride/s after the blend alone, to keep the runs short), and land
 within 2 % of the 10 s figures. Each bound sits within 15 % of the stated figure
 (``REL``); every run must not fall and stay within the profile's acceptance limits.
+
+The Go2's figures are those of its model with the realistic joint dynamics (damping 2 N m
+s/rad, friction loss 0.2 N m, the profile's since issue 21) and the output stage's joint
+compensation (the default), measured by these runs; the documents' older figures were for
+damping 0.1 without the compensation (trot 0.551 and 0.680 BL/stride at 1.5 and 2
+strides/s, walk 0.501 and 0.609, pace 0.503; yaw rates 0.477 and 0.482 rad/s; backward
+-0.296 and -0.222 m/s). The hexapod's and the 40 legs' figures are the documents' (their
+profiles' damping 0.1; compensated, the runs land within 5 % of them).
 """
 
 import pytest
@@ -31,11 +39,11 @@ def near(value, stated):
 
 # README "Measured on the Go2" and BENCHMARKS.md section 6: BL/stride, heading within 3 deg
 @pytest.mark.parametrize('gait, f, seconds, warmup, stated', [
-    ('trot', 1.5, 4.0, None, 0.551),
-    ('trot', 2.0, 3.0, None, 0.680),
-    ('walk', 1.0, 5.0, 3.0, 0.501),
-    ('walk', 1.5, 4.0, None, 0.609),
-    ('pace', 2.0, 3.0, None, 0.503),
+    ('trot', 1.5, 4.0, None, 0.717),
+    ('trot', 2.0, 3.0, None, 0.747),
+    ('walk', 1.0, 5.0, 3.0, 0.598),
+    ('walk', 1.5, 4.0, None, 0.597),
+    ('pace', 2.0, 3.0, None, 0.599),
 ])
 def test_go2_gait_speeds(gait, f, seconds, warmup, stated):
     r = run('unitree_go2', gait, f, seconds, warmup=warmup)
@@ -45,10 +53,10 @@ def test_go2_gait_speeds(gait, f, seconds, warmup, stated):
 
 # BENCHMARKS.md section 6, commands: the yaw rate of a turn (rad/s), the speed backward (m/s)
 @pytest.mark.parametrize('gait, f, seconds, warmup, cmd, what, stated', [
-    ('trot', 2.0, 3.0, None, (0.0, 0.0, 0.5), 'yaw_rate', 0.477),
-    ('walk', 1.0, 5.0, 3.0, (0.0, 0.0, 0.5), 'yaw_rate', 0.482),
-    ('trot', 2.0, 3.0, None, (-0.2, 0.0, 0.0), 'speed', -0.296),
-    ('walk', 1.0, 5.0, 3.0, (-0.2, 0.0, 0.0), 'speed', -0.222),
+    ('trot', 2.0, 3.0, None, (0.0, 0.0, 0.5), 'yaw_rate', 0.425),
+    ('walk', 1.0, 5.0, 3.0, (0.0, 0.0, 0.5), 'yaw_rate', 0.465),
+    ('trot', 2.0, 3.0, None, (-0.2, 0.0, 0.0), 'speed', -0.180),
+    ('walk', 1.0, 5.0, 3.0, (-0.2, 0.0, 0.0), 'speed', -0.185),
 ])
 def test_go2_turns_and_walks_backward(gait, f, seconds, warmup, cmd, what, stated):
     r = run('unitree_go2', gait, f, seconds, warmup=warmup, cmd_vel=cmd)
@@ -57,9 +65,10 @@ def test_go2_turns_and_walks_backward(gait, f, seconds, warmup, cmd, what, state
 
 def test_go2_switch_sequence_without_a_fall():
     # BENCHMARKS.md section 6: trot -> walk -> pace -> trot -> walk -> trot, 4 s each, at 2
-    # strides/s: no fall, within the acceptance limits, and each gait's BL/stride
+    # strides/s: no fall, within the acceptance limits, and each gait's BL/stride (damping
+    # 0.1 uncompensated: 0.68, 0.65, 0.51, 0.67, 0.65, 0.68)
     gaits = ['trot', 'walk', 'pace', 'trot', 'walk', 'trot']
-    stated = [0.68, 0.65, 0.51, 0.67, 0.65, 0.68]
+    stated = [0.746, 0.561, 0.600, 0.740, 0.560, 0.741]
     r = run('unitree_go2', 'trot', 2.0, 24.0,
             switches=[(g, 4.0 * i) for i, g in enumerate(gaits) if i > 0])
     assert [s.gait for s in r.segments] == gaits

@@ -14,6 +14,7 @@ import sys
 
 import numpy as np
 import pytest
+from diagnostic_msgs.msg import DiagnosticArray
 from nav_msgs.msg import Odometry
 from rclpy.parameter import Parameter
 from rosgraph_msgs.msg import Clock
@@ -135,8 +136,10 @@ def test_cpg_node_walks_the_simulated_go2_in_simulated_time():
     """cpg_node (robot unitree_go2, trot at 2 strides/s, use_sim_time) and cpg_sim
     (publish_clock), each as its own process: over 10 simulated strides after the
     standing start, ~/odom shows the body moved forward by more than one body length
-    (0.387 m) without a fall, and /joint_states tracks the setpoints within 0.15 rad RMS
-    on every joint (kp 100, kd 2: the profile's gains)."""
+    (0.387 m) without a fall; cpg_node hears /joint_states and its diagnostics give each
+    leg's tracking error against the foot paths (the compensated setpoints lead the paths
+    by the torque each joint needs over kp) and the damping it estimates, that of the
+    model's joints (2 N m s/rad: the profile's)."""
     node = start([sys.executable, '-m', 'cpg_ros.ros.cpg_node', '--ros-args', '-p',
                   'robot:=unitree_go2', '-p', 'gait:=trot', '-p', 'stride_frequency_hz:=2.0',
                   '-p', 'use_sim_time:=true'])
@@ -145,8 +148,8 @@ def test_cpg_node_walks_the_simulated_go2_in_simulated_time():
     h = Harness()
     try:
         od = h.collect(Odometry, '/cpg_sim/odom', 1000)
-        js = h.collect(JointState, '/joint_states', 1000)
         sp = h.collect(JointState, '/cpg_node/joint_setpoints', 1000)
+        diags = h.collect(DiagnosticArray, '/diagnostics', 100)
 
         def sim_time(msgs):
             s = msgs[-1].header.stamp
@@ -157,30 +160,34 @@ def test_cpg_node_walks_the_simulated_go2_in_simulated_time():
         h.spin_for(1.5 / 2.0 + 1.0)             # the standing start: over 2 strides
         t0 = sim_time(od)
         x0 = od[-1].pose.pose.position.x
-        del js[:], sp[:]
         assert h.spin_until(lambda: sim_time(od) >= t0 + 10 / 2.0, 120.0)
         x1 = od[-1].pose.pose.position.x
         zs = [m.pose.pose.position.z for m in od if sim_time([m]) >= t0]
+        del diags[:]
+        assert h.spin_until(lambda: node_status(diags) is not None, 10.0)
+        status = node_status(diags)
     finally:
         h.close()
         codes = [stop(p) for p in (sim, node)]
     assert x1 - x0 > GO2.body.body_length, (x0, x1)
     assert min(zs) > GO2.criteria.fall_height
-    # tracking: each joint state against the setpoint in force at its stamp
-    ts = np.array([m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec for m in sp])
-    q_set = np.array([m.position for m in sp])
-    err = []
-    for m in js:
-        t = m.header.stamp.sec + 1e-9 * m.header.stamp.nanosec
-        k = np.searchsorted(ts, t) - 1
-        if 0 <= k < len(ts) - 1:
-            err.append(np.array(m.position) - q_set[k])
-    err = np.array(err)
-    assert len(err) > 500
-    rms = np.sqrt(np.mean(err ** 2, axis=0))
-    assert np.all(rms < 0.15), rms
+    assert status['joint_states'] == 'fresh' and status['joint_adaptation'] == 'on', status
+    rms = [float(status[f'tracking_rms_{leg}']) for leg in GO2.body.leg_names()]
+    assert all(r < 0.15 for r in rms), (rms, sorted(status.items()))
+    estimate = [float(x) for x in status['joint_damping_estimate'].split(' N')[0].split(' / ')]
+    assert estimate[1] == pytest.approx(2.0, abs=0.3), status    # hip pitch
+    assert estimate[2] == pytest.approx(2.0, abs=0.3), status    # knee
     for code, err_text in codes:
         assert code == 0, err_text[-2000:]
+
+
+def node_status(diags):
+    """cpg_node's status values from the last /diagnostics, or None."""
+    for d in reversed(diags):
+        for st in d.status:
+            if st.name.startswith('cpg_node'):
+                return {kv.key: kv.value for kv in st.values}
+    return None
 
 
 def forward_distance(outputs, sim_input, strides=6):

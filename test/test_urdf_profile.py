@@ -52,9 +52,11 @@ def test_go2_urdf_gives_the_hand_written_facts():
     assert gen.body.leg_names() == ['RL', 'RR', 'FL', 'FR']         # the URDF lists FL first
     assert gen.body.joint_names() == GO2.body.joint_names()
     for part, attr in (('body', 'sign'), ('body', 'zero'), ('controller', 'torque'),
-                       ('controller', 'kp'), ('controller', 'kd')):
+                       ('controller', 'kp'), ('controller', 'kd'), ('controller', 'damping'),
+                       ('controller', 'friction_loss'), ('controller', 'armature')):
         assert np.array_equal(getattr(getattr(gen, part), attr),
                               getattr(getattr(GO2, part), attr)), attr
+    assert gen.controller.dynamics_stated           # from the joints' <dynamics>
     # the URDF's limits to 4-5 digits, the profile's to 3
     assert np.allclose(gen.body.lower, GO2.body.lower, atol=6e-4)
     assert np.allclose(gen.body.upper, GO2.body.upper, atol=6e-4)
@@ -85,7 +87,8 @@ def test_hexapod_urdf_gives_the_hand_written_facts():
     assert np.array_equal(gen.body.sign, HEX.body.sign)
     assert np.allclose(gen.body.zero, HEX.body.zero, atol=1e-4)
     for part, attr in (('body', 'lower'), ('body', 'upper'), ('controller', 'torque'),
-                       ('controller', 'kp'), ('controller', 'kd')):
+                       ('controller', 'kp'), ('controller', 'kd'), ('controller', 'damping'),
+                       ('controller', 'friction_loss')):
         assert np.array_equal(getattr(getattr(gen, part), attr),
                               getattr(getattr(HEX, part), attr)), attr
     kin = raw['kinematics']

@@ -6,7 +6,8 @@
      foot sphere's centre (a fixed foot link, radius 0.015 m). Joint angles are the servos':
      the coxa positive swinging the foot forward on both sides (axis down on the left), the
      femur positive raising it, the tibia 0 at a right angle below the femur and positive
-     folding it in. Masses: trunk 2.0 kg, a leg 0.10 + 0.15 + 0.08 + 0.02 kg; 8 N m servos. -->
+     folding it in. Masses: trunk 2.0 kg, a leg 0.10 + 0.15 + 0.08 + 0.02 kg; 8 N m servos,
+     their <dynamics> the profile's joint_dynamics (damping 0.1 N m s/rad, friction 0.2 N m). -->
 <robot name="hexapod">
   <link name="base_link">
     <inertial>
@@ -24,6 +25,7 @@
     <child link="LF_coxa_link"/>
     <axis xyz="0 0 -1"/>
     <limit lower="-0.9" upper="0.9" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="LF_coxa_link">
     <inertial>
@@ -38,6 +40,7 @@
     <child link="LF_femur_link"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.2" upper="1.4" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="LF_femur_link">
     <inertial>
@@ -56,6 +59,7 @@
     <child link="LF_tibia_link"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3" upper="1.3" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="LF_tibia_link">
     <inertial>
@@ -88,6 +92,7 @@
     <child link="RF_coxa_link"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.9" upper="0.9" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="RF_coxa_link">
     <inertial>
@@ -102,6 +107,7 @@
     <child link="RF_femur_link"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.2" upper="1.4" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="RF_femur_link">
     <inertial>
@@ -120,6 +126,7 @@
     <child link="RF_tibia_link"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3" upper="1.3" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="RF_tibia_link">
     <inertial>
@@ -152,6 +159,7 @@
     <child link="LM_coxa_link"/>
     <axis xyz="0 0 -1"/>
     <limit lower="-0.9" upper="0.9" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="LM_coxa_link">
     <inertial>
@@ -166,6 +174,7 @@
     <child link="LM_femur_link"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.2" upper="1.4" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="LM_femur_link">
     <inertial>
@@ -184,6 +193,7 @@
     <child link="LM_tibia_link"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3" upper="1.3" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="LM_tibia_link">
     <inertial>
@@ -216,6 +226,7 @@
     <child link="RM_coxa_link"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.9" upper="0.9" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="RM_coxa_link">
     <inertial>
@@ -230,6 +241,7 @@
     <child link="RM_femur_link"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.2" upper="1.4" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="RM_femur_link">
     <inertial>
@@ -248,6 +260,7 @@
     <child link="RM_tibia_link"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3" upper="1.3" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="RM_tibia_link">
     <inertial>
@@ -280,6 +293,7 @@
     <child link="LH_coxa_link"/>
     <axis xyz="0 0 -1"/>
     <limit lower="-0.9" upper="0.9" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="LH_coxa_link">
     <inertial>
@@ -294,6 +308,7 @@
     <child link="LH_femur_link"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.2" upper="1.4" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="LH_femur_link">
     <inertial>
@@ -312,6 +327,7 @@
     <child link="LH_tibia_link"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3" upper="1.3" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="LH_tibia_link">
     <inertial>
@@ -344,6 +360,7 @@
     <child link="RH_coxa_link"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.9" upper="0.9" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="RH_coxa_link">
     <inertial>
@@ -358,6 +375,7 @@
     <child link="RH_femur_link"/>
     <axis xyz="0 -1 0"/>
     <limit lower="-1.2" upper="1.4" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="RH_femur_link">
     <inertial>
@@ -376,6 +394,7 @@
     <child link="RH_tibia_link"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.3" upper="1.3" effort="8.0" velocity="6.0"/>
+    <dynamics damping="0.1" friction="0.2"/>
   </joint>
   <link name="RH_tibia_link">
     <inertial>

@@ -2,7 +2,8 @@
 <!-- Unitree Go2, for cpg_ros: written by hand from the facts of config/robots/unitree_go2.yaml
      (joint names, axes, ranges, torque limits, link lengths, masses) and the public Go2 model's
      numbers (go2_description's URDF: its link frames, joint origins, inertials, collision
-     shapes and sensor links). Its purpose is `cpg profile` (from a URDF) and its tests: it has the
+     shapes and sensor links); the joints' <dynamics> (damping 2 N m s/rad, friction 0.2 N m)
+     are the profile's, MuJoCo Menagerie's unitree_go2/go2.xml. Its purpose is `cpg profile` (from a URDF) and its tests: it has the
      structure of the robot's description package (a root link, the trunk, sensor and head
      links on fixed joints, side links on the calves, the feet as fixed leaf links, a
      ros2_control block), so the profile generator meets what a ROS user's robot_description
@@ -75,6 +76,7 @@
     <child link="FL_hip"/>
     <axis xyz="1 0 0"/>
     <limit lower="-1.0472" upper="1.0472" effort="23.7" velocity="30.1"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="FL_hip">
     <inertial>
@@ -95,6 +97,7 @@
     <child link="FL_thigh"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.5708" upper="3.4907" effort="23.7" velocity="30.1"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="FL_thigh">
     <inertial>
@@ -115,6 +118,7 @@
     <child link="FL_calf"/>
     <axis xyz="0 1 0"/>
     <limit lower="-2.7227" upper="-0.83776" effort="45.43" velocity="15.70"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="FL_calf">
     <inertial>
@@ -169,6 +173,7 @@
     <child link="FR_hip"/>
     <axis xyz="1 0 0"/>
     <limit lower="-1.0472" upper="1.0472" effort="23.7" velocity="30.1"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="FR_hip">
     <inertial>
@@ -192,6 +197,7 @@
     <child link="FR_thigh"/>
     <axis xyz="0 1 0"/>
     <limit lower="-1.5708" upper="3.4907" effort="23.7" velocity="30.1"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="FR_thigh">
     <inertial>
@@ -214,6 +220,7 @@
     <child link="FR_calf"/>
     <axis xyz="0 1 0"/>
     <limit lower="-2.7227" upper="-0.83776" effort="45.43" velocity="15.70"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="FR_calf">
     <inertial>
@@ -270,6 +277,7 @@
     <child link="RL_hip"/>
     <axis xyz="1 0 0"/>
     <limit lower="-1.0472" upper="1.0472" effort="23.7" velocity="30.1"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="RL_hip">
     <inertial>
@@ -293,6 +301,7 @@
     <child link="RL_thigh"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.5236" upper="4.5379" effort="23.7" velocity="30.1"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="RL_thigh">
     <inertial>
@@ -313,6 +322,7 @@
     <child link="RL_calf"/>
     <axis xyz="0 1 0"/>
     <limit lower="-2.7227" upper="-0.83776" effort="45.43" velocity="15.70"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="RL_calf">
     <inertial>
@@ -367,6 +377,7 @@
     <child link="RR_hip"/>
     <axis xyz="1 0 0"/>
     <limit lower="-1.0472" upper="1.0472" effort="23.7" velocity="30.1"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="RR_hip">
     <inertial>
@@ -390,6 +401,7 @@
     <child link="RR_thigh"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.5236" upper="4.5379" effort="23.7" velocity="30.1"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="RR_thigh">
     <inertial>
@@ -412,6 +424,7 @@
     <child link="RR_calf"/>
     <axis xyz="0 1 0"/>
     <limit lower="-2.7227" upper="-0.83776" effort="45.43" velocity="15.70"/>
+    <dynamics damping="2.0" friction="0.2"/>
   </joint>
   <link name="RR_calf">
     <inertial>

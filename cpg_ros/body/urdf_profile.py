@@ -11,6 +11,7 @@ From the URDF (``urdf_tree``): the legs (the chains of movable joints from the t
 leaf links), their names (the joints' common prefix), the leg kind (three joints: the first
 turning about x, a mammal leg; about z, an insect leg; two joints: yaw-pitch), the cell order
 (pairs from the rear, the left leg first), every joint's name, range and torque (``effort``),
+its damping and friction loss where the joint has ``<dynamics>``,
 its sign and zero against ``body.kinematics`` (``q_robot = sign * q_kin + zero``: the sign
 is the URDF axis against the kinematic axis, the zero the kinematic angle the URDF's zero
 pose has, negated), the hips or mounts, the link lengths from the joint origins (thigh and
@@ -178,11 +179,16 @@ class _Fit:
         self.q_zero = [0.0, q1]
 
     def joints(self):
-        """Each joint's profile fields: sign, zero, range, torque."""
+        """Each joint's profile fields: sign, zero, range, torque, and the damping and
+        friction loss its ``<dynamics>`` gives."""
         out = []
         for j, s, q in zip(self.leg.joints, self.signs, self.q_zero):
-            out.append({'sign': s, 'zero': _r(-s * q), 'range': _vec((j.lower, j.upper)),
-                        'torque': _r(j.effort)})
+            entry = {'sign': s, 'zero': _r(-s * q), 'range': _vec((j.lower, j.upper)),
+                     'torque': _r(j.effort)}
+            for key, value in (('damping', j.damping), ('friction_loss', j.friction)):
+                if value is not None:
+                    entry[key] = _r(value)
+            out.append(entry)
         return out
 
 
@@ -277,8 +283,10 @@ def _joints_and_legs(fits, names, order, kind, gains):
     defaults = []
     for i in range(len(per_leg[0])):
         column = [leg_joints[i] for leg_joints in per_leg]
-        defaults.append({key: next(e[key] for e in column if repr(e[key]) == _mode(
-            [e[key] for e in column])) for key in column[0]})
+        keys = list(dict.fromkeys(k for e in column for k in e))
+        defaults.append({key: next(e.get(key) for e in column if repr(e.get(key)) == _mode(
+            [e.get(key) for e in column])) for key in keys})
+        defaults[-1] = {k: v for k, v in defaults[-1].items() if v is not None}
     legs, common = [], {}
     dims = DIMENSIONS[kind]
     for key in dims:
@@ -292,7 +300,7 @@ def _joints_and_legs(fits, names, order, kind, gains):
         entry.update({d: _r(fits[k].dims[d]) for d in dims if _r(fits[k].dims[d]) != common[d]})
         joints = []
         for i, (j, spec) in enumerate(zip(fits[k].leg.joints, leg_joints)):
-            diff = {key: v for key, v in spec.items() if v != defaults[i][key]}
+            diff = {key: v for key, v in spec.items() if v != defaults[i].get(key)}
             joints.append(dict(name=j.name, **diff) if diff else j.name)
         entry['joints'] = joints
         legs.append(entry)
@@ -475,8 +483,10 @@ def _document(text, overlay, source, overlay_source):
                joint_defaults=defaults, legs=legs)
     notes['link_masses'] = 'URDF: per leg link (fixed links included), mean over the legs'
     given = overlay.get('gains', {})
+    dynamics = any('damping' in d or 'friction_loss' in d for d in defaults)
     notes['joint_defaults'] = (
-        'URDF: sign and zero from the axes and the zero pose, range and torque from <limit>; '
+        'URDF: sign and zero from the axes and the zero pose, range and torque from <limit>'
+        + (', damping and friction loss from <dynamics>' if dynamics else '') + '; '
         + ('overlay: ' + ', '.join(sorted(given)) + '; ' if given else '')
         + ('' if {'kp', 'kd'} <= set(given) else
            f'default: kp = torque / {KP_ERROR:g} rad, kd = {KD_TIME:g} s x kp'))

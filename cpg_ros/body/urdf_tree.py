@@ -45,6 +45,8 @@ class Joint:
     lower: float
     upper: float
     effort: float
+    damping: Optional[float] = None     # <dynamics damping>, N m s/rad
+    friction: Optional[float] = None    # <dynamics friction>, N m
 
 
 @dataclass(frozen=True)
@@ -243,7 +245,14 @@ def _joint(walk, j, t):
     if not norm > 1e-9:
         walk.fail(f'joint {j.name!r}: its <axis> is zero')
     local = local / norm
-    return Joint(j.name, t[:3, 3].copy(), t[:3, :3] @ local, lo, hi, effort), local
+    dyn = getattr(j, 'dynamics', None)
+    values = []
+    for key in ('damping', 'friction'):
+        v = None if dyn is None else getattr(dyn, key, None)
+        if v is not None and not (math.isfinite(float(v)) and float(v) >= 0.0):
+            walk.fail(f'joint {j.name!r}: its <dynamics> {key} must be >= 0, got {v!r}')
+        values.append(None if v is None else float(v))
+    return Joint(j.name, t[:3, 3].copy(), t[:3, :3] @ local, lo, hi, effort, *values), local
 
 
 def _foot(walk, leaf_group, last):
