@@ -102,3 +102,35 @@ def test_png_smoke(capsys, tmp_path):
     assert img.shape[0] > 400 and img.shape[1] > 800
     # not blank: the rendered frames have light and shade
     assert img[..., :3].std() > 0.05
+
+
+def test_joint_dynamics_and_their_compensation(capsys):
+    """--joint-damping sets the model's joints (the profile's told value unchanged unless
+    --told-damping), --compensation and --adaptation switch the output stage's parts; the
+    JSON says what ran and the damping the compensation used at the end."""
+    code, out, err = run(capsys, 'sim', '--robot', 'unitree_go2', '--gait', 'trot',
+                         '--stride-frequency', '2', '--seconds', '1.5', '--joint-damping',
+                         '0.5', '--told-damping', '2', '--adaptation', 'on', '--json')
+    assert code == 0, err
+    r = json.loads(out)
+    assert r['model_damping'] == 0.5 and r['adaptation'] is True
+    used = r['joint_damping']
+    assert len(used) == 12 and all(0.0 <= d <= 2.0 for d in used)
+    assert max(used[1::3] + used[2::3]) < 2.0        # moving from the told 2 toward 0.5
+    code, out, err = run(capsys, 'sim', '--robot', 'unitree_go2', '--gait', 'trot',
+                         '--seconds', '1', '--compensation', 'off')
+    assert code == 0, err
+    assert 'damping 2 N m s/rad (the model\'s); compensation off' in out
+
+
+@pytest.mark.parametrize('argv, match', [
+    (['--robot', 'unitree_go2', '--gait', 'trot', '--compensation', 'off', '--adaptation',
+      'on'], 'need the compensation'),
+    (['--robot', 'unitree_go2', '--gait', 'trot', '--compensation', 'off', '--told-damping',
+      '1'], 'need the compensation'),
+    (['--robot', 'gym_ant', '--gait', 'trot', '--joint-damping', '1'], 'its own model'),
+    (['--robot', 'unitree_go2', '--gait', 'trot', '--joint-damping', '-1'], '>= 0'),
+])
+def test_joint_options_refused_in_one_line(capsys, argv, match):
+    code, _, err = run(capsys, 'sim', '--seconds', '1', *argv)
+    assert code == 2 and match in err and err.count('\n') == 1

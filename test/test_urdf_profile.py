@@ -380,7 +380,7 @@ def test_the_go2_from_its_urdf_trots_as_the_hand_written_profile():
     ref = simulate(GO2, 'trot', 2.0, 4.0)
     gen = simulate(GO2_GEN, 'trot', 2.0, 4.0)
     assert not ref.fell and not gen.fell
-    assert gen.speed == pytest.approx(ref.speed, rel=0.1)       # 0.529 m/s both
+    assert gen.speed == pytest.approx(ref.speed, rel=0.1)       # 0.578 m/s both
 
 
 def test_the_hexapod_from_its_urdf_walks_the_tripod_as_the_hand_written_profile():
@@ -388,7 +388,7 @@ def test_the_hexapod_from_its_urdf_walks_the_tripod_as_the_hand_written_profile(
     ref = simulate(HEX, 'tripod', 1.5, 4.0)
     gen = simulate(HEX_GEN, 'tripod', 1.5, 4.0)
     assert not ref.fell and not gen.fell
-    assert gen.speed == pytest.approx(ref.speed, rel=0.1)       # 0.305 m/s both
+    assert gen.speed == pytest.approx(ref.speed, rel=0.1)       # 0.304 m/s both
 
 
 def test_the_go2_from_its_urdf_alone_walks():
@@ -396,4 +396,4 @@ def test_the_go2_from_its_urdf_alone_walks():
     fall and goes forward."""
     from cpg_ros.sim.world import simulate
     r = simulate(from_urdf(GO2_TEXT), 'trot', 2.0, 4.0, kp='profile', kd='profile')
-    assert not r.fell and r.speed > 0.2                         # 0.37 m/s measured
+    assert not r.fell and r.speed > 0.2                         # 0.44 m/s measured
