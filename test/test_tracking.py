@@ -12,7 +12,7 @@ from cpg_ros.body.robot_profile import load_profile
 from cpg_ros.sim.world import simulate
 
 GO2 = load_profile('unitree_go2')
-NEAR = 0.07          # the bench's worst at damping 2: 0.95 of the command (0.71 at 0.75)
+NEAR = 0.07          # the bench's worst at damping 2: 0.944 of the command (0.708 at 0.75)
 _RUNS = {}
 
 
@@ -49,7 +49,7 @@ def test_compensated_the_speed_grows_with_the_command():
     assert speed(2.0, 0.1) < speed(2.0, 0.5) < speed(2.0, 0.75)
 
 
-# bench: 0.49 (0.5 m/s at 2 strides/s) and 0.98 (1 m/s at 3 strides/s); the damping in use
+# bench: 0.49 (0.5 m/s at 2 strides/s) and 0.97 (1 m/s at 3 strides/s); the damping in use
 # at the end 2.02 .. 2.05 (hip pitch and knee)
 @pytest.mark.parametrize('f, v', [(2.0, 0.5), (3.0, 1.0)])
 def test_adapted_from_a_damping_told_four_times_too_small(f, v):
@@ -64,8 +64,8 @@ def test_the_path_as_it_is_walks_slower_the_more_is_asked():
     assert speed(2.0, 0.75, mode='off') < 0.5 * speed(2.0, 0.5, mode='off')
 
 
-# bench: damping 1, 0.72 at 0.75 m/s (2 strides/s); damping 0.5, 0.95 at 1 m/s (3
-# strides/s); damping 0.1, 0.49 at 0.5 m/s (2 strides/s)
+# bench: damping 1, 0.71 at 0.75 m/s (2 strides/s); damping 0.5, 0.95 at 1 m/s (3
+# strides/s); damping 0.1, 0.48 at 0.5 m/s (2 strides/s)
 @pytest.mark.parametrize('f, v, damping', [(2.0, 0.75, 1.0), (3.0, 1.0, 0.5),
                                            (2.0, 0.5, 0.1)])
 def test_compensated_at_other_dampings(f, v, damping):
