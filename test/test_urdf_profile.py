@@ -52,9 +52,11 @@ def test_go2_urdf_gives_the_hand_written_facts():
     assert gen.body.leg_names() == ['RL', 'RR', 'FL', 'FR']         # the URDF lists FL first
     assert gen.body.joint_names() == GO2.body.joint_names()
     for part, attr in (('body', 'sign'), ('body', 'zero'), ('controller', 'torque'),
-                       ('controller', 'kp'), ('controller', 'kd')):
+                       ('controller', 'kp'), ('controller', 'kd'), ('controller', 'damping'),
+                       ('controller', 'friction_loss'), ('controller', 'armature')):
         assert np.array_equal(getattr(getattr(gen, part), attr),
                               getattr(getattr(GO2, part), attr)), attr
+    assert gen.controller.dynamics_stated           # from the joints' <dynamics>
     # the URDF's limits to 4-5 digits, the profile's to 3
     assert np.allclose(gen.body.lower, GO2.body.lower, atol=6e-4)
     assert np.allclose(gen.body.upper, GO2.body.upper, atol=6e-4)
@@ -85,7 +87,8 @@ def test_hexapod_urdf_gives_the_hand_written_facts():
     assert np.array_equal(gen.body.sign, HEX.body.sign)
     assert np.allclose(gen.body.zero, HEX.body.zero, atol=1e-4)
     for part, attr in (('body', 'lower'), ('body', 'upper'), ('controller', 'torque'),
-                       ('controller', 'kp'), ('controller', 'kd')):
+                       ('controller', 'kp'), ('controller', 'kd'), ('controller', 'damping'),
+                       ('controller', 'friction_loss')):
         assert np.array_equal(getattr(getattr(gen, part), attr),
                               getattr(getattr(HEX, part), attr)), attr
     kin = raw['kinematics']
@@ -377,7 +380,7 @@ def test_the_go2_from_its_urdf_trots_as_the_hand_written_profile():
     ref = simulate(GO2, 'trot', 2.0, 4.0)
     gen = simulate(GO2_GEN, 'trot', 2.0, 4.0)
     assert not ref.fell and not gen.fell
-    assert gen.speed == pytest.approx(ref.speed, rel=0.1)       # 0.529 m/s both
+    assert gen.speed == pytest.approx(ref.speed, rel=0.1)       # 0.578 m/s both
 
 
 def test_the_hexapod_from_its_urdf_walks_the_tripod_as_the_hand_written_profile():
@@ -385,7 +388,7 @@ def test_the_hexapod_from_its_urdf_walks_the_tripod_as_the_hand_written_profile(
     ref = simulate(HEX, 'tripod', 1.5, 4.0)
     gen = simulate(HEX_GEN, 'tripod', 1.5, 4.0)
     assert not ref.fell and not gen.fell
-    assert gen.speed == pytest.approx(ref.speed, rel=0.1)       # 0.305 m/s both
+    assert gen.speed == pytest.approx(ref.speed, rel=0.1)       # 0.304 m/s both
 
 
 def test_the_go2_from_its_urdf_alone_walks():
@@ -393,4 +396,4 @@ def test_the_go2_from_its_urdf_alone_walks():
     fall and goes forward."""
     from cpg_ros.sim.world import simulate
     r = simulate(from_urdf(GO2_TEXT), 'trot', 2.0, 4.0, kp='profile', kd='profile')
-    assert not r.fell and r.speed > 0.2                         # 0.37 m/s measured
+    assert not r.fell and r.speed > 0.2                         # 0.44 m/s measured
