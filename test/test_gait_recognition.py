@@ -3,10 +3,9 @@
 import numpy as np
 import pytest
 
-from cpg_ros.analysis.gait_recognition import (SECONDARY_QUADRUPED, GaitRecognizer,
-                                               waveform_difference)
+from cpg_ros.analysis.gait_recognition import GaitRecognizer, waveform_difference
 from cpg_ros.model.gaits import load_library
-from cpg_ros.model.symmetry import circular_distance, primary_patterns
+from cpg_ros.model.symmetry import circular_distance, primary_patterns, secondary_patterns
 
 h, q, tq = 0.5, 0.25, 0.75
 # Table 1, legs LH, RH, LF, RF (cells 1-4; bottom two rows of the table), '+' variants
@@ -124,7 +123,7 @@ def test_table_4_secondary_gaits(name, phi):
 
 
 def test_the_ten_secondary_gaits_are_table_4s():
-    assert sorted(g.name for g in SECONDARY_QUADRUPED) == sorted(TABLE_4)
+    assert sorted(g.name for g in secondary_patterns(2)) == sorted(TABLE_4)
 
 
 def test_secondary_families_pass_through_primaries_which_win():
@@ -139,8 +138,8 @@ def test_secondary_families_pass_through_primaries_which_win():
 
 def test_every_secondary_family_recognised_off_its_primaries():
     rec = GaitRecognizer(4)
-    for g in SECONDARY_QUADRUPED:
-        r = rec.recognize(g.phases(0.37))
+    for g in secondary_patterns(2):
+        r = rec.recognize(g.phases_at(0.37)[:4])
         assert r.name == g.name, (g.name, r.name)
     assert GaitRecognizer(6).secondary == ()
 

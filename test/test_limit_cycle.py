@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from cpg_ros.model.gaits import load_library
-from cpg_ros.rhythm.limit_cycle import (SEED_AMPLITUDE, NoLimitCycle, _stable, compute, newton,
+from cpg_ros.model.floquet import stable
+from cpg_ros.rhythm.limit_cycle import (SEED_AMPLITUDE, NoLimitCycle, compute, newton,
                                         pattern_error, settle)
 from cpg_ros.analysis import simulation
 from cpg_ros.model.stability import eigenvector_seed
@@ -70,9 +71,9 @@ def test_newton_finds_the_orbit_that_settling_reaches(legs, name):
 
 
 def test_an_orbit_with_a_multiplier_outside_the_unit_circle_is_not_stable():
-    assert _stable(np.diag([1.0, 0.96, 0.5]))
-    assert not _stable(np.diag([1.0, 1.02, 0.5]))       # grows a period
-    assert not _stable(np.diag([1.0, -1.01, 0.5]))      # period doubling
+    assert stable(np.diag([1.0, 0.96, 0.5]))
+    assert not stable(np.diag([1.0, 1.02, 0.5]))       # grows a period
+    assert not stable(np.diag([1.0, -1.01, 0.5]))      # period doubling
 
 
 def test_a_small_gait_cycle_needs_no_scipy():

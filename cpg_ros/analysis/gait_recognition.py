@@ -27,9 +27,11 @@ running_walk       2      0, 1/2, phi, phi + 1/2               A A B B
 =================  =====  ===================================  =========
 
 (The rotary gallop, transverse gallop and canter rows are the ones the paper writes out in
-§5.2; the others follow from the same rows of Table 4.) Every family passes through
-primary patterns (e.g. the transverse gallop is the bound at phi = 0 and the trot at
-phi = 1/2); those are named as the primary gait, which is checked first.
+§5.2; the others follow from the same rows of Table 4.) The table is
+``cpg_ros.model.symmetry.SECONDARY_PATTERNS``, which derives every cell's phase from the
+pair's spatio-temporal symmetries. Every family passes through primary patterns (e.g. the
+transverse gallop is the bound at phi = 0 and the trot at phi = 1/2); those are named as
+the primary gait, which is checked first.
 """
 
 from dataclasses import dataclass, field
@@ -37,52 +39,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from cpg_ros.model.gaits import STAND
-from cpg_ros.model.symmetry import circular_distance, primary_patterns
+from cpg_ros.model.symmetry import (circular_distance, primary_patterns,
+                                    secondary_patterns)
 
 UNKNOWN = 'unknown'
 DEFAULT_TOLERANCE = 0.05
-
-
-@dataclass(frozen=True)
-class SecondaryGait:
-    """phases = offset + phi * uses (cycles), legs LH, RH, LF, RF; ``waveform`` marks which
-    legs carry the second waveform."""
-
-    name: str
-    twist: str
-    offset: tuple
-    uses: tuple
-
-    @property
-    def waveform(self):
-        return tuple('B' if u else 'A' for u in self.uses)
-
-    def phases(self, phi):
-        return np.mod(np.asarray(self.offset, dtype=float) + phi * np.asarray(self.uses), 1.0)
-
-    def fit(self, phases):
-        """The free phase phi that fits ``phases`` best and the distance left."""
-        p = np.asarray(phases, dtype=float)
-        use = np.asarray(self.uses, dtype=bool)
-        off = np.asarray(self.offset, dtype=float)
-        phi = float(np.mod(np.angle(np.mean(np.exp(2j * np.pi * (p[use] - off[use]))))
-                           / (2 * np.pi), 1.0))
-        return phi, float(np.max(circular_distance(p, self.phases(phi))))
-
-
-Q = 0.25
-SECONDARY_QUADRUPED = (
-    SecondaryGait('loping_trot', '0', (0, 0, 0, 0), (0, 1, 1, 0)),
-    SecondaryGait('rotary_gallop', '2', (0, 0, 0.5, 0.5), (0, 1, 1, 0)),
-    SecondaryGait('rotary_canter+', '4+', (0, 0, Q, Q), (0, 1, 1, 0)),
-    SecondaryGait('rotary_canter-', '4-', (0, 0, -Q, -Q), (0, 1, 1, 0)),
-    SecondaryGait('loping_rack', '0', (0, 0, 0, 0), (0, 1, 0, 1)),
-    SecondaryGait('transverse_gallop', '2', (0, 0, 0.5, 0.5), (0, 1, 0, 1)),
-    SecondaryGait('canter+', '4+', (0, 0, Q, Q), (0, 1, 0, 1)),
-    SecondaryGait('canter-', '4-', (0, 0, -Q, -Q), (0, 1, 0, 1)),
-    SecondaryGait('loping_bound', '0', (0, 0, 0, 0), (0, 0, 1, 1)),
-    SecondaryGait('running_walk', '2', (0, 0.5, 0, 0.5), (0, 0, 1, 1)),
-)
 
 
 @dataclass
@@ -112,7 +73,7 @@ class GaitRecognizer:
         self.tolerance = float(tolerance)
         self.patterns = primary_patterns(legs // 2)
         self._table = np.array([p.leg_phases for p in self.patterns])
-        self.secondary = SECONDARY_QUADRUPED if legs == 4 else ()
+        self.secondary = tuple(secondary_patterns(legs // 2))
         self.library_names = {}
         if library is not None:
             for name, gait in library.gaits(legs).items():

@@ -21,12 +21,13 @@ from pathlib import Path
 import numpy as np
 
 import cpg_ros
+from cpg_ros.model.symmetry import SecondaryPattern
 from cpg_ros.rhythm.limit_cycle import LimitCycle
 
 ENV = 'CPG_ROS_CACHE_DIR'
-FORMAT = 1   # of the files; part of every key
+FORMAT = 2   # of the files; part of every key (2: two_waveforms)
 # the modules whose code decides a cycle's numbers (their source is part of the key)
-CODE = ('model/cells.py', 'model/network.py', 'model/rk4.py',
+CODE = ('model/cells.py', 'model/network.py', 'model/rk4.py', 'model/floquet.py',
         'model/stability.py', 'model/symmetry.py', 'rhythm/limit_cycle.py',
         'model/crossings.py')
 
@@ -79,8 +80,12 @@ def cycle_key(gait, samples=1024):
     """The key of ``gait``'s limit cycle (a library ``Gait`` or any object with ``legs``,
     ``pattern``, ``fields()`` and ``cell()``)."""
     pat = gait.pattern
+    if isinstance(pat, SecondaryPattern):
+        ident = [pat.name, pat.phi]
+    else:
+        ident = [pat.j, pat.k, pat.sign]
     return digest({'what': 'limit cycle', 'format': FORMAT, 'legs': int(gait.legs),
-                   'pattern': [pat.j, pat.k, pat.sign], 'params': gait.fields(),
+                   'pattern': ident, 'params': gait.fields(),
                    'cell': cell_identity(gait.cell()), 'samples': int(samples),
                    'code': code_version()})
 
@@ -108,7 +113,8 @@ class CycleCache:
                 if str(f['key']) != key:
                     raise ValueError('key mismatch')
                 cycle = LimitCycle(float(f['period']), f['states'].copy(), f['phases'].copy(),
-                                   f['lo'].copy(), f['hi'].copy(), int(f['cells']))
+                                   f['lo'].copy(), f['hi'].copy(), int(f['cells']),
+                                   bool(f['two_waveforms']))
             _check(cycle)
         except (OSError, KeyError, ValueError, TypeError, EOFError,
                 zipfile.BadZipFile) as exc:
@@ -121,7 +127,8 @@ class CycleCache:
         writable."""
         arrays = {'key': np.array(key), 'period': np.array(cycle.period),
                   'states': cycle.states, 'phases': cycle.phases, 'lo': cycle.lo,
-                  'hi': cycle.hi, 'cells': np.array(cycle.cells)}
+                  'hi': cycle.hi, 'cells': np.array(cycle.cells),
+                  'two_waveforms': np.array(cycle.two_waveforms)}
         return self._write(self.path(key, '.npz'), lambda fh: np.savez(fh, **arrays))
 
     # -- documents -------------------------------------------------------------------

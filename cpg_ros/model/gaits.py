@@ -1,7 +1,9 @@
 """The gait library: parameter sets as data (``config/gaits.yaml``), validated on load.
 
-For 4 legs the library holds the six sets of Table 5 of the paper; other leg counts hold sets
-found by ``cpg design``. ``stand`` (no oscillation, paper §6.1) is always available and is
+For 4 legs the library holds the six sets of Table 5 of the paper and the secondary gaits of
+Table 4 that ``cpg design`` found (their ``pattern`` a Table 4 name, with ``phi``: the phase
+of the second waveform in the set's cycle); other leg counts hold sets found by
+``cpg design``. ``stand`` (no oscillation, paper §6.1) is always available and is
 not stored in the file.
 """
 
@@ -14,11 +16,11 @@ from cpg_ros.errors import CpgError
 from cpg_ros.share import config_path, read_yaml
 from cpg_ros.model.cells import PAPER_CELL, FitzHughNagumo
 from cpg_ros.model.network import Coupling, Network, paper_couplings
-from cpg_ros.model.symmetry import Pattern, pattern_by_name
+from cpg_ros.model.symmetry import Pattern, SecondaryPattern, pattern_by_name
 
 STAND = 'stand'   # §6.1: the trivial steady state, every cell at rest; always available
 REQUIRED = ('pattern', 'c', 'alpha', 'beta', 'gamma', 'delta')
-OPTIONAL = ('a', 'b', 'source', 'note', 'extra_couplings')
+OPTIONAL = ('a', 'b', 'phi', 'source', 'note', 'extra_couplings')
 COUPLING_FIELDS = ('offset', 'cross', 'x', 'y')
 NAME_RE = re.compile(r'^[a-z][a-z0-9_]*$')
 
@@ -92,6 +94,8 @@ class Gait(ParameterSet):
     def as_dict(self):
         """The entry as the gaits file holds it."""
         out = {'pattern': self.pattern.name, **self.fields()}
+        if isinstance(self.pattern, SecondaryPattern):
+            out['phi'] = self.pattern.phi
         if self.source:
             out['source'] = self.source
         if self.note:
@@ -198,6 +202,18 @@ def _gait(path, legs, name, entry):
         pattern = pattern_by_name(n_pairs, str(entry['pattern']))
     except KeyError as exc:
         raise GaitFileError(f'{path}: {where}: field \'pattern\': {exc.args[0]}') from None
+    if isinstance(pattern, SecondaryPattern):
+        if 'phi' not in entry:
+            raise GaitFileError(f'{path}: {where}: secondary gait {pattern.name!r} needs '
+                                'field \'phi\' (the phase of its second waveform)')
+        phi = _number(path, where, 'phi', entry['phi'])
+        if not 0.0 <= phi < 1.0:
+            raise GaitFileError(f'{path}: {where}: field \'phi\' must be in [0, 1), '
+                                f'got {phi!r}')
+        pattern = pattern.at(phi)
+    elif 'phi' in entry:
+        raise GaitFileError(f'{path}: {where}: field \'phi\' is for the secondary gaits '
+                            f'of Table 4, not the primary pattern {pattern.name!r}')
     values = {k: _number(path, where, k, entry[k]) for k in REQUIRED[1:]}
     for k in ('a', 'b'):
         values[k] = _number(path, where, k, entry.get(k, PAPER_CELL[k]))

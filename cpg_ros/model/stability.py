@@ -59,6 +59,41 @@ def eigenvector_seed(network, pattern, amplitude):
     return network.stand() + dev.reshape(-1)
 
 
+def cell_cycle(cell, samples=1024, span=200.0, h=0.05, min_swing=0.04):
+    """The uncoupled cell's own periodic orbit, (samples, dim) from where x rises through
+    the stand's x, or None if the cell does not oscillate alone (FitzHugh-Nagumo below its
+    Hopf point). RK4 for ``span`` from the stand plus 1 in x, then one period."""
+    from cpg_ros.model.network import Network
+    from cpg_ros.model import floquet
+    one = Network(1, cell, [])     # four uncoupled cells; cell 0 is the one
+    z0 = cell.equilibrium()
+    start = np.repeat((z0 + np.eye(cell.dim)[0])[:, None], one.cells, axis=1).reshape(-1)
+    found = floquet.returns(one, start, z0[0], h, span)
+    if found is None:
+        return None
+    table = floquet.orbit_table(one, found[1], found[0], samples)[:, ::one.cells]
+    return table if np.ptp(table[:, 0]) >= min_swing else None
+
+
+def secondary_seed(network, pattern, amplitude):
+    """A start near a secondary gait (``SecondaryPattern`` at its phi): where the cells
+    oscillate alone, every cell on the uncoupled cell's cycle (``cell_cycle``) at its phase
+    in the pattern (the weak-coupling picture: a start near the gait's own cycle, whatever
+    else the network may settle to from near the stand, e.g. the pronk); else the stand plus
+    Re(w exp(2 pi i phase_m)) on cell m, w the mode of the pattern's parent at phi = 0 (or
+    1/2) as in ``eigenvector_seed``, scaled to ``amplitude``."""
+    own = cell_cycle(network.cell)
+    if own is not None:
+        idx = np.round(pattern.phases * own.shape[0]).astype(int) % own.shape[0]
+        return own[idx].T.reshape(-1).copy()
+    parent = next(p for p in pattern.parents if p is not None)
+    _, w = variant_eigenpair(network, parent)
+    rot = np.exp(2j * np.pi * pattern.phases)
+    dev = np.real(w[:, None] * rot[None, :])
+    dev *= amplitude / max(float(np.max(np.abs(dev))), 1e-300)
+    return network.stand() + dev.reshape(-1)
+
+
 def block_eigenvalues(network):
     """Eigenvalues of every block, keyed (j, k) with 0 <= j < 2n."""
     return {(j, k): np.linalg.eigvals(block(network, j, k))

@@ -4,7 +4,10 @@ The node needs, per gait: the period T (to map one cycle to one stride), the ran
 cell variable over the cycle (to normalise the published signal to [-1, 1]), and the
 waveform of cell 1 over one cycle with the phase of every cell (to steer a switch into the
 pattern). All three come from the periodic solution reached from near the stand in the
-direction of the gait's own mode (its leading eigenvector at the stand, §6.1).
+direction of the gait's own mode (its leading eigenvector at the stand, §6.1). A secondary
+gait of Table 4 (``SecondaryPattern``) is no Hopf mode of the stand: its seed puts every cell
+at its phase in the pattern, and its cycle is marked ``two_waveforms`` (its B cells follow
+a second waveform, ``cell_waveforms``).
 
 Two ways to it, the same orbit (periods agree to 1e-6, ``test/test_limit_cycle.py``):
 
@@ -22,22 +25,21 @@ Two ways to it, the same orbit (periods agree to 1e-6, ``test/test_limit_cycle.p
 """
 
 import functools
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from cpg_ros.model import floquet
 from cpg_ros.model.crossings import upward_crossings
-from cpg_ros.model.rk4 import rk4
-from cpg_ros.model.stability import eigenvector_seed
-from cpg_ros.model.symmetry import circular_distance
+from cpg_ros.model.stability import eigenvector_seed, secondary_seed
+from cpg_ros.model.symmetry import SecondaryPattern, circular_distance
 
 
 SEED_AMPLITUDE = 0.3   # largest deviation of the start from the stand
 NEWTON_MAX = 64        # state size up to which the cycle is found by Newton's method
 SETTLE = 150.0         # time units of RK4 from the seed before Newton
-H_MAX = 0.05           # RK4 step of Newton's return map (the node's own step)
-NEWTON_TOL = 1e-10     # largest residual of the return map
+H_MAX = floquet.H_MAX  # RK4 step of Newton's return map (the node's own step)
+NEWTON_TOL = floquet.NEWTON_TOL
 
 
 class NoLimitCycle(RuntimeError):
@@ -55,6 +57,7 @@ class LimitCycle:
     lo: np.ndarray           # (dim,): smallest value of each cell variable over the cycle
     hi: np.ndarray           # (dim,): largest value
     cells: int
+    two_waveforms: bool = False   # a Table 4 secondary gait: cells follow two waveforms
 
     @property
     def samples(self):
@@ -64,6 +67,22 @@ class LimitCycle:
         """Cell 1's trajectory over one cycle, (samples, dim)."""
         dim = self.states.shape[1] // self.cells
         return self.states.reshape(self.samples, dim, self.cells)[:, :, 0]
+
+    def cell_waveforms(self):
+        """Every cell's trajectory over one cycle in its own time, (samples, dim, cells):
+        entry i of cell m is cell m at cycle phase i / samples - phases[m] (linearly
+        interpolated), so that every cell follows it as the cells of a primary gait follow
+        ``waveform()``: cell m at phase theta is its waveform at theta + phases[m]."""
+        dim = self.states.shape[1] // self.cells
+        u = self.states.reshape(self.samples, dim, self.cells)
+        pos = (np.arange(self.samples)[:, None] / self.samples - self.phases[None, :]) % 1.0
+        pos = pos * self.samples
+        i0 = pos.astype(np.intp) % self.samples
+        frac = (pos - np.floor(pos))[:, None, :]
+        cells = np.arange(self.cells)[None, :]
+        a = u[i0, :, cells]                  # (samples, cells, dim)
+        b = u[(i0 + 1) % self.samples, :, cells]
+        return np.swapaxes(a, 1, 2) * (1.0 - frac) + np.swapaxes(b, 1, 2) * frac
 
     def state_at(self, phase):
         """The network state at ``phase`` cycles of cell 1 (linear interpolation)."""
@@ -81,17 +100,22 @@ class LimitCycle:
 def compute(network, pattern=None, z0=None, samples=1024, max_time=6000.0, tol=1e-7,
             min_amplitude=0.02):
     """The periodic solution of ``network`` reached from ``z0`` (default: the stand plus the
-    pattern's own mode, ``eigenvector_seed`` at ``SEED_AMPLITUDE``), tabulated at
-    ``samples`` phases. Raises ``NoLimitCycle`` if it does not settle."""
+    pattern's own mode, ``eigenvector_seed`` at ``SEED_AMPLITUDE``; for a Table 4 secondary
+    gait every cell at its phase, ``secondary_seed``), tabulated at ``samples`` phases.
+    Raises ``NoLimitCycle`` if it does not settle."""
+    two = isinstance(pattern, SecondaryPattern)
     if z0 is None:
-        z0 = eigenvector_seed(network, pattern, SEED_AMPLITUDE)
+        z0 = (secondary_seed if two else eigenvector_seed)(network, pattern, SEED_AMPLITUDE)
     if network.size <= NEWTON_MAX:
         found = newton(network, np.asarray(z0, dtype=float))
         if found is not None:
             cycle = _tabulate(network, found[1], found[0], samples)
             if cycle.hi[0] - cycle.lo[0] >= 2 * min_amplitude:
+                cycle.two_waveforms = two
                 return cycle
-    return settle(network, z0, samples, max_time, tol, min_amplitude)
+    cycle = settle(network, z0, samples, max_time, tol, min_amplitude)
+    cycle.two_waveforms = two
+    return cycle
 
 
 def settle(network, z0, samples=1024, max_time=6000.0, tol=1e-7, min_amplitude=0.02):
@@ -148,75 +172,22 @@ def settle(network, z0, samples=1024, max_time=6000.0, tol=1e-7, min_amplitude=0
     grid = t0 + period * np.arange(samples) / samples
     grid = np.where(grid > t2 + period, grid - period, grid)  # wrap into the dense span
     states = sol.sol(grid).T
-    return LimitCycle(period, states, _cell_phases(states, n, dim), lo, hi, n)
-
-
-def _flow_many(network, states, period, steps):
-    """RK4 over ``period`` in ``steps`` equal steps from every row of ``states`` at once."""
-    with np.errstate(over='ignore', invalid='ignore'):
-        return rk4(lambda i, stage, v: network.rhs_many(v), states, period / steps, steps)
-
-
-def _returns(network, z, level, h, span):
-    """RK4 for ``span`` from ``z``: the last two upward crossings of cell 1's x through
-    ``level``, as (time between them, the state at the last one), or None."""
-    states, _ = network.rk4_samples(z, h, 1, int(span / h))
-    if not np.all(np.isfinite(states[-1])):
-        return None
-    x = states[:, 0]
-    up = np.flatnonzero((x[:-1] < level) & (x[1:] >= level))
-    if up.size < 3:
-        return None
-    times = []
-    for i in up[-2:]:
-        frac = (level - x[i]) / (x[i + 1] - x[i])
-        times.append((i + 1 + frac) * h)
-    i = up[-1]
-    return times[1] - times[0], network.rk4(states[i], (times[1] / h - 1 - i) * h, 1)
+    return LimitCycle(period, states, floquet.cell_phases(states, n, dim), lo, hi, n)
 
 
 def newton(network, z0, settle_time=SETTLE, h_max=H_MAX, tol=NEWTON_TOL, iterations=12,
            eps=1e-7):
     """The stable periodic orbit near the end of ``settle_time`` units of RK4 from ``z0``:
     (period, state on the section), or None (no oscillation yet, no convergence, or not
-    stable). Unknowns: the period and the state but its cell-1 x (fixed on the section);
-    equations: the return after one period equals the start."""
+    stable)."""
     level = network.stand()[0]
-    start = _returns(network, z0, level, h_max, settle_time)
+    start = floquet.returns(network, z0, level, h_max, settle_time)
     if start is None:
         return None
-    period, z = start
-    steps = max(8, math.ceil(period / h_max))
-    n = z.size
-    eye = np.eye(n)
-    for _ in range(iterations):
-        ends = _flow_many(network, np.vstack([z[None, :], z[None, :] + eps * eye]), period,
-                          steps)
-        res = ends[0] - z
-        mono = (ends[1:] - ends[0]).T / eps          # d end / d start
-        jac = mono - eye
-        jac[:, 0] = network.rhs(ends[0])             # d end / d period
-        if not np.all(np.isfinite(jac)):
-            return None
-        try:
-            du = np.linalg.solve(jac, -res)
-        except np.linalg.LinAlgError:
-            return None
-        if np.max(np.abs(res)) < tol:
-            return (period, z) if _stable(mono) else None
-        period += du[0]
-        z = z.copy()
-        z[1:] += du[1:]
-        if not (0.0 < period < 1e3 and np.max(np.abs(z)) < 1e3):
-            return None
-    return None
-
-
-def _stable(mono, margin=1e-6):
-    """Every Floquet multiplier but the trivial one (nearest 1) inside the unit circle."""
-    mu = np.linalg.eigvals(mono)
-    rest = np.delete(mu, np.argmin(np.abs(mu - 1.0)))
-    return bool(np.all(np.abs(rest) < 1.0 - margin))
+    found = floquet.newton_orbit(network, start[1], start[0], h_max, tol, iterations, eps)
+    if found is None or not floquet.stable(found[2]):
+        return None
+    return found[0], found[1]
 
 
 def _tabulate(network, z, period, samples):
@@ -243,21 +214,13 @@ def _tabulate(network, z, period, samples):
 def _cycle(network, period, states):
     u = states.reshape(states.shape[0], network.dim, network.cells)
     lo, hi = u.min(axis=(0, 2)), u.max(axis=(0, 2))
-    return LimitCycle(float(period), states, _cell_phases(states, network.cells, network.dim),
+    return LimitCycle(float(period), states,
+                      floquet.cell_phases(states, network.cells, network.dim),
                       lo, hi, network.cells)
 
 
-def _cell_phases(states, cells, dim):
-    """Phase of every cell relative to cell 1 from the tabulated cycle (x variable)."""
-    samples = states.shape[0]
-    x = states.reshape(samples, dim, cells)[:, 0, :]
-    spec = np.fft.rfft(x, axis=0)[1]  # first harmonic of each cell
-    # x_m(t) = x_1(t + phi): the first harmonic of cell m leads by 2 pi phi
-    phi = np.angle(spec / spec[0]) / (2 * np.pi)
-    return np.mod(phi, 1.0)
-
-
 def pattern_error(cycle, pattern):
+    """Largest distance (cycles) of the cycle's phases from the pattern's, every cell."""
     return float(np.max(circular_distance(cycle.phases, pattern.phases)))
 
 

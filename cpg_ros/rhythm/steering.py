@@ -10,7 +10,10 @@ state on the new gait's limit cycle. The published values are those of the integ
 network.
 
 A ``Shape`` is what a reference is made of (a gait's limit cycle, the stand, or a switch
-caught half-way); a ``Transition`` is one switch, and ``Transition.integrate`` its RK4.
+caught half-way); a ``Transition`` is one switch, and ``Transition.integrate`` its RK4. The
+cells of a primary gait follow one waveform (cell 1's, shifted by each cell's phase); those
+of a secondary gait (Table 4) two, so its shape holds every cell's own waveform
+(``LimitCycle.cell_waveforms``), and a blend with it is made per cell.
 """
 
 from dataclasses import dataclass
@@ -24,7 +27,8 @@ from cpg_ros.rhythm.ramp import smoothstep
 @dataclass
 class Shape:
     """What a steering reference is made of: cell 1's waveform over one cycle (samples, dim),
-    every cell's phase, the variable ranges and the period."""
+    or every cell's (samples, dim, cells) where they differ, every cell's phase, the
+    variable ranges and the period."""
 
     waveform: np.ndarray
     phases: np.ndarray
@@ -34,8 +38,15 @@ class Shape:
 
 
 def cycle_shape(cycle):
-    return Shape(cycle.waveform(), cycle.phases.copy(), cycle.lo.copy(), cycle.hi.copy(),
-                 cycle.period)
+    wave = cycle.cell_waveforms() if cycle.two_waveforms else cycle.waveform()
+    return Shape(wave, cycle.phases.copy(), cycle.lo.copy(), cycle.hi.copy(), cycle.period)
+
+
+def per_cell(waveform, cells):
+    """A waveform as every cell's, (samples, dim, cells) (a view where it is one for all)."""
+    if waveform.ndim == 3:
+        return waveform
+    return np.broadcast_to(waveform[:, :, None], waveform.shape + (cells,))
 
 
 def stand_shape(equilibrium, like):
@@ -47,8 +58,8 @@ def stand_shape(equilibrium, like):
 
 
 def sample_waveform(waveform, phases):
-    """waveform (samples, dim) at ``phases`` (..., cells) -> (..., dim, cells), linearly
-    interpolated."""
+    """waveform (samples, dim), or every cell's (samples, dim, cells), at ``phases`` (...,
+    cells) -> (..., dim, cells), linearly interpolated."""
     samples = waveform.shape[0]
     pos = np.mod(phases, 1.0) * samples
     i0 = pos.astype(np.intp)
@@ -56,6 +67,11 @@ def sample_waveform(waveform, phases):
     i0 %= samples
     i1 = i0 + 1
     i1 %= samples
+    if waveform.ndim == 3:    # cell m's own waveform: entry [i, :, m]
+        cells = np.arange(waveform.shape[2])
+        out = waveform[i0, :, cells] * (1.0 - frac)
+        out += waveform[i1, :, cells] * frac
+        return np.swapaxes(out, -1, -2)
     out = waveform[i0] * (1.0 - frac)
     out += waveform[i1] * frac
     return np.swapaxes(out, -1, -2)
@@ -74,8 +90,12 @@ class Transition:
         self.progress = 0.0                    # strides since the start
         self.delta = np.mod(dst.phases - src.phases + 0.5, 1.0) - 0.5  # in [-0.5, 0.5)
         self._both = None   # both waveforms side by side: one lookup for the two
-        if src.waveform.shape[0] == dst.waveform.shape[0]:
-            self._both = np.concatenate([src.waveform, dst.waveform], axis=1)
+        a, b = src.waveform, dst.waveform
+        if a.shape[0] == b.shape[0]:
+            if a.ndim == 3 or b.ndim == 3:
+                cells = src.phases.size
+                a, b = per_cell(a, cells), per_cell(b, cells)
+            self._both = np.concatenate([a, b], axis=1)
 
     @property
     def length(self):
@@ -126,7 +146,11 @@ class Transition:
     def snapshot(self):
         """The shape the reference has now (to start another switch from mid-way)."""
         w = self.weight()
-        wave = (1.0 - w) * self.src.waveform + w * self.dst.waveform
+        a, b = self.src.waveform, self.dst.waveform
+        if a.ndim == 3 or b.ndim == 3:
+            cells = self.src.phases.size
+            a, b = per_cell(a, cells), per_cell(b, cells)
+        wave = (1.0 - w) * a + w * b
         lo, hi = self.ranges()
         return Shape(wave, np.mod(self.src.phases + w * self.delta, 1.0), lo, hi,
                      self.period())
