@@ -2,6 +2,7 @@
 (the paper's patterns and modes, a simulation from its start, the search for a parameter
 set)."""
 
+import argparse
 import json
 
 import numpy as np
@@ -9,10 +10,22 @@ import numpy as np
 from cpg_ros.cli.args import CliError, add_common, gait_library, number, positive
 from cpg_ros.model import gaits as gait_mod
 from cpg_ros.model.stability import modes
-from cpg_ros.model.symmetry import circular_distance, format_fraction, primary_patterns
+from cpg_ros.model.symmetry import (SecondaryPattern, circular_distance, format_fraction,
+                                    primary_patterns)
 
 
 _count = number(int, 0)
+
+
+def _phi_range(value):
+    parts = value.split(',')
+    try:
+        lo, hi = (float(v) for v in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'expected LO,HI (cycles), got {value!r}') from None
+    if not 0.0 <= lo < hi <= 0.5:
+        raise argparse.ArgumentTypeError(f'expected 0 <= LO < HI <= 0.5, got {value!r}')
+    return lo, hi
 
 
 def _threshold(value):
@@ -110,16 +123,21 @@ def cmd_analyze(args):
     return 0
 
 
-def _design_command(args):
+def _design_command(args, secondary=False):
     """The command line that reproduces a design (the ``source`` of a written entry)."""
     cmd = f'cpg design --legs {args.legs} --gait {args.gait} --seed {args.seed}'
-    for flag, value, default in (('--extra', args.extra, None),
-                                 ('--threshold', args.threshold, 'auto'),
-                                 ('--samples', args.samples, 20000),
-                                 ('--candidates', args.candidates, 6),
-                                 ('--bound', args.bound, 0.03)):
+    if secondary:
+        flags = (('--extra', args.extra, None), ('--samples', args.samples, None),
+                 ('--refine', args.refine, 3), ('--evaluations', args.evaluations, 300),
+                 ('--bound', args.bound, None), ('--phi', args.phi, None))
+    else:
+        flags = (('--extra', args.extra, None), ('--threshold', args.threshold, 'auto'),
+                 ('--samples', args.samples, None), ('--candidates', args.candidates, 6),
+                 ('--bound', args.bound, None))
+    for flag, value, default in flags:
         if value != default:
-            cmd += f' {flag} {value}'
+            text = ','.join(f'{v:g}' for v in value) if isinstance(value, tuple) else value
+            cmd += f' {flag} {text}'
     return cmd
 
 
@@ -127,6 +145,25 @@ def _design_check(args, design_mod):
     """``--check``: the verification of a stored gait, without searching."""
     gait = _gait(args)
     net = gait.network()
+    if isinstance(gait.pattern, SecondaryPattern):
+        ver = design_mod.verify_secondary(net, gait.pattern, n_random=args.random,
+                                          seed=args.seed)
+        if ver is None:
+            print(f'{gait.name}: no stable {gait.pattern.name} cycle from its seed')
+            return 1
+        print(f'{gait.name} ({args.legs} legs, Table 4 {gait.pattern.name}, stored phi '
+              f'{gait.pattern.phi}) from {gait_library(args).path}; source: {gait.source}')
+        print(f'cycle: period {ver.cycle.period:.4f}, phi {ver.pattern.phi:.4f}, largest '
+              f'Floquet multiplier {ver.multiplier:.4f}, Table 4 relations within '
+              f'{ver.fit:.1e} cycle, A_2 {ver.amplitude_ratio:.4f}, waveform difference '
+              f'{ver.waveform_difference:.4f}')
+        for r in [ver.seeded] + ver.random:
+            print('  ' + design_mod.describe_start(r))
+        same = float(circular_distance(ver.pattern.phi, gait.pattern.phi)) < design_mod.TOL
+        print(f'seeded start {"reached" if ver.seeded.reached else "missed"} it; '
+              f'{ver.random_reached}/{len(ver.random)} perturbed starts; phi '
+              f'{"as" if same else "NOT as"} stored')
+        return 0 if ver.reached and same else 1
     ver = design_mod.verify(net, gait.pattern, n_random=args.random, seed=args.seed)
     print(f'{gait.name} ({args.legs} legs, pattern {gait.pattern.name}) from '
           f'{gait_library(args).path}; source: {gait.source}')
@@ -138,6 +175,31 @@ def _design_check(args, design_mod):
     return 0 if ver.seeded.reached else 1
 
 
+def _design_secondary(args, design_mod, family, extra):
+    """``cpg design`` for a Table 4 secondary gait."""
+    if args.write:
+        name = args.name or design_mod.gait_name(family)
+        path = args.gaits_file or gait_mod.default_path()
+        design_mod.check_writable(path, args.legs, name)
+    try:
+        res = design_mod.design_secondary(
+            family, seed=args.seed, extra_terms=extra if args.extra else None,
+            samples=args.samples or 100, refine=args.refine, evaluations=args.evaluations,
+            bound=args.bound or design_mod.SECONDARY_BOUND, phi_range=args.phi,
+            n_random=args.random, log=lambda msg: print(msg, flush=True))
+    except design_mod.DesignError as exc:
+        print(f'cpg design: {exc}')
+        return 1
+    print('\n'.join(design_mod.secondary_report(res)))
+    if args.write:
+        fields = {'pattern': family.name, 'phi': round(res.pattern.phi, 4),
+                  **res.params.fields(), 'source': _design_command(args, secondary=True),
+                  'note': design_mod.secondary_note(res)}
+        how = design_mod.write_gait(path, args.legs, name, fields)
+        print(f'{how} gait {name!r} for {args.legs} legs in {path}')
+    return 0
+
+
 def cmd_design(args):
     from cpg_ros.analysis import design as design_mod  # scipy.optimize only when designing
     if args.check:
@@ -145,6 +207,8 @@ def cmd_design(args):
     n = args.legs // 2
     pattern = design_mod.resolve_target(n, args.gait)
     extra = design_mod.parse_extra(args.extra, pattern) if args.extra else ()
+    if isinstance(pattern, SecondaryPattern):
+        return _design_secondary(args, design_mod, pattern, extra)
     threshold = None if args.threshold == 'auto' else float(args.threshold)
     if args.write:
         name = args.name or design_mod.gait_name(pattern)
@@ -152,8 +216,9 @@ def cmd_design(args):
         design_mod.check_writable(path, args.legs, name)
     try:
         res = design_mod.design(n, pattern, seed=args.seed, extra_terms=extra,
-                                samples=args.samples, candidates=args.candidates,
-                                bound=args.bound, threshold=threshold, n_random=args.random,
+                                samples=args.samples or 20000, candidates=args.candidates,
+                                bound=args.bound or design_mod.COUPLING_BOUND,
+                                threshold=threshold, n_random=args.random,
                                 log=lambda msg: print(msg, flush=True))
     except design_mod.DesignError as exc:
         print(f'cpg design: {exc}')
@@ -199,10 +264,20 @@ def setup_design(p):
     p.add_argument('--threshold', type=_threshold, default='auto',
                    help='growth rate the target must exceed and the others stay below '
                    '(default auto: 0, or 0.004 if the target would grow slower than 0.002)')
-    p.add_argument('--samples', type=_count, default=20000, help='random sets (default 20000)')
+    p.add_argument('--samples', type=_count, default=None,
+                   help='random sets (default 20000; 100 for a Table 4 secondary gait, each '
+                   'with its cycle)')
     p.add_argument('--candidates', type=_count, default=6,
                    help='candidates to simulate at most (default 6)')
-    p.add_argument('--bound', type=positive, default=0.03,
-                   help='largest |coupling strength| searched (default 0.03)')
+    p.add_argument('--bound', type=positive, default=None,
+                   help='largest |coupling strength| searched (default 0.03; 0.05 for a '
+                   'secondary gait)')
+    p.add_argument('--refine', type=_count, default=3,
+                   help='secondary gait: sets refined by Nelder-Mead at most (default 3)')
+    p.add_argument('--evaluations', type=_count, default=300,
+                   help='secondary gait: cycles evaluated per refined set (default 300)')
+    p.add_argument('--phi', type=_phi_range, default=None, metavar='LO,HI',
+                   help="secondary gait: the second waveform's phase, its distance from 0 "
+                   '(default 0.1,0.2 for the gallops, 0.15,0.35 for the canters)')
     p.add_argument('--random', type=_count, default=5,
                    help='random small starts simulated (default 5)')

@@ -6,7 +6,9 @@ optionally the strengths of extra Γ-orbits of connections (§3: "as many connec
 desired may be added", each with all its Γ-images), so that at the stand the target mode
 U_jk, with the requested ± variant, is unstable with a Hopf eigenvalue and every other
 eigenvalue is as damped as possible (``search``); then it simulates the candidates until one
-reaches the pattern (``verification``). ``naming`` names the result, ``report`` prints it,
+reaches the pattern (``verification``). A Table 4 secondary gait (4 legs) is searched by
+``secondary`` instead: no Hopf mode of the stand, it is found on its cycle's Floquet
+multipliers. ``naming`` names the result, ``report`` prints it,
 ``library_file`` writes it into a gaits file. Every search budget is a count (samples,
 refinements, candidates), not a wall-clock time, and runs are reproducible from the seed.
 """
@@ -18,23 +20,29 @@ import numpy as np
 
 from cpg_ros.analysis.design.library_file import check_writable, write_gait
 from cpg_ros.analysis.design.naming import gait_name, resolve_target
-from cpg_ros.analysis.design.report import describe_start, note, report
+from cpg_ros.analysis.design.report import (describe_start, note, report, secondary_note,
+                                            secondary_report)
 from cpg_ros.analysis.design.search import (AUTO_THRESHOLD, C_RANGE, COUPLING_BOUND,
                                             MIN_GROWTH, DesignError, block_spectra,
                                             from_vector, hopf_c, parse_extra, pronk_c_range,
                                             resonant_terms, scores, search, to_vector)
+from cpg_ros.analysis.design.secondary import (DEFAULT_EXTRA, PHI_RANGE, SECONDARY_BOUND,
+                                               SecondaryDesign, design_secondary,
+                                               verify_secondary)
 from cpg_ros.analysis.design.verification import (TOL, Verification, random_start,
                                                   run_start, seeded_start, verify)
 from cpg_ros.model.gaits import ParameterSet
 from cpg_ros.model.stability import modes
 from cpg_ros.model.symmetry import Pattern
 
-__all__ = ['AUTO_THRESHOLD', 'C_RANGE', 'COUPLING_BOUND', 'MIN_GROWTH', 'TOL', 'DesignError',
-           'DesignResult', 'Verification', 'block_spectra', 'check_writable',
-           'describe_start', 'design', 'from_vector', 'gait_name', 'hopf_c', 'note',
-           'parse_extra', 'pronk_c_range', 'random_start', 'report', 'resolve_target',
-           'resonant_terms', 'run_start', 'scores', 'search', 'seeded_start', 'to_vector',
-           'verify', 'write_gait']
+__all__ = ['AUTO_THRESHOLD', 'C_RANGE', 'COUPLING_BOUND', 'DEFAULT_EXTRA', 'MIN_GROWTH',
+           'PHI_RANGE', 'SECONDARY_BOUND', 'TOL', 'DesignError', 'DesignResult',
+           'SecondaryDesign', 'Verification',
+           'block_spectra', 'check_writable', 'describe_start', 'design', 'design_secondary',
+           'from_vector', 'gait_name', 'hopf_c', 'note', 'parse_extra', 'pronk_c_range',
+           'random_start', 'report', 'resolve_target', 'resonant_terms', 'run_start',
+           'scores', 'search', 'secondary_note', 'secondary_report', 'seeded_start',
+           'to_vector', 'verify', 'verify_secondary', 'write_gait']
 
 
 @dataclass
