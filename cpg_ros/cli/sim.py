@@ -60,7 +60,9 @@ def setup_sim(p):
     p.add_argument('--robot', required=True,
                    help='robot profile: a name in config/robots (unitree_go2, hexapod, '
                    'millipede_<legs>, gym_ant) or a YAML file')
-    p.add_argument('--gait', required=True, help='gait of the library for its leg count')
+    p.add_argument('--gait', default=None,
+                   help='gait of the library for its leg count (required but with '
+                   '--cost-table)')
     p.add_argument('--stride-frequency', type=_stride_frequency, default=1.5,
                    help='strides per second (default 1.5)')
     p.add_argument('--seconds', type=_sim_seconds, default=10.0,
@@ -78,6 +80,18 @@ def setup_sim(p):
     p.add_argument('--json', action='store_true', help='print one JSON object')
     p.add_argument('--png', type=out_png, default=None,
                    help='write a picture: the robot along its path above its footfalls')
+    p.add_argument('--joint-damping', type=number(float, 0.0), default=None,
+                   help='every joint\'s viscous damping in the model, N m s/rad (default: '
+                   'the profile\'s joint_dynamics)')
+    p.add_argument('--cost-table', action='store_true',
+                   help='no single run: the cost of transport of every gait of the library '
+                   'against speed (cpg_ros.sim.cost_sweep), printed as a markdown table')
+    p.add_argument('--write', action='store_true',
+                   help='with --cost-table: write it to config/cost_tables/<robot>.yaml '
+                   '(or --out), for cpg_ros.body.gait_choice')
+    p.add_argument('--out', default=None, help='with --cost-table --write: the file')
+    p.add_argument('--workers', type=number(int, 1), default=2,
+                   help='with --cost-table: simulations at once (default 2)')
 
 
 def _finite(value):
@@ -110,9 +124,14 @@ def _sim_inputs(args):
         profile = load_profile(args.robot)
     except ProfileError as exc:
         raise CliError(str(exc)) from None
+    if args.joint_damping is not None:
+        from cpg_ros.sim.cost_sweep import load
+        profile = load(args.robot, args.joint_damping)
     lib = gait_library(args)
     names = lib.names(profile.body.n_legs)
-    for name in [args.gait] + [g for g, _ in args.switch]:
+    if args.gait is None and not args.cost_table:
+        raise CliError('--gait is required (but with --cost-table)')
+    for name in ([args.gait] if args.gait else []) + [g for g, _ in args.switch]:
         if name not in names:
             raise CliError(f'no gait {name!r} for {profile.body.n_legs} legs ({profile.name}) '
                            f'in '
@@ -144,6 +163,9 @@ def _print_sim(profile, r, kp, kd):
     print(f"  heading drift   {r['heading_drift']:+.1f} deg (largest "
           f"{r['max_heading_drift']:.1f}; yaw rate {_num(r['yaw_rate'], '+.3f')} rad/s)")
     print(f"  largest roll    {r['max_roll']:.1f} deg, pitch {r['max_pitch']:.1f} deg")
+    print(f"  cost of transport {_num(r['cost_of_transport'], '.3f')} (mechanical, sum |tau qd| "
+          f"/ (m g v) over {r['cot_strides']} whole strides; {_num(r['mechanical_power'], '.1f')}"
+          ' W)')
     print('  duty factor from the foot contacts (commanded), front pair on top, left | right:')
     names = profile.body.leg_names()
     w = max(len(n) for n in names)
@@ -159,8 +181,34 @@ def _print_sim(profile, r, kp, kd):
     print(f'  fell: {fell}')
 
 
+def _cost_table(args, profile, lib):
+    """``cpg sim --cost-table``: the sweep of ``cost_sweep``, printed, written if asked."""
+    from cpg_ros.body.gait_choice import cost_table_path
+    from cpg_ros.sim import cost_sweep
+    gaits = [args.gait] if args.gait else list(lib.gaits(profile.body.n_legs))
+    res = cost_sweep.sweep(args.robot, gaits, args.joint_damping, workers=args.workers,
+                           gaits_file=args.gaits_file, log=lambda m: print(m, flush=True))
+    print(cost_sweep.markdown(res))
+    if args.write:
+        path = args.out or str(cost_table_path(profile.name))
+        damping = sorted({float(d) for d in profile.controller.damping.reshape(-1)})
+        source = f'cpg sim --cost-table --robot {args.robot}' + (
+            f' --gait {args.gait}' if args.gait else '') + (
+            f' --joint-damping {args.joint_damping:g}' if args.joint_damping is not None
+            else '') + ' --write'
+        cond = {'joint_damping': damping, 'gains': 'the profile\'s (kp, kd)',
+                'seconds': cost_sweep.SECONDS, 'frequencies': list(cost_sweep.FREQUENCIES),
+                'speed_step': cost_sweep.STEP, 'physics': '2 ms'}
+        cost_sweep.write_table(path, cost_sweep.table_document(profile.name, res, cond,
+                                                               source))
+        print(f'wrote {path}')
+    return 0
+
+
 def cmd_sim(args):
     profile, lib, switches = _sim_inputs(args)
+    if args.cost_table:
+        return _cost_table(args, profile, lib)
     from cpg_ros.sim.world import gains, simulate     # mujoco only when simulating
     kp = args.kp if args.kp is not None else 'profile'
     kd = args.kd if args.kd is not None else 'profile'

@@ -1,8 +1,18 @@
 """What a simulated run measured: the time series of a run and its metrics.
 
 ``RunTrace`` keeps, step by step, the trunk's pose, the feet's contacts, the commanded
-stance and the joints' distance from their targets; ``measure`` turns it into
-``RunMetrics`` (one run) with a ``SegmentMetrics`` per gait between switches.
+stance, the joints' distance from their targets and the actuators' mechanical power;
+``measure`` turns it into ``RunMetrics`` (one run) with a ``SegmentMetrics`` per gait
+between switches.
+
+The mechanical cost of transport (Hoyt & Taylor's cost per distance, made dimensionless) is
+
+    CoT = integral of sum_joints |tau q_dot| dt / (m g d)   = mean power / (m g v),
+
+tau the actuator torques, q_dot the joint velocities (``World.joint_states``), m the
+model's total mass, g gravity, d the distance along the initial heading over the same time:
+a whole number of strides (the largest that fits the measured time), so that every phase of
+the stride counts once. Negative work is counted as positive (|tau q_dot|: no recovery).
 """
 
 import math
@@ -35,6 +45,7 @@ class SegmentMetrics:
     speed: float                  # m/s along the initial heading
     bl_per_stride: float          # speed / stride frequency / body length
     heading_drift: float          # deg, yaw at the segment's end less at its start
+    cost_of_transport: float = float('nan')   # over its whole strides (module docstring)
 
 
 @dataclass(frozen=True)
@@ -84,6 +95,9 @@ class RunMetrics:
     unreachable: int              # foot targets outside the workspace
     tracking_rms: float           # rad, the joints' distance from their targets, RMS
     tracking_max: float           # rad, and the largest
+    cost_of_transport: float      # mechanical, over whole strides (module docstring)
+    mechanical_power: float       # W, sum |tau q_dot| averaged over those strides
+    cot_strides: int              # the whole strides it is averaged over
     segments: List[SegmentMetrics]
     wall: float                   # s of wall time, building the model included
     snapshots: Optional[List[Tuple[float, np.ndarray]]] = None   # (t, qpos) if asked
@@ -113,6 +127,9 @@ class RunTrace:
         self.contact[0] = world.contacts()
         n = len(world.qadr)
         self.err2, self.err_max, self.n_err = np.zeros(n), np.zeros(n), 0
+        self.power = np.zeros(steps + 1)    # W: sum |tau q_dot| after each step
+        self.mass = float(np.sum(world.model.body_mass))
+        self.gravity = float(np.linalg.norm(world.model.opt.gravity))
 
     def sample(self, j, world, q_target, stance):
         """After step ``j``: the world's state, the targets it tracked and the stance
@@ -125,6 +142,8 @@ class RunTrace:
         self.pos[j], self.quat[j] = world.base()
         self.contact[j] = world.contacts()
         self.stance[j] = stance
+        d = world.data
+        self.power[j] = float(np.abs(d.qfrc_actuator[world.vadr] * d.qvel[world.vadr]).sum())
 
     def first_fall(self, a, b, criteria):
         """The first step in a..b-1 below the fall height or beyond the fall tilt, or
@@ -184,7 +203,22 @@ class _Path:
         return float(np.sum(np.hypot(*np.diff(p, axis=0).T)) / ((len(p) - 1) * k * self.dt))
 
 
-def _segments(run, path, warm, body_length):
+def cost_of_transport(trace, path, a, b, f, dt):
+    """(CoT, mean power W, strides) from step ``a`` over the most whole strides at ``f``
+    strides/s that end by step ``b`` (module docstring); NaN if not one stride fits or the
+    robot does not move forward."""
+    strides = int(math.floor((min(b, path.done) - a) * dt * f + 1e-9))
+    if strides < 1:
+        return float('nan'), float('nan'), 0
+    end = a + int(round(strides / f / dt))
+    w = path.window(a, end)
+    power = float(np.mean(trace.power[a + 1:end + 1]))
+    if w is None or not w[0] > 1e-3:
+        return float('nan'), power, strides
+    return power / (trace.mass * trace.gravity * w[0]), power, strides
+
+
+def _segments(run, path, warm, body_length, trace):
     """Per gait between switches, from the end of each switch."""
     dt, f, done = run.dt, run.stride_frequency, run.done
     bounds = [0] + [int(round(ts / dt)) for _, ts in run.switches] + [run.steps]
@@ -196,8 +230,9 @@ def _segments(run, path, warm, body_length):
         if w is None:
             out.append(SegmentMetrics(name, float('nan'), float('nan'), float('nan')))
             continue
+        cot = cost_of_transport(trace, path, a, bounds[k + 1], f, dt)[0]
         out.append(SegmentMetrics(name, w[0], w[0] / f / body_length, math.degrees(
-            path.yaw[min(bounds[k + 1], done)] - path.yaw[min(a, done)])))
+            path.yaw[min(bounds[k + 1], done)] - path.yaw[min(a, done)]), cot))
     return out
 
 
@@ -221,6 +256,7 @@ def measure(profile, trace, run, wall, snapshots=None, record=False):
     legs = profile.body.leg_names()
     n_err = trace.n_err
     min_height, max_tilt = float(np.min(pos[:, 2])), float(np.max(tilt))
+    cot, power, cot_strides = cost_of_transport(trace, path, min(warm, done), done, f, dt)
     series = None
     if record:
         series = Series(t=np.arange(done + 1) * dt, pos=pos, roll=path.roll,
@@ -242,5 +278,6 @@ def measure(profile, trace, run, wall, snapshots=None, record=False):
         clamped=run.clamped, unreachable=run.unreachable,
         tracking_rms=float(np.sqrt(np.mean(trace.err2) / n_err)) if n_err else float('nan'),
         tracking_max=float(np.max(trace.err_max)) if n_err else float('nan'),
-        segments=_segments(run, path, warm, bl), wall=wall, snapshots=snapshots,
+        cost_of_transport=cot, mechanical_power=power, cot_strides=cot_strides,
+        segments=_segments(run, path, warm, bl, trace), wall=wall, snapshots=snapshots,
         trace=series)

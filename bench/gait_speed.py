@@ -1,0 +1,110 @@
+"""Hoyt & Taylor's picture for a simulated robot: cost of transport against speed, one curve
+per gait.
+
+``python bench/gait_speed.py [--robot unitree_go2] [--joint-damping D] [--gaits a,b]
+[--workers 2] [--png docs/gait_speed_go2.png] [--table FILE] [--json FILE]``
+
+Every gait of the library for the robot's leg count (the six primary gaits of Table 5 and
+the Table 4 secondary gaits ``cpg design`` found), from 0.1 m/s in steps of 0.1 m/s to
+the gait's top speed (where every run fell or none gained speed), each speed at the
+stride frequencies 1, 1.5, 2 and 2.5 strides/s with the speed commanded, the cheapest run
+kept (``cpg_ros.sim.cost_sweep``; the mechanical cost of transport sum |tau q_dot| /
+(m g v) over whole strides, ``sim/metrics.py``). Runs in parallel (``--workers``
+processes). ``--joint-damping`` replaces the profile's joint damping (N m s/rad) in the
+model; there is no joint-following compensation on this branch to switch. ``--table``
+draws an existing cost table (``cpg sim --cost-table --write``) without simulating.
+Prints a markdown table (for BENCHMARKS.md) and writes the PNG.
+"""
+
+import argparse
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+from cpg_ros.body.gait_choice import (FROUDE_TROT_GALLOP, FROUDE_WALK_TROT,  # noqa: E402
+                                      froude_speed, leg_length, load_cost_table)
+from cpg_ros.body.robot_profile import load_profile  # noqa: E402
+from cpg_ros.model.gaits import load_library  # noqa: E402
+from cpg_ros.sim import cost_sweep  # noqa: E402
+
+
+def from_table(table):
+    """A cost table as a sweep result (the points only)."""
+    out = {}
+    for g, curve in table.curves.items():
+        out[g] = {'top_speed': curve.top_speed, 'runs': [], 'points': [
+            {'speed': p.speed, 'cot': p.cot, 'stride_frequency': p.stride_frequency,
+             'command': p.command, 'power': float('nan'), 'source': p.source}
+            for p in curve.points]}
+    return out
+
+
+def picture(result, path, title, froude_marks=()):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for g, res in result.items():
+        pts = res['points']
+        if not pts:
+            continue
+        ax.plot([p['speed'] for p in pts], [p['cot'] for p in pts], 'o-', label=g, ms=4,
+                lw=1.5, ls='--' if 'gallop' in g or 'canter' in g else '-')
+    for v, text in froude_marks:
+        ax.axvline(v, color='0.6', lw=0.8, ls=':')
+        ax.text(v, ax.get_ylim()[1] * 0.97, text, rotation=90, va='top', ha='right',
+                fontsize=8, color='0.4')
+    ax.set_xlabel('forward speed (m/s)')
+    ax.set_ylabel('mechanical cost of transport  sum|tau qd| / (m g v)')
+    ax.set_title(title, fontsize=10)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, ncol=2)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument('--robot', default='unitree_go2')
+    p.add_argument('--joint-damping', type=float, default=None)
+    p.add_argument('--gaits', default=None, help='comma-separated (default: the library\'s)')
+    p.add_argument('--workers', type=int, default=2)
+    p.add_argument('--seconds', type=float, default=cost_sweep.SECONDS)
+    p.add_argument('--png', default=None, help='default docs/gait_speed_<robot>.png')
+    p.add_argument('--table', default=None, help='draw this cost table, no simulation')
+    p.add_argument('--json', default=None, help='write every run as JSON')
+    args = p.parse_args(argv)
+    profile = load_profile(args.robot)
+    if args.table:
+        table = load_cost_table(args.table)
+        result = from_table(table)
+        how = f'{table.path} ({table.source})'
+    else:
+        gaits = (args.gaits.split(',') if args.gaits else
+                 list(load_library().gaits(profile.body.n_legs)))
+        result = cost_sweep.sweep(args.robot, gaits, args.joint_damping, args.seconds,
+                                  workers=args.workers, log=lambda m: print(m, flush=True))
+        how = (f'cost_sweep, {args.seconds:g} s runs, joint damping '
+               f'{args.joint_damping if args.joint_damping is not None else "profile"}')
+    if args.json:
+        with open(args.json, 'w', encoding='utf-8') as fh:
+            json.dump(result, fh, indent=1)
+    h = leg_length(profile)
+    marks = [(froude_speed(FROUDE_WALK_TROT, h), f'Fr {FROUDE_WALK_TROT}'),
+             (froude_speed(FROUDE_TROT_GALLOP, h), f'Fr {FROUDE_TROT_GALLOP}')]
+    marks = [m for m in marks if m[0] <= 1.2 * max(
+        (r['top_speed'] for r in result.values()), default=0.0)]
+    png = args.png or f'docs/gait_speed_{profile.name}.png'
+    picture(result, png, f'{profile.name}: cost of transport by gait ({how})', marks)
+    print(f'# gait_speed: {profile.name}, {how}\n')
+    print(cost_sweep.markdown(result))
+    print(f'\nwrote {png}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
