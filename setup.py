@@ -13,6 +13,7 @@ setup(
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/config', glob('config/*.yaml')),
         ('share/' + package_name + '/config/robots', glob('config/robots/*.yaml')),
+        ('share/' + package_name + '/config/cost_tables', glob('config/cost_tables/*.yaml')),
         ('share/' + package_name + '/config/urdf', glob('config/urdf/*.urdf')),
         ('share/' + package_name + '/config/foxglove', glob('config/foxglove/*.json')),
     ],

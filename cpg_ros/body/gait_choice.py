@@ -1,0 +1,244 @@
+"""The gait for a commanded speed, as animals choose it: the cheapest one.
+
+Hoyt & Taylor (Nature 1981): a horse's oxygen cost per distance against speed is U-shaped
+for each gait, the gaits' curves cross, and the horse uses each gait near its minimum.
+``GaitChooser`` does the same from a robot's *cost table* (the mechanical cost of transport
+of each gait against its measured speed, ``config/cost_tables/<robot>.yaml``, written by
+``cpg sim --cost-table --robot R --write``): at each speed the cheapest gait, with
+hysteresis: the gait in use is kept until another is cheaper by ``margin`` (relative) for
+a whole stride (``hold_strides``), so a noisy speed near a crossing does not chatter.
+
+A profile without a table falls back on the Froude number Fr = v^2 / (g h), h the leg
+length (the hip height: the stance's body height, ``leg_length``): walk below 0.35 (the
+walk-trot transition of horses, Griffin, Main & Farley, J. Exp. Biol. 2004), trot to 2.5
+(the trot-gallop transition of quadrupeds at Fr 2-3, Alexander & Jayes, J. Zool. 1983),
+then the gallop; the same hysteresis (the Froude number past a threshold by the margin,
+for a whole stride).
+
+No ROS: a node (or a simulation) calls ``GaitChooser.update(speed, strides)`` with the
+speed commanded and the strides gone since its last call, and switches to the gait it
+returns.
+
+The table's format (every number with the command that measured it)::
+
+    robot: unitree_go2
+    source: cpg sim --cost-table --robot unitree_go2 --write
+    conditions: {...}                 # what the sweep held fixed (damping, gains, ...)
+    gaits:
+      trot:
+        top_speed: 0.9                # m/s: fastest measured before it fell or stopped
+        points:                       #       gaining speed
+          - {speed: 0.31, cot: 1.7, stride_frequency: 1.5, command: 0.3,
+             source: 'cpg sim --robot unitree_go2 --gait trot ...'}
+"""
+
+import math
+from dataclasses import dataclass, field
+
+from cpg_ros.errors import CpgError
+from cpg_ros.share import config_path, read_yaml
+
+GRAVITY = 9.81
+FROUDE_WALK_TROT = 0.35      # Griffin et al. 2004
+FROUDE_TROT_GALLOP = 2.5     # Alexander & Jayes 1983 (2 to 3)
+GALLOPS = ('transverse_gallop', 'rotary_gallop', 'bound')   # the fallback's gallop, in order
+MARGIN = 0.1                 # relative: another gait must be 10 % cheaper to take over
+HOLD_STRIDES = 1.0
+
+
+class CostTableError(CpgError, ValueError):
+    """A cost table that cannot be used; the message names the file and the field."""
+
+
+def froude(speed, leg_length, g=GRAVITY):
+    return speed * speed / (g * leg_length)
+
+
+def froude_speed(number, leg_length, g=GRAVITY):
+    """The speed (m/s) at Froude number ``number``."""
+    return math.sqrt(number * g * leg_length)
+
+
+def leg_length(profile):
+    """The leg length of the Froude number: the hip height, i.e. the stance's body height
+    (the hip joints sit at the trunk's height)."""
+    return float(profile.body.stance.body_height)
+
+
+@dataclass(frozen=True)
+class CostPoint:
+    speed: float              # m/s, measured
+    cot: float                # mechanical cost of transport (sim/metrics.py)
+    stride_frequency: float   # strides/s of the run
+    command: float            # m/s commanded
+    source: str               # the run's command line
+
+
+@dataclass(frozen=True)
+class CostCurve:
+    """One gait's cost against speed: linear between the points, the first point's value
+    below it, infinite above ``top_speed`` (the gait does not go that fast)."""
+
+    gait: str
+    points: tuple
+    top_speed: float
+
+    def cost(self, speed):
+        pts = self.points
+        if speed > self.top_speed or not pts:
+            return math.inf
+        if speed <= pts[0].speed:
+            return pts[0].cot
+        for a, b in zip(pts, pts[1:]):
+            if speed <= b.speed:
+                w = (speed - a.speed) / (b.speed - a.speed)
+                return (1.0 - w) * a.cot + w * b.cot
+        return pts[-1].cot
+
+    def nearest(self, speed):
+        """The measured point nearest ``speed`` (its stride frequency and command)."""
+        return min(self.points, key=lambda p: abs(p.speed - speed))
+
+
+@dataclass(frozen=True)
+class CostTable:
+    robot: str
+    curves: dict
+    source: str = ''
+    conditions: dict = field(default_factory=dict)
+    path: str = ''
+
+    def gaits(self):
+        return list(self.curves)
+
+    def cost(self, gait, speed):
+        curve = self.curves.get(gait)
+        return math.inf if curve is None else curve.cost(speed)
+
+    def cheapest(self, speed, among=None):
+        """(gait, cost) of the cheapest gait at ``speed`` (of ``among``, default all);
+        (None, inf) if none goes that fast."""
+        names = [g for g in self.curves if among is None or g in among]
+        best = min(names, key=lambda g: self.cost(g, speed), default=None)
+        return (best, self.cost(best, speed)) if best is not None else (None, math.inf)
+
+
+def _number(path, where, entry, key):
+    v = entry.get(key) if isinstance(entry, dict) else None
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise CostTableError(f'{path}: {where}: field {key!r} must be a finite number, '
+                             f'got {v!r}')
+    return float(v)
+
+
+def parse_cost_table(data, path='<data>'):
+    """Validate a parsed cost-table document and build a ``CostTable``."""
+    if not isinstance(data, dict) or not isinstance(data.get('gaits'), dict):
+        raise CostTableError(f'{path}: expected a mapping with robot and gaits')
+    curves = {}
+    for gait, entry in data['gaits'].items():
+        where = f'gait {gait!r}'
+        if not isinstance(entry, dict) or not isinstance(entry.get('points'), list):
+            raise CostTableError(f'{path}: {where}: expected top_speed and a list of points')
+        pts = []
+        for i, p in enumerate(entry['points']):
+            here = f'{where}: points[{i}]'
+            pts.append(CostPoint(*(_number(path, here, p, k) for k in
+                                   ('speed', 'cot', 'stride_frequency', 'command')),
+                                 str(p.get('source', ''))))
+            if not pts[-1].speed > 0.0 or not pts[-1].cot > 0.0:
+                raise CostTableError(f'{path}: {here}: speed and cot must be > 0')
+        pts.sort(key=lambda p: p.speed)
+        curves[str(gait)] = CostCurve(str(gait), tuple(pts),
+                                      _number(path, where, entry, 'top_speed'))
+    return CostTable(str(data.get('robot', '')), curves, str(data.get('source', '')),
+                     dict(data.get('conditions') or {}), str(path))
+
+
+def cost_table_path(robot):
+    """``config/cost_tables/<robot>.yaml`` of this package (the source tree's, else the
+    installed share's; the file may not exist)."""
+    from pathlib import Path
+    try:
+        folder = config_path('cost_tables', kind='dir')
+    except CpgError:
+        folder = Path(__file__).resolve().parent.parent.parent / 'config' / 'cost_tables'
+    return folder / f'{robot}.yaml'
+
+
+def load_cost_table(robot_or_path):
+    """The cost table of a robot (by profile name) or at a path; None if there is none."""
+    text = str(robot_or_path)
+    if text.endswith(('.yaml', '.yml')) or '/' in text:
+        path = text
+    else:
+        path = str(cost_table_path(text))
+    import os
+    if not os.path.isfile(path):
+        return None
+    return parse_cost_table(read_yaml(path, CostTableError), path)
+
+
+class GaitChooser:
+    """The gait for the commanded speed (module docstring): from ``table`` (a
+    ``CostTable``), else by the Froude number with ``leg_length`` (m). ``gaits``: the gaits
+    that may be chosen (default: the table's, or walk, trot and the first of ``GALLOPS``
+    for the Froude rule); ``start``: the gait in use at first (default: the choice at
+    speed 0)."""
+
+    def __init__(self, table=None, leg_length=None, gaits=None, margin=MARGIN,
+                 hold_strides=HOLD_STRIDES, thresholds=(FROUDE_WALK_TROT, FROUDE_TROT_GALLOP),
+                 start=None):
+        if table is None and leg_length is None:
+            raise ValueError('a gait chooser needs a cost table or a leg length')
+        self.table, self.leg = table, leg_length
+        self.margin, self.hold = float(margin), float(hold_strides)
+        self.thresholds = tuple(thresholds)
+        if table is not None:
+            self.gaits = [g for g in table.gaits() if gaits is None or g in gaits]
+        else:
+            avail = list(gaits) if gaits is not None else ['walk', 'trot', GALLOPS[0]]
+            gallop = next((g for g in GALLOPS if g in avail), None)
+            if 'walk' not in avail or 'trot' not in avail or gallop is None:
+                raise ValueError(f'the Froude rule needs walk, trot and a gallop '
+                                 f'({", ".join(GALLOPS)}) among {avail}')
+            self.gaits = ['walk', 'trot', gallop]
+        if not self.gaits:
+            raise ValueError('no gait to choose from')
+        self.current = start if start is not None else self.preferred(0.0)
+        self.candidate, self.pending = None, 0.0
+        self.changes = 0
+
+    def preferred(self, speed):
+        """The gait the rule wants at ``speed`` without hysteresis."""
+        if self.table is not None:
+            return self.table.cheapest(speed, self.gaits)[0] or self.gaits[0]
+        fr = froude(speed, self.leg)
+        rank = sum(fr > th for th in self.thresholds)
+        return self.gaits[rank]
+
+    def _beats(self, other, speed):
+        """``other`` is better than the current gait by the margin at ``speed``."""
+        if self.table is not None:
+            now, new = self.table.cost(self.current, speed), self.table.cost(other, speed)
+            return new < math.inf and now > (1.0 + self.margin) * new
+        # past the threshold by the margin: the Froude number over (1 + margin) going up,
+        # times it going down (the speed by the square root)
+        root = math.sqrt(1.0 + self.margin)
+        up = self.gaits.index(other) > self.gaits.index(self.current)
+        return self.preferred(speed / root if up else speed * root) == other
+
+    def update(self, speed, strides):
+        """The gait after ``strides`` more strides at commanded ``speed`` (m/s)."""
+        speed = abs(float(speed))
+        best = self.preferred(speed)
+        if best == self.current or not self._beats(best, speed):
+            self.candidate, self.pending = None, 0.0
+            return self.current
+        if best != self.candidate:
+            self.candidate, self.pending = best, 0.0
+        self.pending += max(0.0, float(strides))
+        if self.pending >= self.hold:
+            self.current, self.candidate, self.pending = best, None, 0.0
+            self.changes += 1
+        return self.current

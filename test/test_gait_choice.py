@@ -1,0 +1,148 @@
+"""Gait choice by speed (cpg_ros.body.gait_choice): the cheapest gait of a cost table with
+hysteresis, and the Froude-number fallback, against expectations worked out by hand."""
+
+import math
+
+import numpy as np
+import pytest
+
+from cpg_ros.body.gait_choice import (CostCurve, CostPoint, CostTable, CostTableError,
+                                      GaitChooser, froude, leg_length, load_cost_table,
+                                      parse_cost_table)
+from cpg_ros.body.robot_profile import load_profile
+
+
+def u_curve(gait, best_speed, best_cot, top, width=0.4):
+    """A Hoyt & Taylor U: cot = best (1 + ((v - v*) / width)^2), points every 0.05 m/s."""
+    speeds = np.arange(0.05, top + 1e-9, 0.05)
+    pts = tuple(CostPoint(float(v), best_cot * (1 + ((v - best_speed) / width) ** 2), 1.0,
+                          float(v), '') for v in speeds)
+    return CostCurve(gait, pts, float(top))
+
+
+# walk cheapest to 0.7 m/s, trot to 1.6 m/s, the gallop above (crossings solved below)
+TABLE = CostTable('synthetic', {'walk': u_curve('walk', 0.4, 1.0, 1.2),
+                                'trot': u_curve('trot', 1.1, 1.1, 2.2),
+                                'transverse_gallop': u_curve('transverse_gallop', 2.0, 1.2,
+                                                             3.0)})
+
+
+def crossing(a, b, lo, hi):
+    """Where the gaits a and b of TABLE cost the same, by bisection on the curves' own
+    formula (not the table's interpolation)."""
+    f = {'walk': (0.4, 1.0), 'trot': (1.1, 1.1), 'transverse_gallop': (2.0, 1.2)}
+
+    def cot(g, v):
+        s, c = f[g]
+        return c * (1 + ((v - s) / 0.4) ** 2)
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        if (cot(a, mid) - cot(b, mid)) * (cot(a, lo) - cot(b, lo)) > 0:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def test_the_choice_follows_the_minimum():
+    """Held at each speed for a few strides, the chooser ends on the cheapest gait, except
+    within the margin of a crossing, where it keeps the gait it had."""
+    walk_trot = crossing('walk', 'trot', 0.5, 1.0)
+    trot_gallop = crossing('trot', 'transverse_gallop', 1.2, 2.0)
+    for v in np.arange(0.1, 2.9, 0.05):
+        ch = GaitChooser(TABLE, start='walk' if v < 1.5 else 'transverse_gallop')
+        for _ in range(5):
+            ch.update(v, 0.5)
+        costs = {g: TABLE.cost(g, v) for g in TABLE.gaits()}
+        cheapest = min(costs, key=costs.get)
+        if costs[ch.current] > 1.1 * costs[cheapest]:
+            pytest.fail(f'{v:.2f} m/s: kept {ch.current}, {cheapest} is cheaper by more '
+                        'than the margin')
+        if abs(v - walk_trot) > 0.1 and abs(v - trot_gallop) > 0.1:
+            assert ch.current == cheapest, v
+
+
+def test_a_gait_is_kept_until_the_other_is_cheaper_for_a_whole_stride():
+    ch = GaitChooser(TABLE, start='walk')
+    ch.update(1.3, 0.6)              # trot is far cheaper, but not for a stride yet
+    assert ch.current == 'walk'
+    ch.update(0.3, 0.1)              # back where walking is best: the count restarts
+    ch.update(1.3, 0.6)
+    assert ch.current == 'walk'
+    ch.update(1.3, 0.5)              # 1.1 strides in a row
+    assert ch.current == 'trot' and ch.changes == 1
+
+
+def test_hysteresis_prevents_chattering_on_a_noisy_ramp():
+    """Up from 0.1 to 2.8 m/s and down again over 200 strides, with +-0.1 m/s noise: one
+    change per crossing each way, four in all."""
+    rng = np.random.default_rng(0)
+    ramp = np.concatenate([np.linspace(0.1, 2.8, 2000), np.linspace(2.8, 0.1, 2000)])
+    noisy = ramp + rng.uniform(-0.1, 0.1, ramp.size)
+    ch = GaitChooser(TABLE)
+    seen = [ch.current]
+    for v in noisy:
+        g = ch.update(v, 0.05)
+        if g != seen[-1]:
+            seen.append(g)
+    assert seen == ['walk', 'trot', 'transverse_gallop', 'trot', 'walk']
+    assert ch.changes == 4
+    # without the margin and the hold the same ramp chatters
+    raw = GaitChooser(TABLE, margin=0.0, hold_strides=0.0)
+    for v in noisy:
+        raw.update(v, 0.05)
+    assert raw.changes > 10
+
+
+def test_froude_thresholds_at_the_go2s_leg_length():
+    """The Go2's hip height is its stance body height, 0.28 m: walk-trot at Fr 0.35 is
+    sqrt(0.35 * 9.81 * 0.28) = 0.9805 m/s, trot-gallop at Fr 2.5 is 2.6205 m/s."""
+    h = leg_length(load_profile('unitree_go2'))
+    assert h == 0.28
+    assert froude(0.9805, h) == pytest.approx(0.35, abs=1e-4)
+    ch = GaitChooser(leg_length=h)
+    assert [ch.preferred(v) for v in (0.97, 0.99, 2.61, 2.63)] == [
+        'walk', 'trot', 'trot', 'transverse_gallop']
+    # with hysteresis: up past 0.9805 * sqrt(1.1) = 1.0284 m/s, down below 0.9805 /
+    # sqrt(1.1) = 0.9349 m/s
+    ch = GaitChooser(leg_length=h, start='walk')
+    for v in (1.0, 1.02):
+        ch.update(v, 2.0)
+        assert ch.current == 'walk'
+    ch.update(1.04, 2.0)
+    assert ch.current == 'trot'
+    ch.update(0.95, 2.0)
+    assert ch.current == 'trot'
+    ch.update(0.93, 2.0)
+    assert ch.current == 'walk'
+    ch.update(2.8, 1.0)
+    assert ch.current == 'transverse_gallop'
+
+
+def test_froude_rule_takes_the_gallop_the_library_has():
+    ch = GaitChooser(leg_length=0.28, gaits=['walk', 'trot', 'bound', 'pace'])
+    assert ch.preferred(3.0) == 'bound'
+    with pytest.raises(ValueError):
+        GaitChooser(leg_length=0.28, gaits=['walk', 'pace'])
+
+
+def test_a_gait_beyond_its_top_speed_is_left():
+    ch = GaitChooser(TABLE, start='walk')
+    assert TABLE.cost('walk', 1.25) == math.inf
+    ch.update(1.25, 1.0)
+    assert ch.current == 'trot'
+
+
+def test_cost_table_file_round_trip_and_errors(tmp_path):
+    doc = {'robot': 'r', 'source': 'cmd', 'gaits': {'trot': {'top_speed': 0.5, 'points': [
+        {'speed': 0.4, 'cot': 2.0, 'stride_frequency': 1.5, 'command': 0.4, 'source': 'a'},
+        {'speed': 0.2, 'cot': 3.0, 'stride_frequency': 1.0, 'command': 0.2, 'source': 'b'}]}}}
+    t = parse_cost_table(doc)
+    assert [p.speed for p in t.curves['trot'].points] == [0.2, 0.4]
+    assert t.cost('trot', 0.3) == pytest.approx(2.5)
+    assert t.cost('trot', 0.1) == 3.0 and t.cost('trot', 0.6) == math.inf
+    assert t.curves['trot'].nearest(0.35).source == 'a'
+    doc['gaits']['trot']['points'][0]['cot'] = 'x'
+    with pytest.raises(CostTableError, match='cot'):
+        parse_cost_table(doc, 'f.yaml')
+    assert load_cost_table(tmp_path / 'none.yaml') is None
