@@ -83,6 +83,69 @@ legs:
       gamma: -0.025
       delta: 0.02
       source: Table 5
+    transverse_gallop:
+      pattern: transverse_gallop
+      phi: 0.1999
+      c: 1.49555
+      alpha: -0.04999
+      beta: 0.018977
+      gamma: 0.049834
+      delta: 0.010156
+      a: 0.713251
+      b: 0.2
+      extra_couplings:
+      - offset: 1
+        cross: true
+        x: 0.037789
+        y: 0.007858
+      source: cpg design --legs 4 --gait transverse_gallop --seed 0
+      note: 'cpg design (Table 4 secondary gait, parents bound and trot): 100 random balanced sets (seed
+        0), |strengths| <= 0.05, extra orbits 1x, 76 kept its relations; Nelder-Mead (300 evaluations)
+        from 1; cycle: period 8.552, phi 0.1999, largest Floquet multiplier 0.8025, Table 4 relations
+        within 3.8e-08 cycle on all cells, A_2 0.9651, waveform difference 0.0567; simulated 3000 time
+        units: seeded start reached it (error 0.0054 cycle), 5/5 perturbed starts'
+    rotary_gallop:
+      pattern: rotary_gallop
+      phi: 0.801
+      c: 0.941645
+      alpha: 0.040583
+      beta: -0.00393
+      gamma: 0.049621
+      delta: -0.003762
+      a: 0.751758
+      b: 0.2
+      extra_couplings:
+      - offset: 1
+        cross: true
+        x: -0.041742
+        y: -0.046644
+      source: cpg design --legs 4 --gait rotary_gallop --seed 0
+      note: 'cpg design (Table 4 secondary gait, parents bound and pace): 100 random balanced sets (seed
+        0), |strengths| <= 0.05, extra orbits 1x, 77 kept its relations; Nelder-Mead (300 evaluations)
+        from 1; cycle: period 7.009, phi 0.8010, largest Floquet multiplier 0.8362, Table 4 relations
+        within 5.0e-09 cycle on all cells, A_2 1.0216, waveform difference 0.0298; simulated 3000 time
+        units: seeded start reached it (error 0.0016 cycle), 5/5 perturbed starts'
+    canter:
+      pattern: canter+
+      phi: 0.263
+      c: 1.499734
+      alpha: -0.014651
+      beta: 0.049974
+      gamma: 0.043281
+      delta: -0.014663
+      a: 0.666224
+      b: 0.2
+      extra_couplings:
+      - offset: 2
+        cross: true
+        x: 0.029729
+        y: -0.003989
+      source: cpg design --legs 4 --gait canter --seed 0
+      note: 'cpg design (Table 4 secondary gait, parents jump+ and walk+): 100 random balanced sets (seed
+        0), |strengths| <= 0.05, extra orbits 2x, 91 kept its relations; Nelder-Mead (300 evaluations)
+        from 1; cycle: period 8.653, phi 0.2630, largest Floquet multiplier 0.8254, Table 4 relations
+        within 5.8e-08 cycle on all cells, A_2 0.9854, waveform difference 0.0169; simulated 3000 time
+        units: seeded start reached it (error 0.0005 cycle), 5/5 perturbed starts'
   6:
     tripod:
       pattern: tripod
