@@ -117,6 +117,8 @@ class PatternGenerator:
         else:
             src = self.shape
             theta = self.cycles[self.gait].phase_of(self.z)
+        old = self.network if self.gait != STAND else None
+        src_field = None
         if name == STAND:
             dst = stand_shape(self.equilibrium, src)
         else:
@@ -124,8 +126,11 @@ class PatternGenerator:
             self.network = self.networks[name]
             if self.gait == STAND and self.transition is None:
                 src = Shape(src.waveform, dst.phases.copy(), src.lo, src.hi, src.period)
+            if old is not None and old is not self.network and not np.array_equal(
+                    old.stand(), self.network.stand()):
+                src_field = old.rhs   # the stand moved: blend the fields (``Transition``)
         self.transition = Transition(src, dst, theta, self.transition_strides,
-                                     self.hold_strides, self.gain)
+                                     self.hold_strides, self.gain, src_field)
         self.gait = name
         return True
 
@@ -273,7 +278,7 @@ class PatternGenerator:
             dz = ref - self.z
             dz *= gain
             if self.gait != STAND:
-                dz += self.network.rhs(self.z)
+                dz += tr.field(self.z, self.network.rhs)
         return dz * self.model_rate()
 
     def ranges(self):

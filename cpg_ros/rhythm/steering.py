@@ -80,13 +80,20 @@ def sample_waveform(waveform, phases):
 class Transition:
     """A steered switch from shape ``src`` to shape ``dst``, starting at cell 1's reference
     phase ``theta`` (cycles): ``duration`` strides of steering at gain ``gain`` (ramped in
-    over its first fifth), then ``hold`` strides of release."""
+    over its first fifth), then ``hold`` strides of release.
 
-    def __init__(self, src, dst, theta, duration, hold, gain):
+    ``src_field``: the old gait's vector field, for a switch between networks whose stands
+    differ (a Table 4 gait's cells have their own a): then the field integrated moves from
+    the old network's to the new one's with the reference's weight, since the new field at
+    the old state is far from the old one (a step in every velocity at the switch); None:
+    the new network's field from the start (gaits that share the stand, Table 5's)."""
+
+    def __init__(self, src, dst, theta, duration, hold, gain, src_field=None):
         self.src, self.dst = src, dst
         self.theta = theta                     # cell 1's reference phase, cycles
         self.duration, self.hold = duration, hold
         self.gain = gain
+        self.src_field = src_field
         self.progress = 0.0                    # strides since the start
         self.delta = np.mod(dst.phases - src.phases + 0.5, 1.0) - 0.5  # in [-0.5, 0.5)
         self._both = None   # both waveforms side by side: one lookup for the two
@@ -143,6 +150,16 @@ class Transition:
         w = w[..., None]
         return a * (1.0 - w) + w * b
 
+    def field(self, z, rhs, weight=None):
+        """The networks' part of the steered field at ``z``: the new one's, ``rhs``, or the
+        blend with ``src_field`` at ``weight`` (default the switch's weight now)."""
+        if self.src_field is None:
+            return rhs(z)
+        w = self.weight() if weight is None else float(weight)
+        if w >= 1.0:
+            return rhs(z)
+        return (1.0 - w) * self.src_field(z) + w * rhs(z)
+
     def snapshot(self):
         """The shape the reference has now (to start another switch from mid-way)."""
         w = self.weight()
@@ -170,12 +187,14 @@ class Transition:
         refs = self.references(th0[:, None] + stage, ps).reshape(steps, 3, -1)
         gains = self.gains(ps)
         hs = [ds * self.period(p) for p in p0.tolist()]
+        blend = self.src_field
+        weights = smoothstep(ps / self.duration) if blend is not None else None
 
         def field(i, s, v):
             out = refs[i, s] - v
             out *= gains[i, s]
             if rhs is not None:
-                out += rhs(v)
+                out += self.field(v, rhs, None if blend is None else weights[i, s])
             return out
         z = rk4(field, z, hs, steps)
         self.progress, self.theta = float(p0[-1] + ds), float(th0[-1] + ds)
