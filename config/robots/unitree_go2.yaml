@@ -87,3 +87,9 @@ gaits:
   bound: {duty: 0.75, step_length: 0.2, swing_height: 0.05}
   pronk: {duty: 0.75, step_length: 0.2, swing_height: 0.05}
   jump: {duty: 0.75, step_length: 0.2, swing_height: 0.05}
+  # the Table 4 secondary gaits: the bound's shaping (the gallops are bounds with split
+  # pairs, the canter a jump with split pairs, paper §5.2), not tuned; with the default
+  # shaping (duty 0.7) the transverse gallop's fore feet touched down 21 % of the stride
+  transverse_gallop: {duty: 0.75, step_length: 0.2, swing_height: 0.05}
+  rotary_gallop: {duty: 0.75, step_length: 0.2, swing_height: 0.05}
+  canter: {duty: 0.75, step_length: 0.2, swing_height: 0.05}
