@@ -150,7 +150,8 @@ def test_library_holds_the_issue_5_gaits():
         waves = {f'wave_{j}' for j in range(1, legs // 2)}
         assert set(LIB.gaits(legs)) == waves | {'pronk', 'pace'}, legs
     assert set(LIB.gaits(40)) == {'wave_2', 'wave_3', 'wave_4'}
-    assert list(LIB.gaits(4)) == ['pronk', 'pace', 'bound', 'trot', 'jump', 'walk']
+    table_5 = [n for n, g in LIB.gaits(4).items() if g.source == 'Table 5']
+    assert table_5 == ['pronk', 'pace', 'bound', 'trot', 'jump', 'walk']
     assert LIB.get(4, 'walk').c == 0.44 and LIB.get(4, 'walk').beta == 0.0102   # Table 5
 
 
@@ -213,7 +214,8 @@ def _waves_along_leg_cells(phases, n_pairs):
     return n_pairs * step, spread
 
 
-WAVES = [(legs, name) for legs, name in DESIGNED + [(4, g) for g in LIB.gaits(4)]
+TABLE_5 = [(4, n) for n, g in LIB.gaits(4).items() if g.source == 'Table 5']
+WAVES = [(legs, name) for legs, name in DESIGNED + TABLE_5
          if LIB.get(legs, name).pattern.j > 0]
 
 

@@ -33,6 +33,12 @@ LEGS = ['left_hind', 'right_hind', 'left_fore', 'right_fore']
 
 @pytest.fixture(scope='module')
 def run():
+    return drive(SEQUENCE)
+
+
+def drive(sequence):
+    """cpg_node (in its default walk, then) switched through ``sequence`` with its
+    services, DWELL seconds each, cpg_monitor watching: what was recorded."""
     rclpy.init()
     lib = load_library()
     node = cpg_node.CpgNode(parameter_overrides=[
@@ -64,7 +70,7 @@ def run():
 
     mon.pub_gait.publish = named
     clients = {g: probe.create_client(Trigger, f'/cpg_node/set_gait/{g}')
-               for g in set(SEQUENCE)}
+               for g in set(sequence)}
 
     def spin(seconds):
         end = time.monotonic() + seconds
@@ -80,7 +86,7 @@ def run():
             ex.spin_once(timeout_sec=0.01)
         assert node.active
         spin(DWELL)  # the default walk
-        for g in SEQUENCE:
+        for g in sequence:
             cl = clients[g]
             deadline = time.monotonic() + 5
             while not cl.service_is_ready() and time.monotonic() < deadline:

@@ -18,7 +18,7 @@ from cpg_ros.analysis.switch_metrics import run_switch
 LIB = load_library()
 GAITS = LIB.gaits(4)
 CYCLES = {name: compute(g.network(), g.pattern) for name, g in GAITS.items()}
-NAMES = list(GAITS)
+NAMES = [n for n, g in GAITS.items() if g.source == 'Table 5']   # secondary: their file
 
 
 def engine(gait='walk', **kw):

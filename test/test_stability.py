@@ -49,6 +49,8 @@ def test_each_table_5_set_makes_its_mode_lead():
     """Measured fact: at every Table 5 set the intended mode grows fastest at the stand."""
     lib = load_library()
     for name, gait in lib.gaits(4).items():
+        if gait.source != 'Table 5':   # the secondary gaits are no modes of the stand
+            continue
         ms = modes(gait.network())
         assert ms[0].pattern == gait.pattern, (name, ms[0].pattern.name)
         assert ms[0].growth_rate > 0 and ms[0].frequency > 0
