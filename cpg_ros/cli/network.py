@@ -4,6 +4,7 @@ set)."""
 
 import argparse
 import json
+from fractions import Fraction
 
 import numpy as np
 
@@ -11,7 +12,7 @@ from cpg_ros.cli.args import CliError, add_common, gait_library, number, positiv
 from cpg_ros.model import gaits as gait_mod
 from cpg_ros.model.stability import modes
 from cpg_ros.model.symmetry import (SecondaryPattern, circular_distance, format_fraction,
-                                    primary_patterns)
+                                    primary_patterns, secondary_patterns)
 
 
 _count = number(int, 0)
@@ -64,9 +65,27 @@ def cmd_gaits(args):
         have = ', '.join(by_pattern.get(pat.name, [])) or '-'
         print(f'  U{pat.j},{pat.k} {pat.name:<16} waves {format_fraction(pat.waves):>4}  '
               f'gaits: {have:<12} cells top->bottom: {grid}')
+    sec = secondary_patterns(n)
+    if sec:
+        print('Secondary gaits of Table 4 (two waveforms, x_2 at free phase phi; phases of '
+              'legs LH RH LF RF):')
+        for pat in sec:
+            legs = '  '.join(_relation(o, u) for o, u in zip(pat.offsets[:4], pat.uses[:4]))
+            have = ', '.join(f'{name} (phi {g.pattern.phi:g})' for name, g in stored.items()
+                             if g.pattern.name == pat.name) or '-'
+            print(f'  {pat.name:<18} H {pat.h:<18} K {pat.k:<18} twist {pat.twist:<3} '
+                  f'{legs:<40} gaits: {have}')
     print(f'Gaits with parameters for {args.legs} legs in {lib.path}: '
           + ', '.join(lib.names(args.legs)))
     return 0
+
+
+def _relation(offset, uses):
+    """A leg's phase in a secondary gait, as text: 0, phi, 1/2, phi+1/4, ..."""
+    off = format_fraction(Fraction(float(offset)).limit_denominator(4))
+    if not uses:
+        return off
+    return 'phi' if off == '0' else f'phi+{off}'
 
 
 def cmd_simulate(args):
