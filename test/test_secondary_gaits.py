@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from cpg_ros.analysis.design import secondary as sec
 from cpg_ros.analysis.gait_recognition import GaitRecognizer
 from cpg_ros.analysis.switch_metrics import run_switch
 from cpg_ros.model import floquet
@@ -55,6 +56,28 @@ def test_parents_are_the_primaries_at_phi_0_and_half():
     assert parents == {'rotary_gallop': ('bound', 'pace'),
                        'transverse_gallop': ('bound', 'trot'),
                        'canter+': ('jump+', 'walk+'), 'canter-': ('jump-', 'walk-')}
+
+
+@pytest.mark.parametrize('name', ['transverse_gallop', 'rotary_gallop', 'canter+'])
+def test_balance_makes_the_parents_blocks_equal(name):
+    """The search's balanced sets: at the stand the two parents' blocks of the
+    linearisation (model.stability.block, Table 6's for eq. 15) are the same matrix."""
+    from cpg_ros.model.stability import block
+    pat = SECONDARY_PATTERNS[name]
+    extra = sec.DEFAULT_EXTRA[name]
+    rng = np.random.default_rng(2)
+    v = rng.uniform(-0.05, 0.05, (5, 6 + 2 * len(extra)))
+    v[:, 0], v[:, 1] = rng.uniform(0.6, 1.2, 5), rng.uniform(0.2, 0.6, 5)
+    for row in sec.balance(pat, v, extra):
+        net = sec.params_of(row, extra, digits=12).network_for(2)
+        p0, p1 = pat.parents
+        b0, b1 = block(net, p0.j, p0.k), block(net, p1.j, p1.k)
+        if p0.sign < 0:    # the '-' variants' blocks are the conjugates of block j's
+            b0, b1 = np.conj(b0), np.conj(b1)
+        assert np.allclose(b0, b1, atol=1e-9), name
+    p0, p1 = pat.parents
+    unbalanced = sec.params_of(v[0], extra).network_for(2)     # before the balance
+    assert not np.allclose(block(unbalanced, p0.j, p0.k), block(unbalanced, p1.j, p1.k))
 
 
 def test_the_library_has_the_gallops_and_the_canter():

@@ -7,8 +7,10 @@ frequency of ``frequencies`` with that speed commanded (the output stage sets th
 within the legs' reach), and the point kept is the run that did not fall and moved faster
 than the gait's last point, with the lowest cost of transport (so each gait runs at its own
 cheapest stride frequency, as an animal picks its own). A gait's top speed is its last
-point: at the next speed every run fell or none gained speed. Runs go to ``workers``
-processes (``concurrent.futures``), one speed of every gait still going at a time.
+point: at the next speed every run fell or none gained speed. A gait without a point yet
+goes on to the next speed (a gait may not go as slowly as 0.1 m/s), until ``patience``
+speeds in a row gave none. Runs go to ``workers`` processes (``concurrent.futures``), one
+speed of every gait still going at a time.
 
 ``joint_damping`` replaces the profile's joint damping (N m s/rad) for the whole sweep (the
 Go2's is 0.1 in its profile, about 2 on the real robot). The result is a cost-table
@@ -23,6 +25,7 @@ START, STEP = 0.1, 0.1               # m/s
 TOP = 3.0                            # m/s: no command beyond this
 SECONDS = 8.0                        # per run; the first (3 + 1) / f s are not measured
 GAIN = 0.01                          # m/s: a point must be this much faster than the last
+PATIENCE = 3                         # speeds without a point before a gait's first one
 
 
 def load(robot, joint_damping=None):
@@ -66,10 +69,16 @@ def _best(runs, last_speed):
     return min(ok, key=lambda r: r['cot'], default=None)
 
 
+def _why(runs):
+    fell = sum(r['fell'] for r in runs)
+    return f'{fell}/{len(runs)} fell, fastest {max(r["speed"] for r in runs):.3f} m/s'
+
+
 def sweep(robot, gaits, joint_damping=None, seconds=SECONDS, frequencies=FREQUENCIES,
-          start=START, step=STEP, top=TOP, workers=2, gaits_file=None, log=None):
+          start=START, step=STEP, top=TOP, workers=2, gaits_file=None, patience=PATIENCE,
+          log=None):
     """{gait: {'points': [run dicts kept], 'top_speed': m/s, 'runs': every run}}."""
-    out = {g: {'points': [], 'top_speed': 0.0, 'runs': []} for g in gaits}
+    out = {g: {'points': [], 'top_speed': 0.0, 'runs': [], 'misses': 0} for g in gaits}
     going = list(gaits)
     v = start
     with concurrent.futures.ProcessPoolExecutor(max_workers=workers) as pool:
@@ -83,10 +92,13 @@ def sweep(robot, gaits, joint_damping=None, seconds=SECONDS, frequencies=FREQUEN
                 last = out[g]['points'][-1]['speed'] if out[g]['points'] else 0.0
                 best = _best(runs, last)
                 if best is None:
-                    going.remove(g)
+                    out[g]['misses'] += 1
+                    waiting = not out[g]['points'] and out[g]['misses'] < patience
+                    if not waiting:
+                        going.remove(g)
                     if log:
-                        log(f'{g}: top {last:.3f} m/s (at {v:.2f} m/s commanded every run '
-                            'fell or none gained speed)')
+                        log(f'{g} {v:.2f} m/s commanded: no point ({_why(runs)})' + (
+                            '' if waiting else f'; top {last:.3f} m/s'))
                     continue
                 out[g]['points'].append(best)
                 out[g]['top_speed'] = best['speed']
@@ -101,7 +113,7 @@ def table_document(robot, result, conditions, source):
     """The cost-table document (``body.gait_choice``) of a sweep."""
     gaits = {}
     for g, res in result.items():
-        if not res['points']:
+        if not res['points']:       # it went at no speed: no curve (the markdown says so)
             continue
         gaits[g] = {'top_speed': round(res['top_speed'], 4), 'points': [
             {'speed': round(p['speed'], 4), 'cot': round(p['cot'], 4),

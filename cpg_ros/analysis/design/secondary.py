@@ -118,13 +118,6 @@ def params_of(v, extra_terms, digits=6):
     return ParameterSet(v[0], v[2], v[3], v[4], v[5], extra, a=v[1])
 
 
-def vector_of(params):
-    v = [params.c, params.a, params.alpha, params.beta, params.gamma, params.delta]
-    for t in params.extra_couplings:
-        v += list(t.strength)
-    return np.array(v, dtype=float)
-
-
 @dataclass
 class CycleFit:
     """A secondary cycle found by Newton's method, and how well it is the target."""
