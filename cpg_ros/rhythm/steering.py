@@ -10,7 +10,10 @@ state on the new gait's limit cycle. The published values are those of the integ
 network.
 
 A ``Shape`` is what a reference is made of (a gait's limit cycle, the stand, or a switch
-caught half-way); a ``Transition`` is one switch, and ``Transition.integrate`` its RK4.
+caught half-way); a ``Transition`` is one switch, and ``Transition.integrate`` its RK4. The
+cells of a primary gait follow one waveform (cell 1's, shifted by each cell's phase); those
+of a secondary gait (Table 4) two, so its shape holds every cell's own waveform
+(``LimitCycle.cell_waveforms``), and a blend with it is made per cell.
 """
 
 from dataclasses import dataclass
@@ -24,7 +27,8 @@ from cpg_ros.rhythm.ramp import smoothstep
 @dataclass
 class Shape:
     """What a steering reference is made of: cell 1's waveform over one cycle (samples, dim),
-    every cell's phase, the variable ranges and the period."""
+    or every cell's (samples, dim, cells) where they differ, every cell's phase, the
+    variable ranges and the period."""
 
     waveform: np.ndarray
     phases: np.ndarray
@@ -34,8 +38,15 @@ class Shape:
 
 
 def cycle_shape(cycle):
-    return Shape(cycle.waveform(), cycle.phases.copy(), cycle.lo.copy(), cycle.hi.copy(),
-                 cycle.period)
+    wave = cycle.cell_waveforms() if cycle.two_waveforms else cycle.waveform()
+    return Shape(wave, cycle.phases.copy(), cycle.lo.copy(), cycle.hi.copy(), cycle.period)
+
+
+def per_cell(waveform, cells):
+    """A waveform as every cell's, (samples, dim, cells) (a view where it is one for all)."""
+    if waveform.ndim == 3:
+        return waveform
+    return np.broadcast_to(waveform[:, :, None], waveform.shape + (cells,))
 
 
 def stand_shape(equilibrium, like):
@@ -47,8 +58,8 @@ def stand_shape(equilibrium, like):
 
 
 def sample_waveform(waveform, phases):
-    """waveform (samples, dim) at ``phases`` (..., cells) -> (..., dim, cells), linearly
-    interpolated."""
+    """waveform (samples, dim), or every cell's (samples, dim, cells), at ``phases`` (...,
+    cells) -> (..., dim, cells), linearly interpolated."""
     samples = waveform.shape[0]
     pos = np.mod(phases, 1.0) * samples
     i0 = pos.astype(np.intp)
@@ -56,6 +67,11 @@ def sample_waveform(waveform, phases):
     i0 %= samples
     i1 = i0 + 1
     i1 %= samples
+    if waveform.ndim == 3:    # cell m's own waveform: entry [i, :, m]
+        cells = np.arange(waveform.shape[2])
+        out = waveform[i0, :, cells] * (1.0 - frac)
+        out += waveform[i1, :, cells] * frac
+        return np.swapaxes(out, -1, -2)
     out = waveform[i0] * (1.0 - frac)
     out += waveform[i1] * frac
     return np.swapaxes(out, -1, -2)
@@ -64,18 +80,29 @@ def sample_waveform(waveform, phases):
 class Transition:
     """A steered switch from shape ``src`` to shape ``dst``, starting at cell 1's reference
     phase ``theta`` (cycles): ``duration`` strides of steering at gain ``gain`` (ramped in
-    over its first fifth), then ``hold`` strides of release."""
+    over its first fifth), then ``hold`` strides of release.
 
-    def __init__(self, src, dst, theta, duration, hold, gain):
+    ``src_field``: the old gait's vector field, for a switch between networks whose stands
+    differ (a Table 4 gait's cells have their own a): then the field integrated moves from
+    the old network's to the new one's with the reference's weight, since the new field at
+    the old state is far from the old one (a step in every velocity at the switch); None:
+    the new network's field from the start (gaits that share the stand, Table 5's)."""
+
+    def __init__(self, src, dst, theta, duration, hold, gain, src_field=None):
         self.src, self.dst = src, dst
         self.theta = theta                     # cell 1's reference phase, cycles
         self.duration, self.hold = duration, hold
         self.gain = gain
+        self.src_field = src_field
         self.progress = 0.0                    # strides since the start
         self.delta = np.mod(dst.phases - src.phases + 0.5, 1.0) - 0.5  # in [-0.5, 0.5)
         self._both = None   # both waveforms side by side: one lookup for the two
-        if src.waveform.shape[0] == dst.waveform.shape[0]:
-            self._both = np.concatenate([src.waveform, dst.waveform], axis=1)
+        a, b = src.waveform, dst.waveform
+        if a.shape[0] == b.shape[0]:
+            if a.ndim == 3 or b.ndim == 3:
+                cells = src.phases.size
+                a, b = per_cell(a, cells), per_cell(b, cells)
+            self._both = np.concatenate([a, b], axis=1)
 
     @property
     def length(self):
@@ -123,10 +150,24 @@ class Transition:
         w = w[..., None]
         return a * (1.0 - w) + w * b
 
+    def field(self, z, rhs, weight=None):
+        """The networks' part of the steered field at ``z``: the new one's, ``rhs``, or the
+        blend with ``src_field`` at ``weight`` (default the switch's weight now)."""
+        if self.src_field is None:
+            return rhs(z)
+        w = self.weight() if weight is None else float(weight)
+        if w >= 1.0:
+            return rhs(z)
+        return (1.0 - w) * self.src_field(z) + w * rhs(z)
+
     def snapshot(self):
         """The shape the reference has now (to start another switch from mid-way)."""
         w = self.weight()
-        wave = (1.0 - w) * self.src.waveform + w * self.dst.waveform
+        a, b = self.src.waveform, self.dst.waveform
+        if a.ndim == 3 or b.ndim == 3:
+            cells = self.src.phases.size
+            a, b = per_cell(a, cells), per_cell(b, cells)
+        wave = (1.0 - w) * a + w * b
         lo, hi = self.ranges()
         return Shape(wave, np.mod(self.src.phases + w * self.delta, 1.0), lo, hi,
                      self.period())
@@ -146,12 +187,14 @@ class Transition:
         refs = self.references(th0[:, None] + stage, ps).reshape(steps, 3, -1)
         gains = self.gains(ps)
         hs = [ds * self.period(p) for p in p0.tolist()]
+        blend = self.src_field
+        weights = smoothstep(ps / self.duration) if blend is not None else None
 
         def field(i, s, v):
             out = refs[i, s] - v
             out *= gains[i, s]
             if rhs is not None:
-                out += rhs(v)
+                out += self.field(v, rhs, None if blend is None else weights[i, s])
             return out
         z = rk4(field, z, hs, steps)
         self.progress, self.theta = float(p0[-1] + ds), float(th0[-1] + ds)
