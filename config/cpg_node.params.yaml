@@ -8,7 +8,7 @@
     robot_overlay: ''           # with a URDF: what it cannot know (cpg profile --help)
     robot_description_timeout: 10.0   # s, 0.1..600: wait for the robot_description topic
     legs: 4                     # even, 2..200, read-only (with a robot: the profile's)
-    gait: walk                  # a gait of the library for `legs`, or stand
+    gait: walk                  # a gait of the library for `legs`, stand, or auto (robot)
     gaits_file: ''              # empty: the package's config/gaits.yaml; read-only
     rate_hz: 200.0              # 1..2000
     stride_frequency_hz: 1.0    # 0.05..10

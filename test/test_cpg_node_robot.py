@@ -392,3 +392,44 @@ def test_compensated_setpoints_are_the_path_plus_the_torque_it_needs_over_kp():
     t = loco.run(0.005, 400).targets
     sent, path = t.commanded()[0], t.flat()[0]
     assert np.max(np.abs(sent - path)) > 0.05            # the stance load alone: ~0.1 rad
+
+
+@pytest.mark.parametrize('rig', [{'gait': 'auto'}], indirect=True)
+def test_auto_chooses_the_gait_from_the_commanded_speed(rig):
+    """gait:=auto on the Go2, which has no cost table: the Froude rule with its hip height
+    0.28 m (walk below sqrt(0.35 g h) = 0.98 m/s, body/gait_choice.py). Slow, it walks; at
+    1.2 m/s (Fr 0.52) it trots within two strides; ~/gait says 'auto: <gait>' and the
+    diagnostics why; setting a gait ends auto, ~/set_gait/auto takes it up again."""
+    from std_msgs.msg import String
+    from cpg_ros.ros.qos import LATCHED
+    said = rig.collect(String, rig.ns + '/gait', LATCHED)
+    pub = rig.probe.create_publisher(Twist, rig.space + '/cmd_vel', 10)
+    assert rig.spin_until(lambda: said and said[-1].data == 'auto: walk', 30.0)
+    assert rig.node.get_parameter('gait').value == 'auto'
+    fast = Twist()
+    fast.linear.x = 1.2
+
+    def command_until(cond, seconds):
+        for _ in range(int(seconds * 20)):
+            pub.publish(fast)
+            rig.spin_for(0.05)
+            if cond():
+                return True
+        return False
+    assert command_until(lambda: said[-1].data == 'auto: trot', 2.0 / FREQ + 1.0)
+    assert rig.node.gaits.running == 'trot'
+    why = status_of(rig.node)['gait_choice']
+    assert why.startswith('auto: trot at 1.20 m/s: Froude number 0.52'), why
+    rig.node.set_parameters([Parameter('gait', value='pace')])
+    assert command_until(lambda: said[-1].data == 'pace', 2.0)
+    assert 'gait_choice' not in status_of(rig.node)
+    answer = rig.call(Trigger, rig.ns + '/set_gait/auto')
+    assert answer.success and answer.message == 'pace -> auto: trot', answer.message
+    assert command_until(lambda: said[-1].data == 'auto: trot', 2.0)
+    assert rig.node.get_parameter('gait').value == 'auto'
+
+
+def test_auto_without_a_robot_is_refused():
+    with pytest.raises(ConfigError, match="gait 'auto' needs a robot profile"):
+        CpgNode(node_name='cpg_auto_robotless',
+                parameter_overrides=[Parameter('gait', value='auto')])

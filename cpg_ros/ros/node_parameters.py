@@ -16,6 +16,7 @@ from cpg_ros.model.legs import MAX_LEGS, MIN_LEGS, leg_names as default_leg_name
 from cpg_ros.ros.controller_outputs import OUTPUTS, command_index
 from cpg_ros.ros.parameters import ConfigError, Spec, declare
 from cpg_ros.ros.robot_io import robot_specs
+from cpg_ros.scheduling.auto_gait import AUTO, AutoGait
 
 DEFAULT_GAIT = {4: 'walk', 6: 'tripod'}
 ANGLE = 3.14159
@@ -52,12 +53,19 @@ def legs_spec(default):
                 step=2)
 
 
-def node_specs(legs, gait_names, default, profile=None):
-    """The parameters that depend on the leg count, the library and the robot."""
+def node_specs(legs, gait_names, default, profile=None, auto=False):
+    """The parameters that depend on the leg count, the library and the robot; ``auto``:
+    whether ``gait:=auto`` can choose for this robot."""
+    choices = gait_names + [AUTO] if auto else gait_names
+
     def gait_check(value):
-        if value not in gait_names:
+        if value == AUTO and not auto:
+            return (f'gait {AUTO!r} needs a robot profile whose cost table or leg length '
+                    'can choose among walk, trot and a gallop' + (
+                        '' if profile is not None else ' (no robot parameter)'))
+        if value not in choices:
             return (f'gait {value!r} is not available for {legs} legs '
-                    f'(available: {", ".join(gait_names)})')
+                    f'(available: {", ".join(choices)})')
         return ''
 
     def names_check(names):
@@ -73,8 +81,9 @@ def node_specs(legs, gait_names, default, profile=None):
         return ''
     names = profile.body.leg_names() if profile is not None else default_leg_names(legs)
     specs = [
-        Spec('gait', default, 'active gait; setting it switches like ~/set_gait/<gait>',
-             constraints='one of: ' + ', '.join(gait_names), check=gait_check),
+        Spec('gait', default, 'active gait; setting it switches like ~/set_gait/<gait>; '
+             'auto (with a robot): chosen from the commanded speed',
+             constraints='one of: ' + ', '.join(choices), check=gait_check),
         Spec('rate_hz', 200.0, 'publishing rate, Hz', 1.0, 2000.0),
         Spec('stride_frequency_hz', 1.0, 'strides per second, whatever the gait', 0.05, 10.0),
         Spec('leg_names', names, 'leg names in leg order (pairs from the rear, left then '
@@ -144,12 +153,13 @@ class NodeConfig:
     values: dict
     joints: list
     command: tuple
+    auto: bool = False            # gait:=auto can choose for this robot
 
     @property
     def start(self):
         """The gait whose limit cycle comes first."""
         gait = self.values['gait']
-        return gait if gait != STAND else self.default
+        return gait if gait not in (STAND, AUTO) else self.default
 
 
 def configure(node):
@@ -178,7 +188,8 @@ def configure(node):
     jobs, designed = gait_jobs(library, legs)
     gait_names = [job.name for job in jobs] + [STAND]
     default = jobs[0].name if designed else default_gait(library, legs)
-    specs = BASE + [legs_param] + node_specs(legs, gait_names, default, profile)
+    auto = profile is not None and AutoGait.for_profile(profile, gait_names) is not None
+    specs = BASE + [legs_param] + node_specs(legs, gait_names, default, profile, auto)
     values = dict(base, legs=legs, **declare(node, specs[len(BASE) + 1:]))
     joints = ([[j.name for j in leg.joints] for leg in profile.body.legs] if profile else
               [[f'{leg}_hip', f'{leg}_knee'] for leg in values['leg_names']])
@@ -186,4 +197,4 @@ def configure(node):
     if why:
         raise ConfigError(why)
     return NodeConfig(profile, legs, library, jobs, designed, gait_names, default, specs,
-                      values, joints, command)
+                      values, joints, command, auto)

@@ -1,0 +1,96 @@
+"""``gait:=auto``: the node's gait chosen from the commanded speed, free of ROS.
+
+``AutoGait`` holds a ``body.gait_choice.GaitChooser`` (the robot's cost table, else the
+Froude-number rule) and is stepped by the node with the commanded forward speed and the
+time since the last step. When the chooser changes its gait (after its hysteresis), the
+node's gait controller is asked to switch (the steered switch of any other change). With a
+cost table the stride frequency follows too: that of the table's measured point of the
+gait nearest the commanded speed (the frequency the sweep found cheapest there), so that
+cmd_vel sets the stride frequency and the step together. ``why`` says the reason of the
+choice for the diagnostics.
+"""
+
+from cpg_ros.body.gait_choice import (GaitChooser, froude, leg_length, load_cost_table)
+
+AUTO = 'auto'            # the gait parameter's value
+FREQUENCY_STEP = 0.05    # relative: a smaller change of the stride frequency is not made
+
+
+class AutoGait:
+    """``chooser``: a ``GaitChooser``; ``request(gait)``: switch the node to ``gait``;
+    ``set_frequency(hz)``: the stride frequency (None: the table has none to give)."""
+
+    def __init__(self, chooser, request, set_frequency=None):
+        self.chooser, self.request, self.set_frequency = chooser, request, set_frequency
+        self.on = False
+        self.speed = 0.0
+
+    @classmethod
+    def for_profile(cls, profile, gait_names, request=None, set_frequency=None):
+        """The chooser of ``profile`` among ``gait_names``: its cost table if it has one,
+        else the Froude rule (which needs walk, trot and a gallop among them); None if
+        neither can choose."""
+        table = load_cost_table(profile.name)
+        try:
+            if table is not None:
+                chooser = GaitChooser(table, gaits=gait_names)
+            else:
+                chooser = GaitChooser(leg_length=leg_length(profile), gaits=gait_names)
+        except ValueError:
+            return None
+        return cls(chooser, request, set_frequency if table is not None else None)
+
+    @property
+    def gait(self):
+        return self.chooser.current
+
+    def enable(self, running):
+        """Auto from now on, the chooser starting from the gait ``running``: the gait it
+        prefers at the last commanded speed is taken after its hysteresis, as always."""
+        self.on = True
+        if running in self.chooser.gaits:
+            self.chooser.current = running
+        else:
+            self.chooser.current = self.chooser.preferred(self.speed)
+            self.request(self.chooser.current)
+        self.chooser.candidate, self.chooser.pending = None, 0.0
+        self._frequency()
+
+    def disable(self):
+        self.on = False
+
+    def step(self, speed, seconds, stride_frequency):
+        """``speed``: the commanded forward speed (m/s); ``seconds`` since the last step at
+        ``stride_frequency`` strides/s."""
+        self.speed = abs(float(speed))
+        if not self.on:
+            return
+        before = self.chooser.current
+        gait = self.chooser.update(self.speed, seconds * stride_frequency)
+        if gait != before:
+            self.request(gait)
+        self._frequency()
+
+    def _frequency(self):
+        if self.set_frequency is None or self.chooser.table is None:
+            return
+        curve = self.chooser.table.curves.get(self.chooser.current)
+        if curve is None or not curve.points:
+            return
+        self.set_frequency(curve.nearest(self.speed).stride_frequency, FREQUENCY_STEP)
+
+    def why(self):
+        """The reason of the current choice, for the diagnostics."""
+        c, v = self.chooser, self.speed
+        if c.table is not None:
+            costs = ', '.join(f'{g} {c.table.cost(g, v):.2f}' for g in c.gaits
+                              if c.table.cost(g, v) < float('inf'))
+            text = (f'{c.current} at {v:.2f} m/s: cost of transport {costs or "none"} '
+                    f'({c.table.path})')
+        else:
+            text = (f'{c.current} at {v:.2f} m/s: Froude number {froude(v, c.leg):.2f} '
+                    f'(walk below {c.thresholds[0]:g}, trot below {c.thresholds[1]:g}; leg '
+                    f'{c.leg:.3f} m; no cost table)')
+        if c.candidate is not None:
+            text += f'; {c.candidate} after {c.hold - c.pending:.2f} more strides'
+        return text

@@ -1,0 +1,86 @@
+"""gait:=auto without ROS (cpg_ros.scheduling.auto_gait): the switches it asks for, the
+stride frequency it takes from a cost table, and the reasons it gives."""
+
+import math
+
+from cpg_ros.body.gait_choice import (CostCurve, CostPoint, CostTable, GaitChooser,
+                                      leg_length)
+from cpg_ros.body.robot_profile import load_profile
+from cpg_ros.scheduling.auto_gait import AutoGait
+
+# the Go2's hip height is 0.28 m (its profile's stance): the Froude rule's walk-trot
+# speed sqrt(0.35 g h) = 0.980 m/s, trot-gallop sqrt(2.5 g h) = 2.620 m/s
+WALK_TROT = math.sqrt(0.35 * 9.81 * 0.28)
+
+
+def table():
+    """Walk cheaper below 0.5 m/s (made at 1.2 strides/s), trot above (2.4 strides/s)."""
+    def pts(freq, cots):
+        return tuple(CostPoint(v, c, freq, v, '') for v, c in cots)
+    return CostTable('t', {
+        'walk': CostCurve('walk', pts(1.2, [(0.2, 1.0), (0.4, 1.0), (0.6, 2.0)]), 0.6),
+        'trot': CostCurve('trot', pts(2.4, [(0.2, 2.0), (0.4, 1.5), (0.6, 1.0), (1.0, 1.0)]),
+                          1.0)})
+
+
+class Recorder:
+    def __init__(self):
+        self.requests, self.frequencies = [], []
+
+    def request(self, gait):
+        self.requests.append(gait)
+
+    def frequency(self, hz, step):
+        self.frequencies.append(hz)
+
+
+def test_the_froude_rule_on_the_go2_switches_after_a_stride_past_the_margin():
+    rec = Recorder()
+    chooser = GaitChooser(leg_length=leg_length(load_profile('unitree_go2')),
+                          gaits=['walk', 'trot', 'pace', 'transverse_gallop', 'stand'])
+    auto = AutoGait(chooser, rec.request, None)
+    auto.enable('walk')
+    assert rec.requests == [] and auto.gait == 'walk'
+    # past the walk-trot speed but within the margin (Fr x 1.1): no switch, ever
+    for _ in range(50):
+        auto.step(WALK_TROT * 1.02, 0.1, 2.0)
+    assert rec.requests == []
+    # past it by the margin: after one whole stride (0.5 s at 2 strides/s), not before
+    for _ in range(4):
+        auto.step(WALK_TROT * 1.1, 0.1, 2.0)
+    assert rec.requests == []
+    auto.step(WALK_TROT * 1.1, 0.1, 2.0)
+    assert rec.requests == ['trot'] and auto.gait == 'trot'
+    assert 'Froude number' in auto.why() and 'no cost table' in auto.why()
+    assert rec.frequencies == []       # the rule has no stride frequency to give
+
+
+def test_a_cost_table_sets_the_gait_and_its_stride_frequency():
+    rec = Recorder()
+    auto = AutoGait(GaitChooser(table(), hold_strides=1.0), rec.request, rec.frequency)
+    auto.enable('walk')
+    assert rec.frequencies == [1.2]
+    for _ in range(10):                # 0.8 m/s: trot costs 1.0, walk beyond its top
+        auto.step(0.8, 0.1, 1.2)
+    assert rec.requests == ['trot']
+    assert rec.frequencies[-1] == 2.4
+    assert 'cost of transport' in auto.why() and 'trot 1.00' in auto.why()
+    # back to 0.2 m/s: walk 1.0 against trot 2.0
+    for _ in range(10):
+        auto.step(0.2, 0.1, 2.4)
+    assert rec.requests == ['trot', 'walk'] and rec.frequencies[-1] == 1.2
+
+
+def test_off_it_asks_for_nothing_and_on_it_starts_from_the_running_gait():
+    rec = Recorder()
+    auto = AutoGait(GaitChooser(table()), rec.request, rec.frequency)
+    for _ in range(20):
+        auto.step(0.9, 0.1, 2.0)
+    assert rec.requests == [] and not auto.on
+    auto.enable('pace')                # not a gait it chooses from: it takes its own
+    assert rec.requests == ['trot']    # the cheapest at the last speed, 0.9 m/s
+
+
+def test_without_walk_trot_and_a_gallop_the_rule_cannot_choose():
+    assert AutoGait.for_profile(load_profile('hexapod'), ['tripod', 'metachronal',
+                                                          'stand']) is None
