@@ -11,9 +11,15 @@ stride frequencies 1, 1.5, 2 and 2.5 strides/s with the speed commanded, the che
 kept (``cpg_ros.sim.cost_sweep``; the mechanical cost of transport sum |tau q_dot| /
 (m g v) over whole strides, ``sim/metrics.py``). Runs in parallel (``--workers``
 processes). ``--joint-damping`` replaces the profile's joint damping (N m s/rad) in the
-model; there is no joint-following compensation on this branch to switch. ``--table``
-draws an existing cost table (``cpg sim --cost-table --write``) without simulating.
-Prints a markdown table (for BENCHMARKS.md) and writes the PNG.
+model and in what the joint compensation is told. ``--table`` draws an existing cost table
+(``cpg sim --cost-table --write``) without simulating. Prints a markdown table (for
+BENCHMARKS.md) and writes the PNG.
+
+``--ramp TOP`` instead runs issue 19's acceptance ramp (``cpg_ros.sim.speed_ramp``): the
+command from 0.1 m/s to TOP and back over ``--ramp-seconds`` (60) with ``gait:=auto``
+(the robot's cost table, else the Froude rule), and prints the speed held per window, the
+gait changes each way, and the cost of transport at 0.2, 0.5 and 1.0 m/s beside the
+cheapest fixed gait's of the cost table.
 """
 
 import argparse
@@ -67,6 +73,29 @@ def picture(result, path, title, froude_marks=()):
     plt.close(fig)
 
 
+def ramp(profile, top, seconds):
+    from cpg_ros.sim.speed_ramp import ramp_run
+    table = load_cost_table(profile.name)
+    r = ramp_run(profile, 'auto', top=top, seconds=seconds, table=table)
+    how = table.path if table is not None else 'no cost table: the Froude rule'
+    print(f'# gait_speed --ramp {top:g}: {profile.name}, gait auto ({how}), 0.1 -> {top:g} '
+          f'-> 0.1 m/s over {seconds:g} s\n')
+    print('| t s | command m/s | measured m/s | ratio | gait |\n|---|---|---|---|---|')
+    for w in r.windows:
+        print(f"| {w['t']:.0f} | {w['command']:.3f} | {w['speed']:.3f} | {w['ratio']:.2f} | "
+              f"{w['gait']} |")
+    worst = r.worst_ratio(0.1)
+    print(f'\nfell: {"at %.1f s" % r.fell_at if r.fell else "no"}; gait changes up '
+          f'{r.changes_up}, down {r.changes_down}: {r.gaits_used}; windows within 15 %: '
+          f'{100 * r.within(0.15):.0f} %, worst ratio {worst["ratio"]:.2f} at '
+          f'{worst["command"]:.2f} m/s')
+    for v, (up, down) in r.cot.items():
+        best = table.cheapest(v) if table is not None else (None, float('nan'))
+        print(f'CoT at {v:g} m/s: up {up:.3f}, down {down:.3f}; cheapest fixed gait of the '
+              f'table: {best[0]} {best[1]:.3f}')
+    return 0
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument('--robot', default='unitree_go2')
@@ -77,8 +106,13 @@ def main(argv=None):
     p.add_argument('--png', default=None, help='default docs/gait_speed_<robot>.png')
     p.add_argument('--table', default=None, help='draw this cost table, no simulation')
     p.add_argument('--json', default=None, help='write every run as JSON')
+    p.add_argument('--ramp', type=float, default=None, metavar='TOP',
+                   help='the auto ramp from 0.1 m/s to TOP and back (no sweep)')
+    p.add_argument('--ramp-seconds', type=float, default=60.0)
     args = p.parse_args(argv)
     profile = load_profile(args.robot)
+    if args.ramp is not None:
+        return ramp(profile, args.ramp, args.ramp_seconds)
     if args.table:
         table = load_cost_table(args.table)
         result = from_table(table)

@@ -1,4 +1,4 @@
-"""gait:=auto without ROS (cpg_ros.scheduling.auto_gait): the switches it asks for, the
+"""gait:=auto without ROS (cpg_ros.body.auto_gait): the switches it asks for, the
 stride frequency it takes from a cost table, and the reasons it gives."""
 
 import math
@@ -6,7 +6,7 @@ import math
 from cpg_ros.body.gait_choice import (CostCurve, CostPoint, CostTable, GaitChooser,
                                       leg_length)
 from cpg_ros.body.robot_profile import load_profile
-from cpg_ros.scheduling.auto_gait import AutoGait
+from cpg_ros.body.auto_gait import AutoGait
 
 # the Go2's hip height is 0.28 m (its profile's stance): the Froude rule's walk-trot
 # speed sqrt(0.35 g h) = 0.980 m/s, trot-gallop sqrt(2.5 g h) = 2.620 m/s

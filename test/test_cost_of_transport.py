@@ -34,7 +34,7 @@ def integrate_by_hand(gait):
     energy, x0, i = 0.0, None, 0
     while i < steps:
         n = min(12, steps - i)
-        q_t, qd_t = loco.run(world.dt, n).targets.flat()
+        q_t, qd_t = loco.run(world.dt, n).targets.commanded()   # what the PD is sent
         for k in range(n):
             world.step(q_t[k], qd_t[k])
             j = i + k + 1

@@ -22,7 +22,7 @@ from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
 
 from cpg_ros.cycles.cycle_supply import CycleJob, CycleSupply, first
 from cpg_ros.rhythm.setpoints import FIELDS
-from cpg_ros.scheduling.auto_gait import AUTO, AutoGait
+from cpg_ros.body.auto_gait import AUTO, AutoGait
 from cpg_ros.scheduling.deferred import Deferred, warm_logging
 from cpg_ros.scheduling.gait_control import GaitController
 from cpg_ros.scheduling.lookahead import Lookahead

@@ -7,7 +7,7 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
 from cpg_ros.ros.qos import LATCHED
-from cpg_ros.scheduling.auto_gait import AUTO
+from cpg_ros.body.auto_gait import AUTO
 
 
 class GaitInterface:

@@ -16,7 +16,7 @@ from cpg_ros.model.legs import MAX_LEGS, MIN_LEGS, leg_names as default_leg_name
 from cpg_ros.ros.controller_outputs import OUTPUTS, command_index
 from cpg_ros.ros.parameters import ConfigError, Spec, declare
 from cpg_ros.ros.robot_io import robot_specs
-from cpg_ros.scheduling.auto_gait import AUTO, AutoGait
+from cpg_ros.body.auto_gait import AUTO, AutoGait
 
 DEFAULT_GAIT = {4: 'walk', 6: 'tripod'}
 ANGLE = 3.14159

@@ -173,7 +173,7 @@ class Run:
     unreachable: int
 
 
-class _Path:
+class Path:
     """The trunk's path up to step ``done``, seen along the initial heading."""
 
     def __init__(self, trace, done, dt):
@@ -240,7 +240,7 @@ def _segments(run, path, warm, body_length, trace):
 def measure(profile, trace, run, wall, snapshots=None, record=False, joint_damping=None):
     """``RunMetrics`` of ``run`` (its ``RunTrace``) on ``profile``."""
     dt, f, done, warm = run.dt, run.stride_frequency, run.done, trace.warm
-    path = _Path(trace, done, dt)
+    path = Path(trace, done, dt)
     bl = profile.body.body_length
     meas = path.window(warm, done)
     if meas is not None:

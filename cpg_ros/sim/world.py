@@ -258,7 +258,7 @@ class World:
         return d.qpos[r:r + 3].copy(), d.qpos[r + 3:r + 7].copy()
 
 
-def _stand(world, pose, seconds):
+def stand(world, pose, seconds):
     """Hold ``pose`` (legs, joints) for ``seconds``."""
     q_stand = pose.reshape(-1)
     zeros = np.zeros_like(q_stand)
@@ -330,7 +330,7 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
         loco.set_command(*cmd_vel, ramp=False)
     pose = loco.output.stance_pose()
     world.reset(pose)
-    _stand(world, pose, settle)
+    stand(world, pose, settle)
     dt = world.dt
     steps = int(round(seconds / dt))
     if warmup is None:
