@@ -116,7 +116,7 @@ def main(argv=None):
     if args.table:
         table = load_cost_table(args.table)
         result = from_table(table)
-        how = f'{table.path} ({table.source})'
+        how = os.path.relpath(table.path)
     else:
         gaits = (args.gaits.split(',') if args.gaits else
                  list(load_library().gaits(profile.body.n_legs)))

@@ -20,7 +20,8 @@ def test_gaits_lists_table_1_and_library(capsys):
     # walk+ row, cells top -> bottom (7|8, 5|6, 3|4, 1|2) as Table 1
     walk = next(line for line in out.splitlines() if 'walk+' in line)
     assert '3/4|1/4  1/2|0  1/4|3/4  0|1/2' in walk
-    assert 'pronk, pace, bound, trot, jump, walk, stand' in out
+    assert ('pronk, pace, bound, trot, jump, walk, transverse_gallop, rotary_gallop, canter, '
+            'stand') in out
 
 
 def test_gaits_for_hexapod_lists_table_2(capsys):

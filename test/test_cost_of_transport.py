@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from cpg_ros.body.gait_choice import parse_cost_table
+from cpg_ros.body.gait_choice import load_cost_table, parse_cost_table
 from cpg_ros.body.locomotion import Locomotion
 from cpg_ros.body.robot_profile import load_profile
 from cpg_ros.sim import cost_sweep
@@ -77,3 +77,17 @@ def test_sweep_document_reads_back_as_a_cost_table():
     assert t.curves['trot'].points[0].source == (
         'cpg sim --robot unitree_go2 --gait trot --stride-frequency 1.5 --cmd-vel 0.3,0,0 '
         '--seconds 8')
+
+
+def test_a_sweep_of_numpy_figures_is_written_and_read_back(tmp_path):
+    """simulate's figures are numpy floats, and the command steps are sums of 0.1: the file
+    holds plain numbers (yaml.safe_dump refuses numpy's) and reads back as written."""
+    res = {'trot': {'top_speed': np.float64(0.569), 'points': [
+        {'gait': 'trot', 'stride_frequency': 2.0, 'command': 0.1 + 0.1 + 0.1,
+         'speed': np.float64(0.30012), 'cot': np.float64(3.25), 'power': 60.0,
+         'source': 'x'}], 'runs': []}}
+    path = tmp_path / 'go2.yaml'
+    cost_sweep.write_table(str(path), cost_sweep.table_document('unitree_go2', res, {}, 's'))
+    t = load_cost_table(str(path))
+    p = t.curves['trot'].points[0]
+    assert (p.speed, p.cot, p.command, t.curves['trot'].top_speed) == (0.3001, 3.25, 0.3, 0.569)

@@ -23,7 +23,8 @@ from rosharness import LATCHED, Harness, JointState, String, joint_series, \
     measured_leg_phases
 
 LIB = load_library()
-QUAD = ['pronk', 'pace', 'bound', 'trot', 'jump', 'walk']
+QUAD = ['pronk', 'pace', 'bound', 'trot', 'jump', 'walk']     # Table 5
+SECONDARY = ['transverse_gallop', 'rotary_gallop', 'canter']   # Table 4, config/gaits.yaml
 
 
 pytestmark = pytest.mark.usefixtures('ros')  # conftest: rclpy for this module
@@ -133,10 +134,10 @@ def test_services_for_every_gait_and_stand(rig):
     names = [n for n, _ in rig.probe.get_service_names_and_types()
              if n.startswith(rig.ns + '/set_gait/')]
     assert rig.spin_until(lambda: len([n for n, _ in rig.probe.get_service_names_and_types()
-                                       if n.startswith(rig.ns + '/set_gait/')]) == 7)
+                                       if n.startswith(rig.ns + '/set_gait/')]) == 10)
     names = sorted(n.rsplit('/', 1)[1] for n, _ in rig.probe.get_service_names_and_types()
                    if n.startswith(rig.ns + '/set_gait/'))
-    assert names == sorted(QUAD + ['stand'])
+    assert names == sorted(QUAD + SECONDARY + ['stand'])
     gait = rig.collect(String, rig.ns + '/gait', LATCHED)
     res = rig.call(Trigger, f'{rig.ns}/set_gait/trot')
     assert res.success and res.message == 'walk -> trot'

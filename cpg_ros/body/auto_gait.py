@@ -17,8 +17,9 @@ FREQUENCY_STEP = 0.05    # relative: a smaller change of the stride frequency is
 
 
 class AutoGait:
-    """``chooser``: a ``GaitChooser``; ``request(gait)``: switch the node to ``gait``;
-    ``set_frequency(hz)``: the stride frequency (None: the table has none to give)."""
+    """``chooser``: a ``GaitChooser``; ``request(gait)``: switch the engine to ``gait``;
+    ``set_frequency(hz, step)``: the stride frequency, unless within ``step`` (relative) of
+    the one in use (called only with a cost table)."""
 
     def __init__(self, chooser, request, set_frequency=None):
         self.chooser, self.request, self.set_frequency = chooser, request, set_frequency
@@ -38,7 +39,7 @@ class AutoGait:
                 chooser = GaitChooser(leg_length=leg_length(profile), gaits=gait_names)
         except ValueError:
             return None
-        return cls(chooser, request, set_frequency if table is not None else None)
+        return cls(chooser, request, set_frequency)
 
     @property
     def gait(self):

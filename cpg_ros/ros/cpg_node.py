@@ -16,13 +16,12 @@ import sys
 
 from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import SetParametersResult
-from rclpy.parameter import Parameter
 from rclpy.clock import Clock, ClockType
 from rclpy.lifecycle import LifecycleNode, TransitionCallbackReturn
 
+from cpg_ros.body.auto_gait import AUTO, AutoGait
 from cpg_ros.cycles.cycle_supply import CycleJob, CycleSupply, first
 from cpg_ros.rhythm.setpoints import FIELDS
-from cpg_ros.body.auto_gait import AUTO, AutoGait
 from cpg_ros.scheduling.deferred import Deferred, warm_logging
 from cpg_ros.scheduling.gait_control import GaitController
 from cpg_ros.scheduling.lookahead import Lookahead
@@ -38,7 +37,6 @@ from cpg_ros.ros.parameters import ConfigError, refusal
 from cpg_ros.ros.robot_io import OVERRIDE_PARAMS, CommandInput
 
 POLL_S = 0.05     # how often arrived limit cycles are taken over while some are missing
-AUTO_S = 0.1      # how often gait:=auto looks at the commanded speed
 
 
 class CpgNode(LifecycleNode):
@@ -54,9 +52,7 @@ class CpgNode(LifecycleNode):
         self.add_post_set_parameters_callback(self._after_set_parameters)
 
         self.later = Deferred(self.get_logger())    # what callbacks leave for after a tick
-        self.auto = (AutoGait.for_profile(self.profile, self.gait_names, self._auto_request,
-                                          self._auto_frequency) if config.auto else None)
-        self.commanded = 0.0          # the forward speed commanded, m/s (gait:=auto)
+        self.auto = AutoGait.for_profile(self.profile, self.gait_names) if config.auto else None
         asked = values['gait']
         if asked == AUTO:
             self.auto.on = True
@@ -81,8 +77,6 @@ class CpgNode(LifecycleNode):
                                             clock=self.steady_clock)
         self.gait_io = GaitInterface(self, self.gaits, self.gait_names, self.later,
                                      auto=self.auto)
-        self._auto_timer = (self.create_timer(AUTO_S, self._auto_step, clock=self.steady_clock)
-                            if self.auto else None)
         self.commands = (CommandInput(self, self._command, values['cmd_vel_timeout'])
                          if self.profile else None)
         self._poll_timer = None
@@ -106,18 +100,8 @@ class CpgNode(LifecycleNode):
 
     def _after_set_parameters(self, params):
         for p in params:
-            if p.name == 'gait' and p.value == AUTO:
-                if not self.auto.on:
-                    self.auto.enable(self.gaits.target)
-                    self.later.call(self.gait_io.changed)
-            elif p.name == 'gait':
-                if self.auto is not None and self.auto.on:
-                    self.auto.disable()
-                    self.later.call(self.gait_io.changed)
-                if self.source is None:
-                    self.gaits.asked = p.value
-                elif p.value != self.gaits.target:
-                    self.gaits.request(p.value)
+            if p.name == 'gait':
+                self.gait_io.set(p.value)
             elif p.name == 'rate_hz' and self.timer is not None:
                 self._make_timer()
             elif p.name == 'stride_frequency_hz' and self.source is not None:
@@ -153,30 +137,10 @@ class CpgNode(LifecycleNode):
 
     def _command(self, vx, vy, wz):
         """A body velocity from ``cmd_vel`` (or its time-out): from the last sample."""
-        self.commanded = float(vx)
+        self.gait_io.commanded = float(vx)
         if self.source is not None:
             self._rewind()
             self.source.set_command(vx, vy, wz)
-
-    # -- gait:=auto ------------------------------------------------------------------
-
-    def _auto_step(self):
-        if self.active and self.auto.on:
-            self.auto.step(self.commanded, AUTO_S, self.stride_frequency())
-
-    def _auto_request(self, gait):
-        if self.source is None:
-            self.gaits.asked = gait
-        elif gait != self.gaits.target:
-            self.gaits.request(gait)
-
-    def _auto_frequency(self, hz, step):
-        """The cost table's stride frequency for the gait and speed, if it differs from
-        the one in use by more than ``step`` (relative)."""
-        now = self.stride_frequency()
-        if abs(hz - now) > step * now:
-            self.set_parameters([Parameter('stride_frequency_hz', Parameter.Type.DOUBLE,
-                                           float(hz))])
 
     # -- start-up --------------------------------------------------------------------
 

@@ -1,13 +1,17 @@
 """The gait side of ``cpg_node``'s interface: ``~/gait``, the ``~/set_gait/<gait>``
 services and the ``gait`` parameter kept equal to the gait controller's target
-(``scheduling.gait_control``, which owns the state; this is its ROS adapter)."""
+(``scheduling.gait_control``, which owns the state; this is its ROS adapter); with a robot,
+``gait:=auto`` (``body.auto_gait``, stepped from a timer on the steady clock with the last
+commanded forward speed)."""
 
 from rclpy.parameter import Parameter
 from std_msgs.msg import String
 from std_srvs.srv import Trigger
 
-from cpg_ros.ros.qos import LATCHED
 from cpg_ros.body.auto_gait import AUTO
+from cpg_ros.ros.qos import LATCHED
+
+AUTO_S = 0.1      # how often gait:=auto looks at the commanded speed
 
 
 class GaitInterface:
@@ -20,9 +24,47 @@ class GaitInterface:
         self.pub = node.create_publisher(String, '~/gait', LATCHED)
         self.services = [node.create_service(Trigger, f'~/set_gait/{name}',
                                              self.service(name)) for name in names]
+        self.commanded = 0.0          # the forward speed of the last cmd_vel, m/s
+        self.timer = None
         if auto is not None:
+            auto.request, auto.set_frequency = self._auto_request, self._auto_frequency
             self.services.append(node.create_service(Trigger, f'~/set_gait/{AUTO}',
                                                      self.auto_service))
+            self.timer = node.create_timer(AUTO_S, self._auto_step, clock=node.steady_clock)
+
+    def set(self, value):
+        """The ``gait`` parameter was set to ``value`` (accepted)."""
+        auto = self.auto
+        if value == AUTO:
+            if not auto.on:
+                auto.enable(self.gaits.target)
+                self.later.call(self.changed)
+            return
+        if auto is not None and auto.on:
+            auto.disable()
+            self.later.call(self.changed)
+        if self.gaits.source is None:
+            self.gaits.asked = value
+        elif value != self.gaits.target:
+            self.gaits.request(value)
+
+    def _auto_step(self):
+        if self.node.active and self.auto.on:
+            self.auto.step(self.commanded, AUTO_S, self.node.stride_frequency())
+
+    def _auto_request(self, gait):
+        if self.gaits.source is None:
+            self.gaits.asked = gait
+        elif gait != self.gaits.target:
+            self.gaits.request(gait)
+
+    def _auto_frequency(self, hz, step):
+        """The cost table's stride frequency for the gait and speed, if it differs from
+        the one in use by more than ``step`` (relative)."""
+        now = self.node.stride_frequency()
+        if abs(hz - now) > step * now:
+            self.node.set_parameters([Parameter('stride_frequency_hz', Parameter.Type.DOUBLE,
+                                                float(hz))])
 
     def changed(self):
         """(Deferred) the target may have changed: the ``gait`` parameter follows it (its

@@ -116,10 +116,11 @@ def table_document(robot, result, conditions, source):
     for g, res in result.items():
         if not res['points']:       # it went at no speed: no curve (the markdown says so)
             continue
-        gaits[g] = {'top_speed': round(res['top_speed'], 4), 'points': [
-            {'speed': round(p['speed'], 4), 'cot': round(p['cot'], 4),
-             'stride_frequency': p['stride_frequency'], 'command': p['command'],
-             'source': p['source']} for p in res['points']]}
+        gaits[g] = {'top_speed': round(float(res['top_speed']), 4), 'points': [
+            {'speed': round(float(p['speed']), 4), 'cot': round(float(p['cot']), 4),
+             'stride_frequency': float(p['stride_frequency']),
+             'command': round(float(p['command']), 4), 'source': p['source']}
+            for p in res['points']]}
     return {'robot': robot, 'source': source, 'conditions': conditions, 'gaits': gaits}
 
 
