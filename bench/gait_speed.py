@@ -73,6 +73,27 @@ def picture(result, path, title, froude_marks=()):
     plt.close(fig)
 
 
+def margins(profile, top, seconds, step=0.024):
+    from cpg_ros.body.gait_choice import GaitChooser
+    from cpg_ros.sim.speed_ramp import command_at
+    table = load_cost_table(profile.name)
+    print(f'# the chooser alone on {table.path}: 0.1 -> {top:g} -> 0.1 m/s over {seconds:g} s '
+          '(2 strides/s for the hold)\n')
+    print('| margin | changes up | changes down | gaits |\n|---|---|---|---|')
+    for m in (0.05, 0.1, 0.15, 0.2, 0.25, 0.3):
+        ch = GaitChooser(table, margin=m)
+        ch.current = ch.preferred(0.1)
+        seq, t = [(0.0, ch.current)], 0.0
+        while t < seconds:
+            g = ch.update(command_at(t, 0.1, top, seconds), 2.0 * step)
+            if g != seq[-1][1]:
+                seq.append((t, g))
+            t += step
+        up = sum(t <= 0.5 * seconds for t, _ in seq[1:])
+        print(f'| {m:g} | {up} | {len(seq) - 1 - up} | {" -> ".join(g for _, g in seq)} |')
+    return 0
+
+
 def ramp(profile, top, seconds):
     from cpg_ros.sim.speed_ramp import ramp_run
     table = load_cost_table(profile.name)
@@ -109,8 +130,13 @@ def main(argv=None):
     p.add_argument('--ramp', type=float, default=None, metavar='TOP',
                    help='the auto ramp from 0.1 m/s to TOP and back (no sweep)')
     p.add_argument('--ramp-seconds', type=float, default=60.0)
+    p.add_argument('--margins', type=float, default=None, metavar='TOP',
+                   help='no simulation: the gaits the cost table\'s chooser takes on the ramp '
+                   'to TOP and back at each hysteresis margin (the table\'s margin)')
     args = p.parse_args(argv)
     profile = load_profile(args.robot)
+    if args.margins is not None:
+        return margins(profile, args.margins, args.ramp_seconds)
     if args.ramp is not None:
         return ramp(profile, args.ramp, args.ramp_seconds)
     if args.table:

@@ -395,19 +395,27 @@ def test_compensated_setpoints_are_the_path_plus_the_torque_it_needs_over_kp():
 
 
 @pytest.mark.parametrize('rig', [{'gait': 'auto'}], indirect=True)
-def test_auto_chooses_the_gait_from_the_commanded_speed(rig):
-    """gait:=auto on the Go2, which has no cost table: the Froude rule with its hip height
-    0.28 m (walk below sqrt(0.35 g h) = 0.98 m/s, body/gait_choice.py). Slow, it walks; at
-    1.2 m/s (Fr 0.52) it trots within two strides; ~/gait says 'auto: <gait>' and the
-    diagnostics why; setting a gait ends auto, ~/set_gait/auto takes it up again."""
+def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed(rig):
+    """gait:=auto on the Go2 with its cost table (config/cost_tables/unitree_go2.yaml, read
+    here as a file): at rest the gait of the cheapest first point (the canter, 2.241); at
+    1.1 m/s only the trot's curve reaches (top 1.187 m/s; the next fastest, the jump,
+    1.030), and the stride frequency becomes that of the trot's point nearest 1.1 m/s;
+    ~/gait says 'auto: <gait>', the diagnostics why; setting a gait ends auto,
+    ~/set_gait/auto takes it up again from the gait running (the pace, which does not reach
+    1.1 m/s: the trot again after a stride)."""
+    import yaml
     from std_msgs.msg import String
     from cpg_ros.ros.qos import LATCHED
+    from cpg_ros.share import config_path
+    with open(config_path('cost_tables', 'unitree_go2.yaml'), encoding='utf-8') as fh:
+        trot = yaml.safe_load(fh)['gaits']['trot']['points']
+    nearest = min(trot, key=lambda p: abs(p['speed'] - 1.1))['stride_frequency']
     said = rig.collect(String, rig.ns + '/gait', LATCHED)
     pub = rig.probe.create_publisher(Twist, rig.space + '/cmd_vel', 10)
-    assert rig.spin_until(lambda: said and said[-1].data == 'auto: walk', 30.0)
+    assert rig.spin_until(lambda: said and said[-1].data == 'auto: canter', 30.0)
     assert rig.node.get_parameter('gait').value == 'auto'
     fast = Twist()
-    fast.linear.x = 1.2
+    fast.linear.x = 1.1
 
     def command_until(cond, seconds):
         for _ in range(int(seconds * 20)):
@@ -416,15 +424,16 @@ def test_auto_chooses_the_gait_from_the_commanded_speed(rig):
             if cond():
                 return True
         return False
-    assert command_until(lambda: said[-1].data == 'auto: trot', 2.0 / FREQ + 1.0)
+    assert command_until(lambda: said[-1].data == 'auto: trot', 3.0)
     assert rig.node.gaits.running == 'trot'
+    assert rig.node.get_parameter('stride_frequency_hz').value == nearest
     why = status_of(rig.node)['gait_choice']
-    assert why.startswith('auto: trot at 1.20 m/s: Froude number 0.52'), why
+    assert why.startswith('auto: trot at 1.10 m/s: cost of transport trot '), why
     rig.node.set_parameters([Parameter('gait', value='pace')])
     assert command_until(lambda: said[-1].data == 'pace', 2.0)
     assert 'gait_choice' not in status_of(rig.node)
-    answer = rig.call(Trigger, rig.ns + '/set_gait/auto')
-    assert answer.success and answer.message == 'pace -> auto: trot', answer.message
+    answer = rig.call(Trigger, rig.ns + '/set_gait/auto')   # from the gait running, then
+    assert answer.success and answer.message == 'pace -> auto: pace', answer.message
     assert command_until(lambda: said[-1].data == 'auto: trot', 2.0)
     assert rig.node.get_parameter('gait').value == 'auto'
 

@@ -146,3 +146,19 @@ def test_cost_table_file_round_trip_and_errors(tmp_path):
     with pytest.raises(CostTableError, match='cot'):
         parse_cost_table(doc, 'f.yaml')
     assert load_cost_table(tmp_path / 'none.yaml') is None
+
+
+def test_the_tables_margin_is_the_choosers_hysteresis(tmp_path):
+    def curve(cot, f):
+        return {'top_speed': 1.0, 'points': [{'speed': 0.5, 'cot': cot, 'stride_frequency': f,
+                                              'command': 0.5}]}
+    doc = {'robot': 'r', 'margin': 0.2, 'gaits': {'walk': curve(1.0, 1), 'trot': curve(0.85, 2)}}
+    table = parse_cost_table(doc)
+    ch = GaitChooser(table, start='walk')
+    assert ch.margin == 0.2
+    for _ in range(10):       # trot 15 % cheaper: within the table's margin, walk stays
+        ch.update(0.5, 0.5)
+    assert ch.current == 'walk'
+    assert GaitChooser(table, start='walk', margin=0.1).update(0.5, 2.0) == 'trot'
+    with pytest.raises(CostTableError, match='margin must be in'):
+        parse_cost_table(dict(doc, margin=1.5))

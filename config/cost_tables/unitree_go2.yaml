@@ -21,6 +21,10 @@ conditions:
   feedback: none (open loop)
   measured: 2026-12-17 11:39-12:04 UTC, tree of 99eaada, AMD EPYC 2 cores (shared); speed and cot as
     printed by the sweep (3 decimals)
+# The hysteresis: the Go2's curves lie within 10-20 % of each other over most speeds, so at
+# the default margin 0.1 the chooser changes gait 4 times up and 3 down on a 0.1 -> 1.0 ->
+# 0.1 m/s ramp; at 0.2, twice each way (`python bench/gait_speed.py --margins 1.0`).
+margin: 0.2
 gaits:
   pronk:
     top_speed: 0.569

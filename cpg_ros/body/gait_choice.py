@@ -24,6 +24,7 @@ The table's format (every number with the command that measured it)::
     robot: unitree_go2
     source: cpg sim --cost-table --robot unitree_go2 --write
     conditions: {...}                 # what the sweep held fixed (damping, gains, ...)
+    margin: 0.2                       # optional: the hysteresis (default 0.1)
     gaits:
       trot:
         top_speed: 0.9                # m/s: fastest measured before it fell or stopped
@@ -107,6 +108,7 @@ class CostTable:
     source: str = ''
     conditions: dict = field(default_factory=dict)
     path: str = ''
+    margin: float = None      # the hysteresis this robot's curves need (None: MARGIN)
 
     def gaits(self):
         return list(self.curves)
@@ -151,8 +153,13 @@ def parse_cost_table(data, path='<data>'):
         pts.sort(key=lambda p: p.speed)
         curves[str(gait)] = CostCurve(str(gait), tuple(pts),
                                       _number(path, where, entry, 'top_speed'))
+    margin = None
+    if data.get('margin') is not None:
+        margin = _number(path, 'the table', data, 'margin')
+        if not 0.0 <= margin < 1.0:
+            raise CostTableError(f'{path}: margin must be in [0, 1), got {margin!r}')
     return CostTable(str(data.get('robot', '')), curves, str(data.get('source', '')),
-                     dict(data.get('conditions') or {}), str(path))
+                     dict(data.get('conditions') or {}), str(path), margin)
 
 
 def cost_table_path(robot):
@@ -186,12 +193,14 @@ class GaitChooser:
     for the Froude rule); ``start``: the gait in use at first (default: the choice at
     speed 0)."""
 
-    def __init__(self, table=None, leg_length=None, gaits=None, margin=MARGIN,
+    def __init__(self, table=None, leg_length=None, gaits=None, margin=None,
                  hold_strides=HOLD_STRIDES, thresholds=(FROUDE_WALK_TROT, FROUDE_TROT_GALLOP),
                  start=None):
         if table is None and leg_length is None:
             raise ValueError('a gait chooser needs a cost table or a leg length')
         self.table, self.leg = table, leg_length
+        if margin is None:
+            margin = table.margin if table is not None and table.margin is not None else MARGIN
         self.margin, self.hold = float(margin), float(hold_strides)
         self.thresholds = tuple(thresholds)
         if table is not None:

@@ -56,7 +56,7 @@ class CpgNode(LifecycleNode):
         asked = values['gait']
         if asked == AUTO:
             self.auto.on = True
-            asked = self.auto.chooser.preferred(0.0)
+            asked = config.auto
         self.gaits = GaitController(
             CycleSupply(first(config.jobs, config.start)), config.library, self.legs,
             config.designed, asked, values['design_timeout'], self.later,

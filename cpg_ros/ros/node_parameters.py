@@ -153,13 +153,15 @@ class NodeConfig:
     values: dict
     joints: list
     command: tuple
-    auto: bool = False            # gait:=auto can choose for this robot
+    auto: str = ''                # gait:=auto's gait at rest ('': auto cannot choose here)
 
     @property
     def start(self):
         """The gait whose limit cycle comes first."""
         gait = self.values['gait']
-        return gait if gait not in (STAND, AUTO) else self.default
+        if gait == AUTO:
+            return self.auto
+        return gait if gait != STAND else self.default
 
 
 def configure(node):
@@ -188,8 +190,9 @@ def configure(node):
     jobs, designed = gait_jobs(library, legs)
     gait_names = [job.name for job in jobs] + [STAND]
     default = jobs[0].name if designed else default_gait(library, legs)
-    auto = profile is not None and AutoGait.for_profile(profile, gait_names) is not None
-    specs = BASE + [legs_param] + node_specs(legs, gait_names, default, profile, auto)
+    chooser = AutoGait.for_profile(profile, gait_names) if profile is not None else None
+    auto = chooser.chooser.preferred(0.0) if chooser is not None else ''
+    specs = BASE + [legs_param] + node_specs(legs, gait_names, default, profile, bool(auto))
     values = dict(base, legs=legs, **declare(node, specs[len(BASE) + 1:]))
     joints = ([[j.name for j in leg.joints] for leg in profile.body.legs] if profile else
               [[f'{leg}_hip', f'{leg}_knee'] for leg in values['leg_names']])
