@@ -228,6 +228,14 @@ class LegOutput:
         """The stride frequency a ramp in progress goes to."""
         return self._freq.end
 
+    def command_velocity(self):
+        """The present command as a velocity (vx, vy, wz): the gait's own step forward at
+        the stride frequency when none is commanded."""
+        f = self.stride_frequency
+        step = float(self.current_shape()[SHAPE_INDEX['step_length']])
+        cmd = command_now(self._cmd, f, step)
+        return (step * f, 0.0, 0.0) if cmd is None else tuple(float(c) for c in cmd)
+
     def asked_stride(self):
         """The stride vector (Sx, Sy, Syaw) a stride that the command a ramp in progress
         goes to asks at the target stride frequency (the target shape's own step forward
@@ -241,12 +249,13 @@ class LegOutput:
 
     # -- the batch ----------------------------------------------------------------------
 
-    def run(self, phase, phase_rate=None, dt=0.0):
+    def run(self, phase, phase_rate=None, dt=0.0, adjust=None):
         """Targets for n samples, ``dt`` seconds apart, the first ``dt`` after the present
         (the ramps advance by ``dt`` a sample first, like ``PatternGenerator.run``).
         ``phase``: (n, legs) leg phases in cycles (any real: taken mod 1); ``phase_rate``:
         (n, legs) in 1/s (None: no velocities). Never NaN: a non-finite phase is read
-        as 0."""
+        as 0. ``adjust``: a ``feedback.Feedback`` acting on the stride and the feet (its
+        ``network_rate``, the phase rates before it acted, sets the rate compensation)."""
         phase = np.atleast_2d(np.asarray(phase, dtype=float))
         n = phase.shape[0]
         phase = np.where(np.isfinite(phase), phase, 0.0)
@@ -259,7 +268,7 @@ class LegOutput:
         adv = np.cumsum(dt * f)
         shapes = self._shape.value_at(self._shape.progress + adv)
         strides = stride_vectors(shapes, f, self._cmd.start, self._cmd.end,
-                                 self._cmd.weight_at(self._cmd.progress + adv))
+                                 self._cmd.weight_at(self._cmd.progress + adv), adjust)
         self._freq.move_to(f_prog[-1])
         self._shape.advance(adv[-1])
         self._cmd.advance(adv[-1])
@@ -270,23 +279,29 @@ class LegOutput:
             # of the stride frequency; legs slowing down together (into the stand) keep
             # their strides: the reference is the fastest leg's rate if that is slower
             lo, hi = self.rate_compensation
-            ref = np.minimum(f[:, None], np.max(rate, axis=1, keepdims=True))
+            # (the feedback's touch-down and lift-off events change a leg's rate on
+            # purpose: the reference is the network's rate before them)
+            base = rate if adjust is None or adjust.network_rate is None else np.where(
+                np.isfinite(adjust.network_rate), adjust.network_rate, 0.0)
+            ref = np.minimum(f[:, None], np.max(base, axis=1, keepdims=True))
             moving = ref > 0.05 * f[:, None]
-            scale = np.where(moving, np.clip(ref / np.maximum(rate, 1e-9), lo, hi), 1.0)
-        return self.targets(phase, rate, shapes, strides, scale)
+            scale = np.where(moving, np.clip(ref / np.maximum(base, 1e-9), lo, hi), 1.0)
+        return self.targets(phase, rate, shapes, strides, scale, adjust=adjust)
 
-    def targets(self, phase, rate, shapes, strides, scale=None):
+    def targets(self, phase, rate, shapes, strides, scale=None, adjust=None):
         """Targets for given shaping vectors (n, len(PARAMS)), stride vectors (n, 3) and
         per-leg stride factors (n, legs) or None (``run`` computes them); the clamped
-        targets and the feet out of reach counted."""
-        out = self.draw(phase, rate, shapes, strides, scale)
+        targets and the feet out of reach counted. ``adjust``: a ``Feedback`` moving the
+        feet."""
+        out = self.draw(phase, rate, shapes, strides, scale, adjust=adjust)
         self.clamped_total += out.clamped
         self.unreachable_total += out.unreachable
         return out
 
-    def draw(self, phase, rate, shapes, strides, scale=None, roll=None):
+    def draw(self, phase, rate, shapes, strides, scale=None, roll=None, adjust=None):
         """``targets`` without counting (the output stage's state untouched); ``roll``:
-        with the rolling foot or not (None: ``foot_roll``)."""
+        with the rolling foot or not (None: ``foot_roll``); ``adjust``: a ``Feedback``
+        moving the feet."""
         roll = self.foot_roll if roll is None else roll
         n, legs = phase.shape
         col = {name: shapes[:, i, None] for name, i in SHAPE_INDEX.items()}
@@ -305,8 +320,10 @@ class LegOutput:
             foot, dfoot = foot.copy(), dfoot.copy()
             foot[..., 0] += dx
             dfoot[..., 0] += ddx
-        q_kin, unreachable = self.kin.ik(foot)
         vel = dfoot * rate[..., None]
+        if adjust is not None:
+            foot, vel = adjust.feet(phase, rate, col, px, foot, vel, radius)
+        q_kin, unreachable = self.kin.ik(foot)
         qd_kin = self.kin.joint_velocity(q_kin, vel)
         q = self._sign * q_kin + self._zero
         qd = self._sign * qd_kin
@@ -352,11 +369,12 @@ def command_now(ramp, f, step):
     return tuple((1.0 - r) * x + r * y for x, y in zip(a, b))
 
 
-def stride_vectors(shapes, f, start, end, weight):
+def stride_vectors(shapes, f, start, end, weight, adjust=None):
     """Stride vectors (n, 3): (Sx, Sy, Syaw) a stride for shaping vectors (n, len(PARAMS)) at
     stride frequencies ``f`` (n,), the command ramp from ``start`` to ``end`` (velocity
     triples, or None: the shape's own step forward) at ``weight`` (n,), limited by the
-    reach."""
+    reach; with ``adjust`` (a ``Feedback``) its velocity correction added before the
+    limit."""
     n = shapes.shape[0]
     step = shapes[:, SHAPE_INDEX['step_length']]
 
@@ -367,6 +385,10 @@ def stride_vectors(shapes, f, start, end, weight):
 
     s = (1.0 - weight)[:, None] * of(start) + weight[:, None] * of(end)
     duty = shapes[:, SHAPE_INDEX['duty']]
+    if adjust is not None:
+        reach = np.stack([2.0 * shapes[:, SHAPE_INDEX['reach_x']] / duty,
+                          2.0 * shapes[:, SHAPE_INDEX['reach_y']] / duty], axis=1)
+        s = adjust.correct_strides(s, f, reach)
     s[:, 0] = np.clip(s[:, 0], -2.0 * shapes[:, SHAPE_INDEX['reach_x']] / duty,
                       2.0 * shapes[:, SHAPE_INDEX['reach_x']] / duty)
     s[:, 1] = np.clip(s[:, 1], -2.0 * shapes[:, SHAPE_INDEX['reach_y']] / duty,

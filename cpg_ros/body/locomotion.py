@@ -60,13 +60,17 @@ class Locomotion:
     ``PatternGenerator``. ``compensation``: the joint compensation (None: if the profile
     states its joints' dynamics); ``joint_dynamics``: the armature, damping and friction
     loss it is told instead of the profile's (``joint_follow.told_dynamics``); ``gains``:
-    (kp, kd) of the controller the targets are for, if not the profile's.
+    (kp, kd) of the controller the targets are for, if not the profile's; ``feedback``: a
+    ``feedback.Feedback`` closing the loop through the body's measurements (None, or its
+    ``enabled`` False: open loop, today's targets).
     """
 
     def __init__(self, profile, gait='trot', stride_frequency=1.0, library=None,
                  start='cycle', start_strides=None, generator_options=None, cycles=None,
-                 gaits=None, compensation=None, joint_dynamics=None, gains=None):
+                 gaits=None, compensation=None, joint_dynamics=None, gains=None,
+                 feedback=None):
         self.profile = profile
+        self.feedback = feedback
         if gaits is None:     # the library's for the robot's leg count
             gaits = (library or load_library()).gaits(profile.body.n_legs)
         if not gaits:
@@ -189,7 +193,11 @@ class Locomotion:
         phase, prate = self.phases.update(value, rate, weight)
         if self.governor is not None:
             self.governor.update()
-        targets = self.output.run(phase, prate, dt)
+        fb = self.feedback if self.feedback is not None and self.feedback.enabled else None
+        if fb is not None:
+            fb.begin(dt, n, self.output)
+            phase, prate = fb.phases(phase, prate)
+        targets = self.output.run(phase, prate, dt, adjust=fb)
         if self.follow is not None:
             targets.q_cmd, targets.qd_cmd = self.follow.apply(targets, dt)
         return Batch(targets, phase, prate, gen.gait, self.switching, theta)
@@ -200,13 +208,16 @@ class Locomotion:
         """Everything ``run``, ``switch``, ``set_command`` and ``set_stride_frequency``
         change, for ``restore``."""
         return (self.generator.save(), self.generator.stride_frequency, self.phases.save(),
-                self.output.save(), None if self.follow is None else self.follow.save())
+                self.output.save(), None if self.follow is None else self.follow.save(),
+                None if self.feedback is None else self.feedback.save())
 
     def restore(self, saved):
         """Back to a ``save()``: a node that computed a batch ahead and must act (a switch,
         a command) at its k-th sample restores the state saved before the batch and runs
         k samples again (the chain is deterministic)."""
-        gen, f, phases, output, follow = saved
+        gen, f, phases, output, follow, feedback = saved
+        if feedback is not None:
+            self.feedback.restore(feedback)
         self.generator.restore(gen)
         self.generator.stride_frequency = f
         self.phases.restore(phases)

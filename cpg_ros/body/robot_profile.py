@@ -9,7 +9,9 @@ table of its fields:
 - ``controller`` (``body/leg_controller.py``): every joint's torque limit, recommended PD
   gains and dynamics (armature, damping, friction loss);
 - ``shaping`` (``body/gait_shaping.py``): the gait shaping defaults and per gait;
-- ``criteria`` (``body/sim_criteria.py``): when a simulated run has fallen or is accepted.
+- ``criteria`` (``body/sim_criteria.py``): when a simulated run has fallen or is accepted;
+- ``feedback`` (``body/feedback/gains.py``): the closed loop's gains (its defaults, with
+  the profile's ``feedback:`` section over them).
 
 ``body/schema.py`` validates every field; each error message names the file, the field and
 the value.
@@ -44,6 +46,7 @@ File format (see ``config/robots/unitree_go2.yaml``)::
     accept_height: <m>                accept_tilt: <deg>   (optional; the fall limits)
     shaping: <gait shape>             (defaults for every gait)
     gaits: {<gait name>: <gait shape>, ...}   (overrides per gait of the library)
+    feedback: {<gain>: <number>, ...}  (optional: the closed loop's gains, body/feedback)
         <gait shape>: {duty: 0.05..0.95, step_length: <m a stride>, swing_height: <m>,
                        swing_apex: 0.1..0.9 (share of the swing at the highest point),
                        reach: [<m>, <m>] (largest foot excursion, x and y),
@@ -58,6 +61,7 @@ from pathlib import Path
 
 from cpg_ros.body import geometry, schema
 from cpg_ros.body import segments as segments_mod
+from cpg_ros.body.feedback.gains import FEEDBACK_FIELDS, Gains, parse_gains
 from cpg_ros.body.gait_shaping import Shaping, parse_shaping
 from cpg_ros.body.geometry import BodyGeometry, Trunk
 from cpg_ros.body.leg_controller import (DRIVE_FIELDS, DYNAMICS_FIELDS, LegController,
@@ -88,6 +92,8 @@ TOP_FIELDS = (
     Field('gaits', 'raw', 'gait shapes per gait'),
     Field('segments', 'raw', 'a many-legged body (body/segments.py)'),
     Field('mjcf', 'raw', 'the robot\'s own model'),
+    Field('feedback', 'section', 'the closed loop\'s gains (body/feedback/gains.py)',
+          fields=FEEDBACK_FIELDS),
 ) + CRITERIA_FIELDS
 
 
@@ -100,6 +106,7 @@ class RobotProfile:
     controller: LegController
     shaping: Shaping
     criteria: SimCriteria
+    feedback: Gains = Gains()
 
 
 def _chain(path, entries, n_joints, dynamics):
@@ -147,7 +154,8 @@ def parse_profile(data, path='<data>', pairs=None):
                         body=body,
                         controller=LegController.from_values(joints, dynamics_stated(data)),
                         shaping=parse_shaping(path, top['shaping'], top['gaits']),
-                        criteria=criteria)
+                        criteria=criteria,
+                        feedback=parse_gains(path, top['feedback']))
 
 
 def profiles_dir():

@@ -31,6 +31,7 @@ import numpy as np
 
 from cpg_ros.body.geometry import LINK_COM, THIGH_ROD
 from cpg_ros.errors import CpgError
+from cpg_ros.sim import terrain as terrain_mod
 
 FRICTION = 0.8
 TIMESTEP = 0.002
@@ -218,14 +219,29 @@ def _trunk_geoms(profile, size):
     return '\n'.join(rows)
 
 
-def mjcf(profile, timestep=TIMESTEP, friction=FRICTION):
+def mjcf(profile, timestep=TIMESTEP, friction=FRICTION, terrain=None, payload=0.0):
     """The MJCF text of ``profile``'s robot on a flat ground. The trunk's free joint is
     named ``root``, its body ``trunk``; the feet are geoms ``<leg>_foot``; actuator i drives
     ``profile.body.joint_names()[i]``. For a profile with its own model (``mjcf``): that file's
-    text, as it is."""
+    text, as it is. ``terrain``: a ``terrain.Terrain`` (its gravity, boxes and friction);
+    ``payload``: kg on the trunk's top."""
     path = external_path(profile)
     if path is not None:
+        if terrain is not None or payload:
+            raise ModelError(f'{profile.name}: terrain and payload need a generated model')
         return path.read_text(encoding='utf-8')
+    gravity = ground = extra = ''
+    if terrain is not None:
+        if terrain.friction is not None:
+            friction = terrain.friction
+        if terrain.slope or terrain.cross_slope:
+            gravity = f' gravity="{terrain_mod.gravity_text(terrain)}"'
+        boxes = terrain_mod.geoms(terrain, friction)
+        ground = f'\n{boxes}' if boxes else ''
+    if payload:
+        if not (math.isfinite(payload) and payload > 0.0):
+            raise ValueError(f'payload: kg > 0, got {payload!r}')
+        extra = '\n' + terrain_mod.payload_body(payload, profile.body.trunk.size)
     body = profile.body
     masses = body.leg_link_masses()
     tm = trunk_mass(profile)
@@ -240,7 +256,8 @@ def mjcf(profile, timestep=TIMESTEP, friction=FRICTION):
         for j, d in zip(leg.joints, drives))
     return f'''<mujoco model="{profile.name}">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="{timestep:g}" integrator="implicitfast" cone="elliptic" impratio="100"/>
+  <option timestep="{timestep:g}" integrator="implicitfast" cone="elliptic"
+    impratio="100"{gravity}/>
   <default>
     <geom contype="1" conaffinity="0" condim="3" friction="{friction:g} 0.02 0.01"/>
     <default class="link"><geom density="0" rgba="0.3 0.3 0.35 1"/></default>
@@ -255,11 +272,11 @@ def mjcf(profile, timestep=TIMESTEP, friction=FRICTION):
   <worldbody>
     <light pos="0 0 3" dir="0 0 -1"/>
     <geom name="floor" type="plane" size="0 0 0.05" contype="1" conaffinity="1"
-      friction="{friction:g} 0.02 0.01" material="grid"/>
+      friction="{friction:g} 0.02 0.01" material="grid"/>{ground}
     <body name="trunk" pos="0 0 {body.stance.body_height:.6g}">
       <freejoint name="root"/>
       <inertial pos="{_f(*body.trunk.com)}" mass="{tm:.6g}" diaginertia="{_f(*ti)}"/>
-{_trunk_geoms(profile, size)}
+{_trunk_geoms(profile, size)}{extra}
 {legs}
     </body>
   </worldbody>

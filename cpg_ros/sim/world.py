@@ -28,6 +28,8 @@ do not suit, e.g. Gymnasium's Ant).
     lin, ang = world.base_twist()        # m/s, rad/s: world frame (frame='body': trunk's)
     world.contacts()                     # per leg in cell order: the foot touches
     world.foot_forces()                  # per leg in cell order: normal force (N)
+    world.imu()                          # orientation against gravity, gyro, specific force
+    world.push(forward, left)            # add a velocity (m/s) to the trunk
     world.fallen()                       # below the profile's fall height or beyond its
                                          # fall tilt
 """
@@ -44,7 +46,9 @@ from cpg_ros.body.locomotion import Locomotion
 from cpg_ros.body.tracking_estimator import TrackingEstimator
 from cpg_ros.sim import metrics
 from cpg_ros.sim import model as sim_model
+from cpg_ros.sim import sensors
 from cpg_ros.sim.metrics import euler
+from cpg_ros.sim.terrain import GROUND_PREFIX
 
 KP, KD = 100.0, 2.0
 
@@ -78,29 +82,52 @@ def gains(profile, kp=KP, kd=KD):
     return out[0], out[1]
 
 
+def _level_quat(gravity):
+    """The rotation (quaternion w, x, y, z) taking the floor frame to the level frame,
+    whose z axis is against ``gravity``."""
+    up = -np.asarray(gravity, dtype=float)
+    norm = np.linalg.norm(up)
+    if norm == 0.0:
+        return np.array([1.0, 0.0, 0.0, 0.0])
+    up /= norm
+    axis = np.cross(up, (0.0, 0.0, 1.0))
+    s, c = np.linalg.norm(axis), up[2]
+    if s < 1e-12:
+        return np.array([1.0, 0.0, 0.0, 0.0])
+    angle = math.atan2(s, c)
+    axis /= s
+    return np.concatenate([[math.cos(0.5 * angle)], math.sin(0.5 * angle) * axis])
+
+
 class World:
     """One robot on flat ground under PD control of its joints (see the module docstring).
 
     ``kp``, ``kd``: numbers (every joint), arrays (per joint, flat) or ``'profile'``;
     ``joint_dynamics``: the generated model's joint armature, damping and friction loss
-    instead of the profile's (a mapping of any of them, every joint)."""
+    instead of the profile's (a mapping of any of them, every joint); ``terrain``: a
+    ``terrain.Terrain`` (None: flat); ``payload``: kg on the trunk."""
 
     def __init__(self, profile, kp=KP, kd=KD, timestep=sim_model.TIMESTEP,
-                 joint_dynamics=None):
+                 joint_dynamics=None, terrain=None, payload=0.0):
         import mujoco
         self.mujoco = mujoco
         self.profile = profile
+        self.terrain = terrain
         path = sim_model.external_path(profile)
         self.external = path is not None
         if self.external:
             if joint_dynamics:
                 raise ValueError(f'{profile.name}: its own model keeps its joint dynamics')
+            if terrain is not None or payload:
+                raise sim_model.ModelError(f'{profile.name}: terrain and payload need a '
+                                           'generated model')
             self.model = _external_model(str(path), timestep)
         else:
             if joint_dynamics:
                 profile = dataclasses.replace(
                     profile, controller=profile.controller.with_dynamics(**joint_dynamics))
-            xml = sim_model.mjcf(profile, timestep=timestep)
+            xml = sim_model.mjcf(profile, timestep=timestep, terrain=terrain,
+                                 payload=payload)
             self.model = _model_for((profile.path, profile.name, timestep), xml)
         self.data = mujoco.MjData(self.model)
         m = self.model
@@ -113,6 +140,15 @@ class World:
                                              f'{leg.name}_foot', 'foot geom')
                                     for leg in profile.body.legs])
         self.floor = self._id(obj.mjOBJ_GEOM, 'floor', 'geom')
+        # the ground: the floor and the terrain's boxes
+        self._ground = np.zeros(m.ngeom, dtype=bool)
+        self._ground[self.floor] = True
+        for g in range(m.ngeom):
+            name = mujoco.mj_id2name(m, obj.mjOBJ_GEOM, g) or ''
+            self._ground[g] |= name.startswith(GROUND_PREFIX)
+        self.gravity = m.opt.gravity.copy()
+        self._level = _level_quat(self.gravity)
+        self._last_lin = np.zeros(3)
         free = [j for j in range(m.njnt) if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
         if not free:
             raise sim_model.ModelError(f'{profile.name}: the model has no free joint')
@@ -158,8 +194,10 @@ class World:
             lowest = 1.0 + np.min(feet[:, 2]) - body.foot_radius
         else:
             lowest = np.min(d.geom_xpos[self.foot_geoms, 2]) - body.foot_radius
-        d.qpos[r + 2] = 1.0 - lowest + 1e-4
+        ground = 0.0 if self.terrain is None else self.terrain.start_height()
+        d.qpos[r + 2] = 1.0 - lowest + 1e-4 + ground
         mj.mj_forward(m, d)
+        self._last_lin = np.zeros(3)
 
     def reset_stance(self):
         """``reset`` in the profile's stance pose (its shaping defaults); returns the pose
@@ -186,6 +224,7 @@ class World:
         tau = self.kp * (q_target - q) + self.kd * (qd_target - qd)
         np.clip(tau, -self.torque, self.torque, out=tau)
         d.ctrl[self.actuators] = tau / self.gear
+        self._last_lin[:] = d.qvel[self.root_v:self.root_v + 3]
         self.mujoco.mj_step(self.model, d)
 
     @property
@@ -215,14 +254,14 @@ class World:
         return lin, rot @ ang_body
 
     def foot_forces(self):
-        """Per leg in cell order: the floor's normal force on its foot (N)."""
+        """Per leg in cell order: the ground's normal force on its foot (N)."""
         d = self.data
         out = np.zeros(len(self.foot_geoms))
         for c in range(d.ncon):
             g1, g2 = d.contact.geom[c]
-            if g1 == self.floor:
+            if self._ground[g1]:
                 g1, g2 = g2, g1
-            elif g2 != self.floor:
+            elif not self._ground[g2]:
                 continue
             hit = np.flatnonzero(self.foot_geoms == g1)
             if hit.size:
@@ -240,16 +279,42 @@ class World:
                     or math.degrees(max(abs(roll), abs(pitch))) > crit.fall_tilt)
 
     def contacts(self):
-        """Per leg: its foot touches the floor."""
+        """Per leg: its foot touches the ground (the floor or a terrain box)."""
         d = self.data
         out = np.zeros(len(self.foot_geoms), dtype=bool)
         n = d.ncon
         if n:
             g = d.contact.geom[:n]
+            on0, on1 = self._ground[g[:, 0]], self._ground[g[:, 1]]
             for i, fg in enumerate(self.foot_geoms):
-                out[i] = bool(np.any(((g[:, 0] == fg) & (g[:, 1] == self.floor))
-                                     | ((g[:, 1] == fg) & (g[:, 0] == self.floor))))
+                out[i] = bool(np.any(((g[:, 0] == fg) & on1) | ((g[:, 1] == fg) & on0)))
         return out
+
+    def imu(self):
+        """What an IMU on the trunk measures: the orientation against gravity (quaternion
+        w, x, y, z: level when the trunk is level, whatever the ground's slope), the
+        angular velocity (rad/s, trunk frame) and the specific force (m/s^2, trunk frame:
+        the acceleration less gravity, over the last physics step)."""
+        d = self.data
+        quat = d.qpos[self.root_q + 3:self.root_q + 7]
+        out = np.empty(4)
+        self.mujoco.mju_mulQuat(out, self._level, quat)
+        rot = np.empty(9)
+        self.mujoco.mju_quat2Mat(rot, quat)
+        lin = d.qvel[self.root_v:self.root_v + 3]
+        acc = (lin - self._last_lin) / self.dt
+        return (out, d.qvel[self.root_v + 3:self.root_v + 6].copy(),
+                rot.reshape(3, 3).T @ (acc - self.gravity))
+
+    def push(self, forward, left):
+        """Add a velocity (m/s) to the trunk: ``forward`` along its heading, ``left``
+        across it (in the floor's plane)."""
+        d = self.data
+        _, quat = self.base()
+        yaw = euler(quat)[2]
+        c, s = math.cos(yaw), math.sin(yaw)
+        d.qvel[self.root_v] += c * forward - s * left
+        d.qvel[self.root_v + 1] += s * forward + c * left
 
     def base(self):
         """The trunk's position (m, world) and orientation (quaternion w, x, y, z)."""
@@ -292,7 +357,8 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
              settle=0.3, warmup=None, batch=12, kp=KP, kd=KD, library=None,
              start_strides=3.0, generator_options=None, record=False, stop_on_fall=True,
              snapshots=(), joint_dynamics=None, compensation=None, told=None,
-             adaptation=False, estimator=None):
+             adaptation=False, estimator=None, terrain=None, payload=0.0, pushes=(),
+             feedback=None, inputs=sensors.INPUTS):
     """Run ``gait`` at ``stride_frequency`` strides/s for ``seconds`` (after ``settle``
     seconds standing) and measure: a ``metrics.RunMetrics``.
 
@@ -313,16 +379,22 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     joints' dynamics), for the PD gains run here; ``told``: the dynamics the compensation
     is told instead of the profile's; ``adaptation``: the compensation's damping estimated
     online from the joint states measured (``OnlineDamping``, ``estimator``: its options).
-    The tracking figures are the joints' distance from the path.
+    The tracking figures are the joints' distance from the path. ``terrain``: a
+    ``terrain.Terrain``; ``payload``: kg on the trunk; ``pushes``: ((t, forward, left),
+    ...) trunk velocity changes (m/s) at t s after the start; ``feedback``: a
+    ``feedback.Feedback`` closing the loop (before each batch it is given the sensors'
+    present readings, ``inputs`` of ``sensors.INPUTS``, as a node would from its topics).
     """
     wall0 = time.perf_counter()
-    world = World(profile, kp, kd, joint_dynamics=joint_dynamics)
+    world = World(profile, kp, kd, joint_dynamics=joint_dynamics, terrain=terrain,
+                  payload=payload)
     shape = profile.controller.kp.shape
     switches = sorted(((g, float(t)) for g, t in switches), key=lambda s: s[1])
     loco = Locomotion(profile, gait, stride_frequency, library=library, start='cycle',
                       start_strides=start_strides, generator_options=generator_options,
                       compensation=compensation, joint_dynamics=told,
-                      gains=(world.kp.reshape(shape), world.kd.reshape(shape)))
+                      gains=(world.kp.reshape(shape), world.kd.reshape(shape)),
+                      feedback=feedback)
     if adaptation and not loco.compensated:
         raise ValueError('simulate: the adaptation needs the joint compensation')
     adapt = OnlineDamping(loco, estimator) if adaptation else None
@@ -338,8 +410,10 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
     trace = metrics.RunTrace(world, steps, min(int(round(warmup / dt)), steps - 1))
     events = [(int(round(t / dt)), g) for g, t in switches]
     keep = {int(round(t / dt)): float(t) for t in snapshots if 0.0 <= t <= seconds}
-    done, fell_at, counts, kept = _walk(world, loco, trace, steps, events, keep, batch,
-                                        adapt, stop_on_fall)
+    kicks = [(int(round(t / dt)), vx, vy) for t, vx, vy in sorted(pushes)]
+    feed = None if feedback is None else (lambda: sensors.feed(world, feedback, inputs))
+    done, fell_at, counts, kept = _walk(world, loco, trace, steps, (events, kicks), keep,
+                                        batch, adapt, stop_on_fall, feed)
     gen = loco.generator
     run = metrics.Run(gait=gait, stride_frequency=stride_frequency, seconds=seconds,
                       cmd_vel=cmd_vel, switches=switches, dt=dt, steps=steps,
@@ -352,9 +426,11 @@ def simulate(profile, gait, stride_frequency, seconds, switches=(), cmd_vel=None
                            joint_damping=damping)
 
 
-def _walk(world, loco, trace, steps, events, keep, batch, adapt, stop_on_fall):
+def _walk(world, loco, trace, steps, timed, keep, batch, adapt, stop_on_fall, feed):
     """``simulate``'s loop: (steps run, fall time or None, (clamped, unreachable), the
-    snapshots kept)."""
+    snapshots kept). ``timed``: the switches and the pushes, (step, ...) each; ``feed``:
+    called before each batch (the sensors to the feedback) or None."""
+    events, kicks = timed
     dt = world.dt
     criteria = world.profile.criteria
     kept = [(0.0, world.data.qpos.copy())] if 0 in keep else []
@@ -364,9 +440,14 @@ def _walk(world, loco, trace, steps, events, keep, batch, adapt, stop_on_fall):
     while i < steps:
         while events and events[0][0] <= i:
             loco.switch(events.pop(0)[1])
+        while kicks and kicks[0][0] <= i:
+            world.push(*kicks.pop(0)[1:])
         n = min(batch, steps - i)
-        if events:
-            n = max(1, min(n, events[0][0] - i))
+        for pending in (events, kicks):
+            if pending:
+                n = max(1, min(n, pending[0][0] - i))
+        if feed is not None:
+            feed()
         b = loco.run(dt, n)
         q_t, _ = b.targets.flat()
         q_s, qd_s = b.targets.commanded()
