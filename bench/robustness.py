@@ -20,7 +20,7 @@ the foot forces: loads from the joints' efforts).
 
 Conditions (``CONDITIONS``): flat; +3 kg on the trunk; uphill 10 and 20 deg; downhill 10
 and 20; cross-slope 20; pushes of 1.0 and 1.5 m/s sideways and forward at 3, 4.5 and 6 s;
-blocks 2-4 cm and 2-6 cm (scattered ahead, seeded); a 5 cm step down 0.6 m ahead.
+blocks 4 cm, 2-4 cm and 2-6 cm (scattered ahead, seeded); a 5 cm step down 0.6 m ahead.
 Printed: one row per condition, gait and damping, open beside closed: speed (m/s and % of
 the command), BL/stride, fell (when), heading drift at the end (deg), and the goal:
 speed within 10 % of the command (flat, payload, +-10 deg), within 20 % (uphill 20), at
@@ -67,7 +67,8 @@ CONDITIONS = {
                      {'pushes': [(t, 0.0, 1.5) for t in PUSH_TIMES]}, None),
     'push_fwd1.5': ('push forward 1.5 m/s x3', {'pushes': [(t, 1.5, 0.0) for t in PUSH_TIMES]},
                     None),
-    'blocks4': ('blocks 2-4 cm', {'terrain': {'blocks': (0.02, 0.04)}}, ('blocks', 0.70)),
+    'blocks4': ('blocks 4 cm', {'terrain': {'blocks': (0.04, 0.04)}}, ('blocks', 0.70)),
+    'blocks2-4': ('blocks 2-4 cm', {'terrain': {'blocks': (0.02, 0.04)}}, ('blocks', 0.70)),
     'blocks6': ('blocks 2-6 cm', {'terrain': {'blocks': (0.02, 0.06)}}, ('blocks', 0.70)),
     'step5': ('step down 5 cm', {'terrain': {'step_down': 0.05}}, None),
 }

@@ -134,3 +134,48 @@ def test_joint_dynamics_and_their_compensation(capsys):
 def test_joint_options_refused_in_one_line(capsys, argv, match):
     code, _, err = run(capsys, 'sim', '--seconds', '1', *argv)
     assert code == 2 and match in err and err.count('\n') == 1
+
+
+@pytest.mark.parametrize('argv, match', [
+    (['--push', '0,1'], 'VX,VY@SECONDS'),
+    (['--push', '0,1@x'], 'VX,VY@SECONDS'),
+    (['--push', 'nan,0@0.5'], 'finite'),
+    (['--push', '0,1@0'], 'a time > 0'),
+    (['--push', '4,4@0.5'], 'at most 5 m/s'),
+    (['--push', '0,1@0.5', '--push', '0,1@3'], 'after the end of the run (1 s)'),
+    (['--slope', '70'], 'in [-45, 45] deg'),
+    (['--cross-slope', 'up'], 'in [-45, 45] deg'),
+    (['--payload', '-1'], 'positive'),
+    (['--payload', '500'], 'in (0, 100] kg'),
+    (['--friction', '0'], 'positive'),
+    (['--blocks', '0.5'], 'in (0, 0.3] m'),
+    (['--step-down', 'nan'], 'positive'),
+    (['--feedback', 'maybe'], 'invalid choice'),
+])
+def test_perturbations_refused_in_one_line(capsys, argv, match):
+    code, _, err = run(capsys, 'sim', '--robot', 'unitree_go2', '--gait', 'trot',
+                       '--seconds', '1', *argv)
+    assert code == 2 and match in err and err.count('\n') == 1, err
+
+
+def test_perturbations_need_the_generated_model(capsys):
+    code, _, err = run(capsys, 'sim', '--robot', 'gym_ant', '--gait', 'trot', '--seconds',
+                       '1', '--payload', '1')
+    assert code == 2 and 'gym_ant has its own model' in err and err.count('\n') == 1
+
+
+def test_a_push_and_the_closed_loop_reach_the_run(capsys):
+    """A 1 m/s push sideways after the warm-up moves the trunk sideways (open loop); the
+    JSON and the text say what the world did and whether the loop was closed."""
+    base = ['sim', '--robot', 'unitree_go2', '--gait', 'trot', '--stride-frequency', '2',
+            '--seconds', '3', '--cmd-vel', '0.5,0,0', '--json']
+    code, out, err = run(capsys, *base)
+    calm = json.loads(out)
+    code, out, err = run(capsys, *base, '--push', '0,1@2.1')
+    assert code == 0, err
+    pushed = json.loads(out)
+    assert pushed['feedback'] is False and pushed['world'] == 'feedback off; push 0,1 m/s at 2.1 s'
+    assert pushed['lateral_drift'] - calm['lateral_drift'] > 0.1
+    code, out, err = run(capsys, *base[:-1], '--feedback', 'on', '--slope', '-5')
+    assert code == 0, err
+    assert 'world           feedback on; slope -5 deg' in out

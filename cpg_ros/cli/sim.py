@@ -7,6 +7,7 @@ import json
 import numpy as np
 
 from cpg_ros.body import command
+from cpg_ros.cli import perturb
 from cpg_ros.cli.args import CliError, gait_library, number, out_png, positive
 
 
@@ -90,6 +91,7 @@ def setup_sim(p):
     p.add_argument('--adaptation', choices=('on', 'off'), default='off',
                    help='estimate the joints\' damping online from the measured joint states '
                    'and compensate with it (default off)')
+    perturb.setup(p)
     p.add_argument('--gaits-file', default=None, help='gait library (default: the package\'s)')
     p.add_argument('--json', action='store_true', help='print one JSON object')
     p.add_argument('--png', type=out_png, default=None,
@@ -192,6 +194,7 @@ def _print_sim(profile, r, kp, kd):
     comp = ('off' if used is None else
             f"on, damping in use at the end {_per_chain(used, profile.body.n_joints)} N m s/rad"
             f"{' (adapted online)' if r['adaptation'] else ''}")
+    print(f"  world           {r['world']}")
     print(f"  joints          damping {_gain_text(r['model_damping'])} N m s/rad (the model's);"
           f" compensation {comp}")
     print(f"  forward speed   {_num(r['speed'], '+.3f')} m/s = {_num(r['bl_per_stride'], '+.3f')}"
@@ -257,9 +260,10 @@ def cmd_sim(args):
         os.environ.setdefault('MUJOCO_GL', 'egl')
         snapshots = render.snapshot_times(args.seconds)
     joints = _joint_options(args)
+    world = perturb.world_options(args, profile)
     r = simulate(profile, args.gait, args.stride_frequency, args.seconds, switches=switches,
                  cmd_vel=args.cmd_vel, kp=kp, kd=kd, library=lib, record=bool(args.png),
-                 snapshots=snapshots, **joints)
+                 snapshots=snapshots, **joints, **world)
     kp_v, kd_v = gains(profile, kp, kd)
     if args.png:
         render.picture(profile, r, args.png)
@@ -269,7 +273,8 @@ def cmd_sim(args):
                body_length=profile.body.body_length, legs=profile.body.n_legs, png=args.png,
                model_damping=(profile.controller.damping.reshape(-1).tolist()
                               if args.joint_damping is None else args.joint_damping),
-               adaptation=joints['adaptation'])
+               adaptation=joints['adaptation'], feedback=args.feedback == 'on',
+               world=perturb.describe(args))
     if args.json:
         print(json.dumps(_finite(out)))
     else:
