@@ -67,6 +67,18 @@ def test_feedback_off_gives_the_open_loop_targets_exactly(profile, gait, compens
         assert np.array_equal(a.q_cmd, b.q_cmd) and np.array_equal(a.qd_cmd, b.qd_cmd)
 
 
+@pytest.mark.parametrize('compensation', [True, False])
+def test_feedback_on_without_inputs_gives_the_open_loop_targets(compensation):
+    """cpg_node's default (feedback on) before any input arrives, or once every input is
+    stale: each term falls back to open loop, and the targets are today's."""
+    ref = batches(chain(compensation=compensation), 60)
+    fb = Feedback(GO2)
+    got = batches(chain(feedback=fb, compensation=compensation), 60)
+    for a, b in zip(ref, got):
+        assert np.array_equal(a.q, b.q) and np.array_equal(a.q_cmd, b.q_cmd)
+    assert set(fb.input_status().values()) == {'none: open loop'}
+
+
 def test_feedback_with_every_gain_zero_leaves_the_targets_as_they_are():
     """Every term acts only through its gain: all zero, measurements fed or not, the
     targets are the open loop's (to rounding: the offsets add exact zeros)."""

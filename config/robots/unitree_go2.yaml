@@ -100,3 +100,13 @@ gaits:
   transverse_gallop: {duty: 0.75, step_length: 0.2, swing_height: 0.05}
   rotary_gallop: {duty: 0.75, step_length: 0.2, swing_height: 0.05}
   canter: {duty: 0.75, step_length: 0.2, swing_height: 0.05}
+# The closed loop's gains (cpg_ros.body.feedback.gains: the defaults there, these over them).
+# posture_pitch_max, the steepest slope along the heading the posture loop levels the trunk
+# on: tan 10 deg. At the default tan 20 deg the Go2 levelled on a 20 deg uphill puts its
+# hind feet out of reach and the trot slides back (-0.12 m/s, 284 targets out of reach in
+# 6 s); at tan 10 deg it climbs at 0.45 m/s of the 0.5 commanded (damping 2, trot at 2
+# strides/s). Across (posture_max) the default tan 20 deg: at tan 10 deg the walk fell on
+# the 20 deg cross-slope. Tuned with bench/robustness.py (--conditions up20,cross20; the
+# matrix of BENCHMARKS.md, "Closed loop").
+feedback:
+  posture_pitch_max: 0.18

@@ -8,7 +8,7 @@ estimator's), ``forces`` (each foot's normal force: foot_contacts). Leaving ``fo
 out makes the feedback read the loads from the efforts.
 """
 
-INPUTS = ('joints', 'imu', 'odom', 'forces')
+from cpg_ros.body.feedback.state import INPUTS
 
 
 def feed(world, feedback, inputs=INPUTS):

@@ -159,6 +159,17 @@ class Feedback:
         velocity[..., 2] += _finite(z_rate) + _finite(pz_rate)
         return foot, velocity
 
+    def input_status(self):
+        """Per input (``state.INPUTS``): 'fresh', 'stale: open loop' (older than the
+        ``stale`` gain) or 'none: open loop' (never arrived), at the feedback's present."""
+        out = {}
+        for name, stamp in self.inputs.stamp.items():
+            if self.inputs.fresh(name, self.time, self.gains.stale):
+                out[name] = 'fresh'
+            else:
+                out[name] = 'stale: open loop' if np.isfinite(stamp) else 'none: open loop'
+        return out
+
     def diagnostics(self):
         """What the loop sees and does now (for logs and the node's diagnostics)."""
         st = self.state

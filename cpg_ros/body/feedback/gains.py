@@ -56,7 +56,8 @@ class Gains:
     # posture
     posture_kp: float = 0.0         # ground slope per rad of tilt (slow: slopes stay,
     posture_ki: float = 1.0         # 1/s                a push's roll passes)
-    posture_max: float = 0.36       # the largest ground slope drawn (tan 20 deg)
+    posture_max: float = 0.36       # the largest ground slope drawn across (tan 20 deg)
+    posture_pitch_max: float = 0.36  # ... and along the heading
     posture_height: float = 0.07    # m: the largest height change of a foot it makes
     # foot placement (Raibert, capture point: sqrt(h / g) = 0.17 s for the Go2's 0.28 m)
     placement_x: float = 0.1        # s: m of touch-down shift per m/s of velocity error

@@ -7,7 +7,8 @@ the trunk is level, a = -(kp pitch + ki int pitch),
 b = kp roll + ki int roll (+ pitch nose down: the front feet drawn lower lift the nose; +
 roll left side up: the left feet drawn higher lower it). On a slope the plane is then the
 ground's slope in the trunk frame and the stance feet move along it. The slopes are
-bounded by ``posture_max`` (the integral stops growing there) and each foot's height
+bounded by ``posture_pitch_max`` (a) and ``posture_max`` (b) (the integral stops growing
+there) and each foot's height
 change by ``posture_height``; they change linearly through a batch; without a fresh
 IMU, or standing, the integral decays over 0.5 s and the loop gives way.
 """
@@ -40,7 +41,7 @@ class Posture:
         else:
             tilt = np.array([pitch - drawn_pitch, roll])
             self.integral += tilt * elapsed
-        lim = gains.posture_max
+        lim = np.array([gains.posture_pitch_max, gains.posture_max])   # (a, b)
         if gains.posture_ki > 0.0:
             # anti-windup: the integral alone never asks beyond the bound
             cap = lim / gains.posture_ki

@@ -33,6 +33,7 @@ import math
 import numpy as np
 
 GRAVITY = 9.81
+INPUTS = ('joints', 'imu', 'odom', 'forces')
 
 
 def _vector(value, size, name):
@@ -60,7 +61,7 @@ class Inputs:
         self.gyro, self.accel = nan3.copy(), nan3.copy()
         self.linear, self.angular = nan3.copy(), nan3.copy()
         self.forces = np.full(self.legs, np.nan)
-        self.stamp = {k: -math.inf for k in ('joints', 'imu', 'odom', 'forces')}
+        self.stamp = {k: -math.inf for k in INPUTS}
 
     @staticmethod
     def _when(now, age):
