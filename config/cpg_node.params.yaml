@@ -36,3 +36,5 @@
     # joint_compensation: true  # targets made for the joints to follow; read-only
     # joint_adaptation: true    # the joints' damping estimated from joint_states
     # joint_states_timeout: 0.1 # s, 0.01..10: older joint_states adapt nothing
+    # feedback: true            # the closed loop on joint_states, imu, odom, foot_contacts
+    # feedback_timeout: 0.1     # s, 0.01..10: an older input's terms are open loop

@@ -1,17 +1,28 @@
 """What the robot's body tells ``cpg_node``: its feedback inputs (with a robot profile).
 
 ``BodyInput`` is one such input: a subscription (``sensor_data`` QoS, a relative topic) whose
-messages a ROS-free consumer takes, its counts for the diagnostics, and its teardown;
-imu, odometry or foot contacts would be further subclasses. ``JointStatesInput``:
-``joint_states`` (``sensor_msgs/JointState``, what a robot's drivers or ``cpg_sim``
-publish), matched by joint name (other joints are ignored; a message without every joint of
-the robot is dropped), non-finite values dropped with a WARN (throttled); each message goes
-to a ``scheduling.joint_feedback.JointFeedback`` with its stamp on the node's tick clock
-(the stamp less the setpoint topics' clock offset; an unstamped message: its arrival).
+messages a ROS-free consumer takes, its counts for the diagnostics, and its teardown.
+``JointStatesInput``: ``joint_states`` (``sensor_msgs/JointState``, what a robot's drivers
+or ``cpg_sim`` publish), matched by joint name (other joints are ignored; a message without
+every joint of the robot is dropped), non-finite values dropped with a WARN (throttled);
+each message goes to a ``scheduling.joint_feedback.JointFeedback`` with its stamp on the
+node's tick clock (the stamp less the setpoint topics' clock offset; an unstamped message:
+its arrival), and to the closed loop (``body.feedback.Feedback``) if there is one.
+
+The closed loop's other inputs, each to the ``Feedback`` as it arrives (its age counted on
+the engine's clock from then: an input that stops goes stale after the ``feedback_timeout``
+and its terms fall back to open loop), a message with a non-finite value dropped whole
+with a WARN: ``ImuInput`` (``imu``, ``sensor_msgs/Imu``: the orientation against gravity,
+unknown when its covariance's first entry is -1, the angular velocity and the linear
+acceleration in the trunk frame), ``OdomInput`` (``odom``, ``nav_msgs/Odometry``: the
+twist, in the child frame, the body's), ``FootContactsInput`` (``foot_contacts``,
+``sensor_msgs/JointState``: ``name`` the profile's leg names, ``effort`` each foot's
+normal force in N; a message without every leg is dropped).
 """
 
 import numpy as np
-from sensor_msgs.msg import JointState
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import Imu, JointState
 
 from cpg_ros.ros.qos import sensor_data
 from cpg_ros.scheduling.joint_feedback import JointFeedback
@@ -55,6 +66,7 @@ class JointStatesInput(BodyInput):
         self.names = list(names)
         self.where = {n: i for i, n in enumerate(self.names)}
         self._orders = {}       # the message's names -> indices of the robot's joints in it
+        self.body = None        # the closed loop (a ``Feedback``), if any
 
     @classmethod
     def for_node(cls, node, locomotion, adapt, timeout):
@@ -95,9 +107,119 @@ class JointStatesInput(BodyInput):
         stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
         t = stamp - self.offset() if stamp else now
         self.feedback.measure(t, now, q, qd, effort)
+        if self.body is not None:
+            self.body.joint_states(q, qd, effort)
 
     def status(self):
         out = self.feedback.status(self.clock().now().nanoseconds)
         out['joint_states_dropped'] = (', '.join(f'{k} {v}' for k, v in sorted(
             self.dropped.items())) or 'none')
         return out
+
+
+class ImuInput(BodyInput):
+    """``imu`` for ``feedback`` (a ``body.feedback.Feedback``)."""
+
+    def __init__(self, node, feedback):
+        super().__init__(node, Imu, 'imu')
+        self.feedback = feedback
+        self.received = 0
+
+    def on_message(self, msg):
+        o, w, a = msg.orientation, msg.angular_velocity, msg.linear_acceleration
+        quat = None if msg.orientation_covariance[0] == -1.0 else (o.w, o.x, o.y, o.z)
+        gyro, acc = (w.x, w.y, w.z), (a.x, a.y, a.z)
+        if not np.all(np.isfinite(gyro + acc + (quat or ()))):
+            return self.drop('non_finite', 'a non-finite orientation, angular velocity or '
+                             'acceleration')
+        self.received += 1
+        self.feedback.imu(quat, gyro, acc)
+
+    def status(self):
+        return {'imu_received': str(self.received),
+                'imu_dropped': _counts(self.dropped)}
+
+
+class OdomInput(BodyInput):
+    """``odom`` for ``feedback``: the body's twist."""
+
+    def __init__(self, node, feedback):
+        super().__init__(node, Odometry, 'odom')
+        self.feedback = feedback
+        self.received = 0
+
+    def on_message(self, msg):
+        lin, ang = msg.twist.twist.linear, msg.twist.twist.angular
+        v, w = (lin.x, lin.y, lin.z), (ang.x, ang.y, ang.z)
+        if not np.all(np.isfinite(v + w)):
+            return self.drop('non_finite', 'a non-finite twist')
+        self.received += 1
+        self.feedback.odom(v, w)
+
+    def status(self):
+        return {'odom_received': str(self.received),
+                'odom_dropped': _counts(self.dropped)}
+
+
+class FootContactsInput(BodyInput):
+    """``foot_contacts`` for ``feedback``, by the profile's leg ``names`` (cell order)."""
+
+    def __init__(self, node, feedback, names):
+        super().__init__(node, JointState, 'foot_contacts')
+        self.feedback = feedback
+        self.names = list(names)
+        self.received = 0
+        self._orders = {}
+
+    def on_message(self, msg):
+        key = tuple(msg.name)
+        order = self._orders.get(key)
+        if order is None:
+            at = {n: i for i, n in enumerate(key)}
+            order = (np.array([at[n] for n in self.names]) if all(n in at for n in self.names)
+                     else False)
+            if len(self._orders) < 16:
+                self._orders[key] = order
+        if order is False or len(msg.effort) != len(msg.name):
+            return self.drop('legs', f'expected the efforts (N) of the legs '
+                             f'{", ".join(self.names)} by name')
+        force = np.asarray(msg.effort, dtype=float)[order]
+        if not np.all(np.isfinite(force)):
+            return self.drop('non_finite', 'a non-finite foot force')
+        self.received += 1
+        self.feedback.foot_forces(force)
+
+    def status(self):
+        return {'foot_contacts_received': str(self.received),
+                'foot_contacts_dropped': _counts(self.dropped)}
+
+
+def _counts(dropped):
+    return ', '.join(f'{k} {v}' for k, v in sorted(dropped.items())) or 'none'
+
+
+class FeedbackInputs:
+    """The closed loop's subscriptions of ``node`` for ``feedback`` (a ``Feedback``; the
+    joint states come through the node's ``JointStatesInput``, ``joints``), and its
+    diagnostics."""
+
+    def __init__(self, node, feedback, joints):
+        self.feedback = feedback
+        self.joints = joints
+        joints.body = feedback
+        self.inputs = [ImuInput(node, feedback), OdomInput(node, feedback),
+                       FootContactsInput(node, feedback, feedback.profile.body.leg_names())]
+
+    def status(self):
+        fb = self.feedback
+        out = {'feedback': 'on' if fb.enabled else 'off'}
+        if fb.enabled:
+            out.update({f'feedback_{k}': v for k, v in fb.input_status().items()})
+        for i in self.inputs:
+            out.update(i.status())
+        return out
+
+    def destroy(self):
+        self.joints.body = None
+        for i in self.inputs:
+            i.destroy()

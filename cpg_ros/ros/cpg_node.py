@@ -5,7 +5,8 @@ supply (``cycles.cycle_supply``), the gait controller (``scheduling.gait_control
 gait runs, which is waited for), the engine and its lookahead (``scheduling.sources``,
 ``scheduling.lookahead``) and the ticker (``scheduling.ticker``: the timer's hot path).
 Parameters in, ``sensor_msgs/JointState`` out (with a robot profile, the robot's joint
-targets, and ``joint_states`` in: how the joints follow them, ``ros.body_inputs``). See the
+targets, and ``joint_states`` in: how the joints follow them, and with ``imu``, ``odom`` and
+``foot_contacts`` the closed loop, ``ros.body_inputs``, ``body.feedback``). See the
 README for the interface. With ``autostart`` the node configures and activates itself
 from a one-shot timer, once the executor spins, as soon as the limit cycle of the gait to
 start with is there: construction does not block and the transitions can be observed.
@@ -26,7 +27,8 @@ from cpg_ros.scheduling.gait_control import GaitController
 from cpg_ros.scheduling.lookahead import Lookahead
 from cpg_ros.scheduling.sources import make_source
 from cpg_ros.scheduling.ticker import TickCounters, Ticker
-from cpg_ros.ros.body_inputs import JointStatesInput
+from cpg_ros.body.feedback.feedback import Feedback
+from cpg_ros.ros.body_inputs import FeedbackInputs, JointStatesInput
 from cpg_ros.ros.controller_outputs import Outputs
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.gait_interface import GaitInterface
@@ -61,7 +63,7 @@ class CpgNode(LifecycleNode):
                 f'designing {", ".join(self.gait_names[:-1])} at start ({config.start} '
                 'first)')
         self.source = self.lookahead = self.ticker = self.outputs = self.timer = None
-        self.joint_states = None
+        self.joint_states = self.body_inputs = None
         self.active = False
         self.refusal = None     # why the node could not configure (autostart exits with it)
         self.steady_clock = Clock(clock_type=ClockType.STEADY_TIME)
@@ -115,6 +117,11 @@ class CpgNode(LifecycleNode):
                 self.joint_states.feedback.set_adapt(p.value)
             elif p.name == 'joint_states_timeout' and self.joint_states is not None:
                 self.joint_states.feedback.timeout = float(p.value)
+            elif p.name == 'feedback' and self.body_inputs is not None:
+                self._rewind()
+                self.body_inputs.feedback.enabled = bool(p.value)
+            elif p.name == 'feedback_timeout' and self.body_inputs is not None:
+                self.body_inputs.feedback.set_gains(stale=float(p.value))
             elif p.name == 'use_sim_time' and self.ticker is not None:
                 self.ticker.clock = self._tick_clock()
                 self.ticker.restart()
@@ -180,11 +187,17 @@ class CpgNode(LifecycleNode):
         gaits = {n: j.gait for n, j in supply.jobs.items() if isinstance(j, CycleJob)}
         gaits.update({n: g for n, (g, _) in supply.ready.items()})
         cycles = {n: c for n, (_, c) in supply.ready.items()}
+        feedback = None
+        if self.profile is not None:
+            feedback = Feedback(self.profile, self.profile.feedback.replace(
+                stale=self.get_parameter('feedback_timeout').value),
+                enabled=self.get_parameter('feedback').value)
         self.source = make_source(
             self.profile, self.legs, gaits, cycles, gait, self.stride_frequency(),
             {p: self.get_parameter(p).value for p in (OVERRIDE_PARAMS if self.profile
                                                       else FIELDS)},
-            compensation=self.profile is not None and self.values['joint_compensation'])
+            compensation=self.profile is not None and self.values['joint_compensation'],
+            feedback=feedback)
         self.lookahead = Lookahead(self.source, self._period_ns(), theta=self.generator.theta)
         self.lookahead.rehearse()    # the first switch's first-use work, now
         self.gaits.attach(self.source, self._rewind)
@@ -192,6 +205,7 @@ class CpgNode(LifecycleNode):
             self.joint_states = JointStatesInput.for_node(
                 self, self.source.locomotion, self.get_parameter('joint_adaptation').value,
                 self.get_parameter('joint_states_timeout').value)
+            self.body_inputs = FeedbackInputs(self, feedback, self.joint_states)
         self.outputs = Outputs(self, self.values, self.leg_names, self.joints, self.lookahead,
                                self.profile, self.command, record=self.joint_states and
                                self.joint_states.feedback.record)
@@ -241,6 +255,9 @@ class CpgNode(LifecycleNode):
         if self.outputs is not None:
             self.outputs.destroy()
             self.outputs = None
+        if self.body_inputs is not None:
+            self.body_inputs.destroy()
+            self.body_inputs = None
         if self.joint_states is not None:
             self.joint_states.destroy()
             self.joint_states = None

@@ -7,8 +7,13 @@ by default ``cpg_node``'s; or what ros2_control's controllers take: ``forward_co
 ``joint_trajectory_controller`` does), matches joints by name (``sim.targets``) and drives
 each joint with PD torque, tau = kp (q* - q) + kd (qd* - qd), clipped to the motor limits
 (``sim.world``).
-It publishes what a robot's drivers would: ``/joint_states``, ``~/odom``, ``~/contacts``,
-and ``/clock`` (so that ``cpg_node`` with ``use_sim_time`` follows simulated time). Physics
+It publishes what a robot's drivers would: ``joint_states``, ``imu`` (``sensor_msgs/Imu``:
+the trunk's orientation against gravity, angular velocity and specific force, trunk frame),
+``odom`` (``nav_msgs/Odometry``, the twist in the body frame), ``foot_contacts``
+(``sensor_msgs/JointState``: ``name`` the profile's legs, ``effort`` each foot's normal force
+in N), all under relative names, so that ``cpg_node`` in the same namespace closes its loop
+on them; ``~/odom`` and ``~/contacts`` (the foot forces as a ``Float64MultiArray``) as
+before; and ``/clock`` (so that ``cpg_node`` with ``use_sim_time`` follows simulated time). Physics
 runs at ``real_time_factor`` times the wall clock (0: as fast as the machine goes). The
 robot starts in its profile's stance, on the ground; ``~/reset`` puts it back.
 """
@@ -24,7 +29,7 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
@@ -112,6 +117,9 @@ class CpgSim(Node):
                           if v['publish_clock'] else None)
         self.state_pub = self.create_publisher(JointState, 'joint_states', 10)
         self.odom_pub = self.create_publisher(Odometry, '~/odom', 10)
+        self.body_odom_pub = self.create_publisher(Odometry, 'odom', 10)
+        self.imu_pub = self.create_publisher(Imu, 'imu', 10)
+        self.feet_pub = self.create_publisher(JointState, 'foot_contacts', 10)
         self.contact_pub = self.create_publisher(Float64MultiArray, '~/contacts', 10)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.reset_srv = self.create_service(Trigger, '~/reset', self._reset)
@@ -242,6 +250,9 @@ class CpgSim(Node):
         self.state_msg = JointState(name=list(self.targets.names))
         self.odom_msg = Odometry()
         self.odom_msg.header.frame_id, self.odom_msg.child_frame_id = 'odom', 'base_link'
+        self.imu_msg = Imu()
+        self.imu_msg.header.frame_id = 'base_link'
+        self.feet_msg = JointState(name=self.profile.body.leg_names())
         self.contact_msg = Float64MultiArray()
         self.contact_msg.layout.dim = [MultiArrayDimension(
             label='legs', size=self.profile.body.n_legs,
@@ -265,7 +276,22 @@ class CpgSim(Node):
         t.linear.x, t.linear.y, t.linear.z = (float(x) for x in lin)
         t.angular.x, t.angular.y, t.angular.z = (float(x) for x in ang)
         self.odom_pub.publish(o)
-        self.contact_msg.data = w.foot_forces().tolist()
+        self.body_odom_pub.publish(o)
+        quat, gyro, acc = w.imu()
+        i = self.imu_msg
+        i.header.stamp = stamp
+        r = i.orientation
+        r.w, r.x, r.y, r.z = (float(x) for x in quat)
+        g, a = i.angular_velocity, i.linear_acceleration
+        g.x, g.y, g.z = (float(x) for x in gyro)
+        a.x, a.y, a.z = (float(x) for x in acc)
+        self.imu_pub.publish(i)
+        forces = w.foot_forces().tolist()
+        f = self.feet_msg
+        f.header.stamp = stamp
+        f.effort = forces
+        self.feet_pub.publish(f)
+        self.contact_msg.data = forces
         self.contact_pub.publish(self.contact_msg)
         down = w.fallen()
         if down and not self.fallen:

@@ -37,6 +37,8 @@ def generator_status(node):
         values.update(node.commands.status())
         if node.joint_states is not None:
             values.update(node.joint_states.status())
+        if node.body_inputs is not None:
+            values.update(node.body_inputs.status())
     status = DiagnosticStatus(name=f'{node.get_name()}: pattern generator',
                               hardware_id=node.get_fully_qualified_name(),
                               values=[KeyValue(key=k, value=v) for k, v in values.items()])

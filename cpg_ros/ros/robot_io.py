@@ -39,6 +39,11 @@ def robot_specs(profile):
              'compensate with it (false: the profile\'s)'),
         Spec('joint_states_timeout', 0.1, 'seconds after which joint_states are stale: no '
              'adaptation', 0.01, 10.0),
+        Spec('feedback', True, 'close the loop: the rhythm and the feet listen to '
+             'joint_states, imu, odom and foot_contacts as they arrive (body/feedback); '
+             'false: open loop, the targets of no feedback exactly'),
+        Spec('feedback_timeout', 0.1, 'seconds after which a feedback input is stale: its '
+             'terms fall back to open loop', 0.01, 10.0),
     ]
 
 

@@ -193,16 +193,17 @@ def rehearse(source, generator, dt):
 
 
 def make_source(profile, legs, gaits, cycles, gait, stride_frequency, settings,
-                compensation=True):
+                compensation=True, feedback=None):
     """The engine for ``legs`` legs: the network's signals through the setpoint map
     (``settings``: its ``FIELDS``), or with a robot ``profile`` the whole chain to the
     robot's joints (``settings``: the shaping overrides; ``compensation``: the joint
-    compensation where the profile states its joints' dynamics, or never), its duty
-    governor's tables drawn now."""
+    compensation where the profile states its joints' dynamics, or never; ``feedback``:
+    the closed loop, a ``body.feedback.Feedback``, or None), its duty governor's tables
+    drawn now."""
     if profile is None:
         generator = PatternGenerator(gaits, cycles, gait, stride_frequency=stride_frequency)
         return SignalSource(generator, SetpointMap(legs, **settings))
     loco = Locomotion(profile, gait, stride_frequency, gaits=gaits, cycles=cycles,
-                      compensation=None if compensation else False)
+                      compensation=None if compensation else False, feedback=feedback)
     loco.set_overrides(**settings)        # (draws the tables)
     return RobotSource(loco)
