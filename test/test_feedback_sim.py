@@ -99,3 +99,40 @@ def test_a_fed_feedback_that_is_off_leaves_the_run_as_it_was():
     off = simulate(GO2, 'trot', 2.0, 2.5, cmd_vel=(0.5, 0.0, 0.0),
                    feedback=Feedback(GO2, enabled=False))
     assert off.speed == ref.speed and off.heading_drift == ref.heading_drift
+
+
+# -- the closed loop: the figures of BENCHMARKS.md's "Closed loop (issue 18)" table, on
+# runs of 4 simulated s (the table's are 8 s: over the 2 s measured here the closed-loop
+# trot made 0.507 m/s on flat, 0.501 on the 20 deg cross-slope, 0.479 up 20 deg) -----------
+
+
+def trot(closed, **kwargs):
+    return simulate(GO2, 'trot', 2.0, 4.0, cmd_vel=(0.5, 0.0, 0.0),
+                    feedback=Feedback(GO2) if closed else None, **kwargs)
+
+
+def test_closed_loop_trot_holds_the_command_on_flat():
+    r = trot(True)
+    assert not r.fell and r.speed == pytest.approx(0.5, rel=0.05)
+
+
+def test_closed_loop_trot_crosses_the_20_deg_cross_slope_that_fells_the_open_loop():
+    t = Terrain(cross_slope=20.0)
+    assert trot(False, terrain=t).fell
+    r = trot(True, terrain=t)
+    assert not r.fell and r.speed == pytest.approx(0.5, rel=0.1)
+
+
+def test_closed_loop_trot_climbs_20_deg_within_20_percent_of_the_command():
+    """Open loop the Go2 slides back down the 20 deg slope (and falls, at 3.1 s)."""
+    t = Terrain(slope=20.0)
+    open_ = trot(False, terrain=t)
+    assert open_.fell or open_.speed < 0.0
+    r = trot(True, terrain=t)
+    assert not r.fell and r.speed == pytest.approx(0.5, rel=0.2)
+
+
+def test_hexapod_tripod_keeps_half_a_body_length_a_stride_with_feedback():
+    hexapod = load_profile('hexapod')
+    r = simulate(hexapod, 'tripod', 1.5, 4.0, feedback=Feedback(hexapod))
+    assert not r.fell and r.bl_per_stride >= 0.5
