@@ -229,10 +229,8 @@ class LegOutput:
         return self._freq.end
 
     def command_velocity(self):
-        """The present command as a velocity (vx, vy, wz): the gait's own step forward at
-        the stride frequency when none is commanded."""
-        f = self.stride_frequency
-        step = float(self.current_shape()[SHAPE_INDEX['step_length']])
+        """The present command (vx, vy, wz); none: the gait's own step forward."""
+        f, step = self.stride_frequency, float(self.current_shape()[SHAPE_INDEX['step_length']])
         cmd = command_now(self._cmd, f, step)
         return (step * f, 0.0, 0.0) if cmd is None else tuple(float(c) for c in cmd)
 
@@ -279,8 +277,7 @@ class LegOutput:
             # of the stride frequency; legs slowing down together (into the stand) keep
             # their strides: the reference is the fastest leg's rate if that is slower
             lo, hi = self.rate_compensation
-            # (the feedback's touch-down and lift-off events change a leg's rate on
-            # purpose: the reference is the network's rate before them)
+            # (the reference: the network's rate, before the feedback's events)
             base = rate if adjust is None or adjust.network_rate is None else np.where(
                 np.isfinite(adjust.network_rate), adjust.network_rate, 0.0)
             ref = np.minimum(f[:, None], np.max(base, axis=1, keepdims=True))

@@ -24,6 +24,7 @@ import numpy as np
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu, JointState
 
+from cpg_ros.body.feedback.feedback import Feedback
 from cpg_ros.ros.qos import sensor_data
 from cpg_ros.scheduling.joint_feedback import JointFeedback
 
@@ -198,6 +199,16 @@ def _counts(dropped):
     return ', '.join(f'{k} {v}' for k, v in sorted(dropped.items())) or 'none'
 
 
+FEEDBACK_PARAMS = ('feedback', 'feedback_timeout')     # the node's, in this order
+
+
+def make_feedback(profile, enabled, timeout):
+    """The closed loop of a node with ``profile``: its ``feedback`` (on or off) and
+    ``feedback_timeout`` parameters."""
+    return Feedback(profile, profile.feedback.replace(stale=float(timeout)),
+                    enabled=bool(enabled))
+
+
 class FeedbackInputs:
     """The closed loop's subscriptions of ``node`` for ``feedback`` (a ``Feedback``; the
     joint states come through the node's ``JointStatesInput``, ``joints``), and its
@@ -209,6 +220,15 @@ class FeedbackInputs:
         joints.body = feedback
         self.inputs = [ImuInput(node, feedback), OdomInput(node, feedback),
                        FootContactsInput(node, feedback, feedback.profile.body.leg_names())]
+
+    def set(self, name, value, rewind):
+        """A ``FEEDBACK_PARAMS`` parameter changed; ``rewind``: the node's, before the
+        switch changes the targets."""
+        if name == 'feedback':
+            rewind()
+            self.feedback.enabled = bool(value)
+        else:
+            self.feedback.set_gains(stale=float(value))
 
     def status(self):
         fb = self.feedback

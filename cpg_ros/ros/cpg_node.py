@@ -27,8 +27,8 @@ from cpg_ros.scheduling.gait_control import GaitController
 from cpg_ros.scheduling.lookahead import Lookahead
 from cpg_ros.scheduling.sources import make_source
 from cpg_ros.scheduling.ticker import TickCounters, Ticker
-from cpg_ros.body.feedback.feedback import Feedback
-from cpg_ros.ros.body_inputs import FeedbackInputs, JointStatesInput
+from cpg_ros.ros.body_inputs import (FEEDBACK_PARAMS, FeedbackInputs, JointStatesInput,
+                                     make_feedback)
 from cpg_ros.ros.controller_outputs import Outputs
 from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.gait_interface import GaitInterface
@@ -117,11 +117,8 @@ class CpgNode(LifecycleNode):
                 self.joint_states.feedback.set_adapt(p.value)
             elif p.name == 'joint_states_timeout' and self.joint_states is not None:
                 self.joint_states.feedback.timeout = float(p.value)
-            elif p.name == 'feedback' and self.body_inputs is not None:
-                self._rewind()
-                self.body_inputs.feedback.enabled = bool(p.value)
-            elif p.name == 'feedback_timeout' and self.body_inputs is not None:
-                self.body_inputs.feedback.set_gains(stale=float(p.value))
+            elif p.name in FEEDBACK_PARAMS and self.body_inputs is not None:
+                self.body_inputs.set(p.name, p.value, self._rewind)
             elif p.name == 'use_sim_time' and self.ticker is not None:
                 self.ticker.clock = self._tick_clock()
                 self.ticker.restart()
@@ -187,11 +184,8 @@ class CpgNode(LifecycleNode):
         gaits = {n: j.gait for n, j in supply.jobs.items() if isinstance(j, CycleJob)}
         gaits.update({n: g for n, (g, _) in supply.ready.items()})
         cycles = {n: c for n, (_, c) in supply.ready.items()}
-        feedback = None
-        if self.profile is not None:
-            feedback = Feedback(self.profile, self.profile.feedback.replace(
-                stale=self.get_parameter('feedback_timeout').value),
-                enabled=self.get_parameter('feedback').value)
+        feedback = self.profile and make_feedback(
+            self.profile, *(self.get_parameter(p).value for p in FEEDBACK_PARAMS))
         self.source = make_source(
             self.profile, self.legs, gaits, cycles, gait, self.stride_frequency(),
             {p: self.get_parameter(p).value for p in (OVERRIDE_PARAMS if self.profile
