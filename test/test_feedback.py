@@ -364,6 +364,29 @@ def test_the_load_read_from_efforts_is_the_foot_force_that_balances_them():
     assert fb.state.contact.tolist() == [1, 0, 0, 1]
 
 
+def test_a_leg_accelerating_in_the_air_reads_no_load():
+    """The torque that accelerates a swinging leg (its inertia, armature included, times
+    the joints' acceleration, differenced between two joint states 10 ms apart) and the
+    joints' damping and friction are taken out of the efforts: no load is read from them."""
+    from cpg_ros.body.leg_dynamics import leg_inertia
+    body, c = GO2.body, GO2.controller
+    fb = Feedback(GO2)
+    pose = body.stance_pose(GO2.shaping.default)
+    acc = np.tile([5.0, 200.0, -300.0], (4, 1))              # rad/s^2
+    qd = acc * 0.01
+    effort = (np.einsum('lij,lj->li', leg_inertia(body, pose, c.armature), acc)
+              + c.damping * qd + c.friction_loss * np.tanh(qd / 0.05))
+    fb.joint_states(pose.reshape(-1), np.zeros(12), np.zeros(12))
+    fb.time += 0.01
+    fb.joint_states(pose.reshape(-1), qd.reshape(-1), effort.reshape(-1))
+    load = fb.state._load_from_efforts(fb.inputs, fb.gains)
+    assert np.abs(load).max() < 0.02
+    # without the acceleration (one message only) the same torques read as a load
+    other = Feedback(GO2)
+    other.joint_states(pose.reshape(-1), qd.reshape(-1), effort.reshape(-1))
+    assert np.abs(other.state._load_from_efforts(other.inputs, other.gains)).max() > 0.2
+
+
 def test_the_loads_come_from_the_foot_forces_when_there_are_some():
     fb = Feedback(GO2)
     fb.joint_states(GO2.body.stance_pose(GO2.shaping.default).reshape(-1), np.zeros(12),

@@ -20,6 +20,8 @@ class Gains:
     stale: float = 0.1              # s: an input older than this is missing (open loop)
     contact_on: float = 0.35        # load share above which a foot counts as landed
     contact_off: float = 0.2        # ... and below which as lifted (hysteresis)
+    effort_contact_on: float = 0.5  # contact_on when the loads come from the efforts (a
+    #                                 swing leg's inertia and losses, taken out, leave noise)
     velocity_strides: float = 0.5   # strides: the speed loop's low-pass of the body velocity
     placement_strides: float = 0.25  # strides: the foot placement's (faster) low-pass
     tilt_strides: float = 1.0       # strides: the posture loop's low-pass of roll and pitch
@@ -76,7 +78,7 @@ class Gains:
             if getattr(self, name) > 1.0:
                 raise ValueError(f'feedback gain {name}: a share in [0, 1], got '
                                  f'{getattr(self, name)!r}')
-        if self.contact_off > self.contact_on:
+        if self.contact_off > min(self.contact_on, self.effort_contact_on):
             raise ValueError('feedback gains: contact_off above contact_on')
         if self.max_offset >= 0.5 or self.phase_relax >= 1.0:
             raise ValueError('feedback gains: max_offset < 0.5 and phase_relax < 1 (the leg '

@@ -22,8 +22,10 @@ than ``Gains.stale`` counts as missing.
   Jacobians: the ground's force on a foot F balances the joints, tau = -J^T F (statics),
   so F = -J^-T (tau - b qd - f tanh(qd / 0.05)), the joints' own damping b and friction
   f (the profile's leg controller's) taken out first; the normal is F's component
-  along gravity when the tilt is known. NaN where unknown. ``contact`` (legs,): 1 landed,
-  0 lifted (hysteresis between ``contact_off`` and ``contact_on``), -1 unknown.
+  along gravity when the tilt is known, the leg's inertia times the joints' accelerations
+  (differenced between messages) taken out too. NaN where unknown. ``contact`` (legs,): 1
+  landed, 0 lifted (hysteresis between ``contact_off`` and ``contact_on``, or
+  ``effort_contact_on`` for loads from the efforts), -1 unknown.
 - ``feet`` (legs, 3): the feet's positions in the trunk frame from the measured joint
   angles (forward kinematics), NaN rows where unknown; None without fresh joint states.
 """
@@ -32,8 +34,11 @@ import math
 
 import numpy as np
 
+from cpg_ros.body.leg_dynamics import inertial_torque, leg_inertia
+
 GRAVITY = 9.81
 INPUTS = ('joints', 'imu', 'odom', 'forces')
+ACC_SPAN = 0.05        # s: the longest interval the joint accelerations are differenced over
 
 
 def _vector(value, size, name):
@@ -56,6 +61,7 @@ class Inputs:
         nan3 = np.full(3, np.nan)
         self.q = np.full(self.joints, np.nan)
         self.qd = np.full(self.joints, np.nan)
+        self.qdd = np.zeros(self.joints)
         self.effort = np.full(self.joints, np.nan)
         self.quat = None
         self.gyro, self.accel = nan3.copy(), nan3.copy()
@@ -71,11 +77,27 @@ class Inputs:
     def joint_states(self, now, position, velocity=None, effort=None, age=0.0):
         self.q = _vector(position, self.joints, 'joint positions')
         nan = np.full(self.joints, np.nan)
-        self.qd = nan if velocity is None else _vector(velocity, self.joints,
-                                                       'joint velocities')
+        qd = nan if velocity is None else _vector(velocity, self.joints, 'joint velocities')
         self.effort = nan.copy() if effort is None else _vector(effort, self.joints,
                                                                 'joint efforts')
-        self.stamp['joints'] = self._when(now, age)
+        when = self._when(now, age)
+        # the joints' accelerations: the velocities' difference from the last message
+        # measured at another time (within ACC_SPAN s), else those of before
+        span = when - self.stamp['joints']
+        if 1e-6 < span <= ACC_SPAN:
+            both = np.isfinite(qd) & np.isfinite(self.qd)
+            self.qdd = np.where(both, np.where(both, qd - self.qd, 0.0) / span, 0.0)
+        elif not span > 0.0:
+            return self._keep(qd, when)
+        else:
+            self.qdd = np.zeros(self.joints)
+        self.qd = qd
+        self.stamp['joints'] = when
+
+    def _keep(self, qd, when):
+        """A message at the same time as the last: its values, the accelerations kept."""
+        self.qd = qd
+        self.stamp['joints'] = max(self.stamp['joints'], when)
 
     def imu(self, now, orientation=None, angular_velocity=None, linear_acceleration=None,
             age=0.0):
@@ -141,6 +163,7 @@ class StateEstimate:
         # the joints' own losses (the profile's leg controller), taken out of the efforts
         self.damping = profile.controller.damping
         self.friction = profile.controller.friction_loss
+        self.armature = profile.controller.armature
         self._tilt = _LowPass(2)
         self._vel = _LowPass(3)
         self._fast = _LowPass(3)
@@ -185,18 +208,20 @@ class StateEstimate:
         wz = self._yaw.update([wz], elapsed, gains.velocity_strides / f)[0]
         self.yaw_rate = float(wz) if math.isfinite(wz) else None
         self.feet = self._feet(inputs) if fresh['joints'] else None
+        contact_on = gains.contact_on
         if fresh['forces']:
             load = inputs.forces / self.weight
         elif fresh['joints']:
             load = self._load_from_efforts(inputs, gains)
+            contact_on = gains.effort_contact_on
         else:
             load = np.full(self.legs, np.nan)
         self.load = np.where(np.isfinite(load), load, np.nan)
         known = np.isfinite(self.load)
-        on = self.load > gains.contact_on
+        on = self.load > contact_on
         off = self.load < gains.contact_off
         prev = self.contact
-        held = np.where(prev < 0, self.load > 0.5 * (gains.contact_on + gains.contact_off),
+        held = np.where(prev < 0, self.load > 0.5 * (contact_on + gains.contact_off),
                         prev == 1)
         self.contact = np.where(known, np.where(on, 1, np.where(off, 0, held)),
                                 -1).astype(np.int8)
@@ -217,11 +242,14 @@ class StateEstimate:
     def _load_from_efforts(self, inputs, gains):
         p = self.body
         shape = (self.legs, self.n_joints)
-        sign = p.sign
-        q = p.to_kinematic(inputs.q.reshape(shape))
-        qd = np.nan_to_num(inputs.qd.reshape(shape) * sign)   # a missing velocity: 0
-        tau = inputs.effort.reshape(shape) * sign
-        tau = tau - self.damping * qd - self.friction * np.tanh(qd / 0.05)
+        q_robot = inputs.q.reshape(shape)
+        q = p.to_kinematic(q_robot)
+        qd = np.nan_to_num(inputs.qd.reshape(shape))      # a missing velocity: 0
+        # the joints' own losses and the leg's inertia taken out (the robot's convention)
+        tau = (inputs.effort.reshape(shape) - self.damping * qd
+               - self.friction * np.tanh(qd / 0.05))
+        mass = leg_inertia(p, np.nan_to_num(q_robot), self.armature)
+        tau = (tau - inertial_torque(mass, inputs.qdd.reshape(shape))) * p.sign
         ok = np.all(np.isfinite(q), axis=1) & np.all(np.isfinite(tau), axis=1)
         q = np.where(ok[:, None], q, 0.0)
         tau = np.where(ok[:, None], tau, 0.0)
