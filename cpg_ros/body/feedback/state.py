@@ -85,8 +85,10 @@ class Inputs:
         # measured at another time (within ACC_SPAN s), else those of before
         span = when - self.stamp['joints']
         if 1e-6 < span <= ACC_SPAN:
-            both = np.isfinite(qd) & np.isfinite(self.qd)
-            self.qdd = np.where(both, np.where(both, qd - self.qd, 0.0) / span, 0.0)
+            self.qdd = np.zeros(self.joints)
+            np.subtract(qd, self.qd, out=self.qdd,
+                        where=np.isfinite(qd) & np.isfinite(self.qd))
+            self.qdd /= span
         elif not span > 0.0:
             return self._keep(qd, when)
         else:
