@@ -110,8 +110,8 @@ def test_cpg_sim_and_cpg_node_close_the_loop_in_one_namespace():
     """cpg_sim and cpg_node (feedback on, its default) in one namespace, spun together in
     this process in simulated time: cpg_node hears the simulated joint_states, imu, odom
     and foot_contacts without any remapping, and the Go2 trots forward at the commanded
-    0.5 m/s (within 20 % over 4 simulated strides after the standing start) without a
-    fall."""
+    0.5 m/s (within 20 % over 4 simulated strides after the standing start and a stride;
+    measured 0.51) without a fall."""
     space = '/closed_loop'
     sim = CpgSim(node_name='cpg_sim', namespace=space, parameter_overrides=[
         Parameter('robot', value='unitree_go2'), Parameter('lockstep_lead', value=0.007)])
@@ -127,7 +127,9 @@ def test_cpg_sim_and_cpg_node_close_the_loop_in_one_namespace():
         go.linear.x = 0.5
         cmd.publish(go)
         assert h.spin_until(lambda: node.commands.command is not None, 10.0)
-        assert h.spin_until(lambda: sim.sim_time > 3.0, 300.0)   # the standing start
+        assert h.spin_until(lambda: sim.targets.accepted > 0, 60.0)
+        start = sim.sim_time                    # the first setpoints, then the standing start
+        assert h.spin_until(lambda: sim.sim_time > start + 2.0, 300.0)
         x0, t0 = sim.world.base()[0][0], sim.sim_time
         assert h.spin_until(lambda: sim.sim_time > t0 + 2.0, 300.0)
         x1, t1 = sim.world.base()[0][0], sim.sim_time

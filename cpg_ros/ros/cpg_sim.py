@@ -77,12 +77,35 @@ PARAMS = [
          'clock (a loaded machine), and runs on after 1 s of wall time without any; 0 = '
          'off', 0.0, 1.0, read_only=True),
 ]
+# the ground and the load (``sim.terrain``: the stress suite's, as ``cpg sim`` has them)
+PARAMS += [
+    Spec('slope', 0.0, 'ground slope, deg, + uphill along the start heading (gravity '
+         'tilted)', -45.0, 45.0, read_only=True),
+    Spec('cross_slope', 0.0, 'ground slope across, deg, + the left side up', -45.0, 45.0,
+         read_only=True),
+    Spec('payload', 0.0, 'kg on the trunk', 0.0, 100.0, read_only=True),
+    Spec('friction', 0.0, 'ground friction; 0 = the model\'s 0.8', 0.0, 5.0, read_only=True),
+    Spec('blocks', 0.0, 'scattered blocks this high ahead of the start, m; 0 = none', 0.0, 0.3,
+         read_only=True),
+    Spec('step_down', 0.0, 'a platform ending 0.6 m ahead, the ground beyond this much '
+         'lower, m; 0 = none', 0.0, 0.3, read_only=True),
+]
 LOCKSTEP_WAIT = 1.0       # s of wall time a lockstep waits for setpoints, then runs on
 
 
 def _stamp(t):
     sec = math.floor(t)
     return Time(sec=int(sec), nanosec=min(int(round((t - sec) * 1e9)), 999_999_999))
+
+
+def _ground(v):
+    """World's terrain and payload from the parameters ``v``."""
+    from cpg_ros.sim.terrain import Terrain
+    terrain = Terrain(slope=v['slope'], cross_slope=v['cross_slope'],
+                      blocks=(v['blocks'],) * 2 if v['blocks'] > 0 else None,
+                      step_down=v['step_down'], friction=v['friction'] or None)
+    changed = not terrain.flat or terrain.friction is not None
+    return {'terrain': terrain if changed else None, 'payload': v['payload']}
 
 
 class CpgSim(Node):
@@ -95,7 +118,11 @@ class CpgSim(Node):
         except ProfileError as exc:
             raise ConfigError(f'parameter robot={v["robot"]!r}: {exc}') from None
         from cpg_ros.sim.world import World        # imports mujoco
-        self.world = World(self.profile, timestep=v['physics_step'])
+        from cpg_ros.sim.model import ModelError
+        try:
+            self.world = World(self.profile, timestep=v['physics_step'], **_ground(v))
+        except ModelError as exc:
+            raise ConfigError(str(exc)) from None
         self._gains(v['kp'], v['kd'])
         self.rtf = float(v['real_time_factor'])
         self.lockstep_lead, self._arrival_wall = float(v['lockstep_lead']), 0.0
