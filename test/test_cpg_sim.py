@@ -198,16 +198,14 @@ def node_status(diags):
 
 
 def forward_distance(outputs, sim_input, strides=6):
-    """cpg_node (Go2, trot at 2 strides/s, ``outputs``, open loop: the controller inputs are
-    compared on the same targets, and a closed loop acts later through a 50 Hz trajectory
-    carrying its future) and cpg_sim (``input``) as processes in one namespace of their own:
-    the body's forward travel over ``strides`` simulated strides after the standing start
-    (m), and whether it stayed up."""
+    """cpg_node (Go2, trot at 2 strides/s, ``outputs``) and cpg_sim (``input``) as processes
+    in one namespace of their own: the body's forward travel over ``strides`` simulated
+    strides after the standing start (m), and whether it stayed up."""
     space = f'/via_{sim_input}'
     node = start([sys.executable, '-m', 'cpg_ros.ros.cpg_node', '--ros-args', '-r',
                   f'__ns:={space}', '-p', 'robot:=unitree_go2', '-p', 'gait:=trot', '-p',
                   'stride_frequency_hz:=2.0', '-p', 'use_sim_time:=true', '-p',
-                  f'outputs:=[{",".join(outputs)}]', '-p', 'feedback:=false'])
+                  f'outputs:=[{",".join(outputs)}]'])
     sim = start([sys.executable, '-m', 'cpg_ros.ros.cpg_sim', '--ros-args', '-r',
                  f'__ns:={space}', '-p', 'robot:=unitree_go2', '-p', f'input:={sim_input}',
                  '-p', f'lockstep_lead:={LOCKSTEP[sim_input]}'])
