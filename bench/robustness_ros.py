@@ -68,7 +68,9 @@ def run(condition, feedback, seconds, index):
         h.spin_until(lambda: node.commands.command is not None, 10.0)
         h.spin_until(lambda: sim.targets.accepted > 0, 120.0)
         start = sim.sim_time                 # the first setpoints: the walk's start
-        h.spin_until(lambda: sim.sim_time >= start + WARMUP, 600.0)
+        h.spin_until(lambda: sim.sim_time >= start + WARMUP or sim.falls, 600.0)
+        if sim.falls:                        # before the measurement: no speed
+            return float('nan'), sim.falls, sim.sim_time - start, time.perf_counter() - wall
         x0, t0 = sim.world.base()[0][0], sim.sim_time
         kicks = list(PUSH_TIMES) if push else []
         while sim.sim_time < start + seconds and not sim.falls:
