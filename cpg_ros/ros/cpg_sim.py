@@ -7,8 +7,13 @@ by default ``cpg_node``'s; or what ros2_control's controllers take: ``forward_co
 ``joint_trajectory_controller`` does), matches joints by name (``sim.targets``) and drives
 each joint with PD torque, tau = kp (q* - q) + kd (qd* - qd), clipped to the motor limits
 (``sim.world``).
-It publishes what a robot's drivers would: ``/joint_states``, ``~/odom``, ``~/contacts``,
-and ``/clock`` (so that ``cpg_node`` with ``use_sim_time`` follows simulated time). Physics
+It publishes what a robot's drivers would: ``joint_states``, ``imu`` (``sensor_msgs/Imu``:
+the trunk's orientation against gravity, angular velocity and specific force, trunk frame),
+``odom`` (``nav_msgs/Odometry``, the twist in the body frame), ``foot_contacts``
+(``sensor_msgs/JointState``: ``name`` the profile's legs, ``effort`` each foot's normal force
+in N), all under relative names, so that ``cpg_node`` in the same namespace closes its loop
+on them; ``~/odom`` and ``~/contacts`` (the foot forces as a ``Float64MultiArray``) as
+before; and ``/clock`` (so that ``cpg_node`` with ``use_sim_time`` follows simulated time). Physics
 runs at ``real_time_factor`` times the wall clock (0: as fast as the machine goes). The
 robot starts in its profile's stance, on the ground; ``~/reset`` puts it back.
 """
@@ -24,7 +29,7 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rosgraph_msgs.msg import Clock as ClockMsg
-from sensor_msgs.msg import JointState
+from sensor_msgs.msg import Imu, JointState
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 from std_srvs.srv import Trigger
 from trajectory_msgs.msg import JointTrajectory
@@ -72,12 +77,35 @@ PARAMS = [
          'clock (a loaded machine), and runs on after 1 s of wall time without any; 0 = '
          'off', 0.0, 1.0, read_only=True),
 ]
+# the ground and the load (``sim.terrain``: the stress suite's, as ``cpg sim`` has them)
+PARAMS += [
+    Spec('slope', 0.0, 'ground slope, deg, + uphill along the start heading (gravity '
+         'tilted)', -45.0, 45.0, read_only=True),
+    Spec('cross_slope', 0.0, 'ground slope across, deg, + the left side up', -45.0, 45.0,
+         read_only=True),
+    Spec('payload', 0.0, 'kg on the trunk', 0.0, 100.0, read_only=True),
+    Spec('friction', 0.0, 'ground friction; 0 = the model\'s 0.8', 0.0, 5.0, read_only=True),
+    Spec('blocks', 0.0, 'scattered blocks this high ahead of the start, m; 0 = none', 0.0, 0.3,
+         read_only=True),
+    Spec('step_down', 0.0, 'a platform ending 0.6 m ahead, the ground beyond this much '
+         'lower, m; 0 = none', 0.0, 0.3, read_only=True),
+]
 LOCKSTEP_WAIT = 1.0       # s of wall time a lockstep waits for setpoints, then runs on
 
 
 def _stamp(t):
     sec = math.floor(t)
     return Time(sec=int(sec), nanosec=min(int(round((t - sec) * 1e9)), 999_999_999))
+
+
+def _ground(v):
+    """World's terrain and payload from the parameters ``v``."""
+    from cpg_ros.sim.terrain import Terrain
+    terrain = Terrain(slope=v['slope'], cross_slope=v['cross_slope'],
+                      blocks=(v['blocks'],) * 2 if v['blocks'] > 0 else None,
+                      step_down=v['step_down'], friction=v['friction'] or None)
+    changed = not terrain.flat or terrain.friction is not None
+    return {'terrain': terrain if changed else None, 'payload': v['payload']}
 
 
 class CpgSim(Node):
@@ -90,7 +118,11 @@ class CpgSim(Node):
         except ProfileError as exc:
             raise ConfigError(f'parameter robot={v["robot"]!r}: {exc}') from None
         from cpg_ros.sim.world import World        # imports mujoco
-        self.world = World(self.profile, timestep=v['physics_step'])
+        from cpg_ros.sim.model import ModelError
+        try:
+            self.world = World(self.profile, timestep=v['physics_step'], **_ground(v))
+        except ModelError as exc:
+            raise ConfigError(str(exc)) from None
         self._gains(v['kp'], v['kd'])
         self.rtf = float(v['real_time_factor'])
         self.lockstep_lead, self._arrival_wall = float(v['lockstep_lead']), 0.0
@@ -112,6 +144,9 @@ class CpgSim(Node):
                           if v['publish_clock'] else None)
         self.state_pub = self.create_publisher(JointState, 'joint_states', 10)
         self.odom_pub = self.create_publisher(Odometry, '~/odom', 10)
+        self.body_odom_pub = self.create_publisher(Odometry, 'odom', 10)
+        self.imu_pub = self.create_publisher(Imu, 'imu', 10)
+        self.feet_pub = self.create_publisher(JointState, 'foot_contacts', 10)
         self.contact_pub = self.create_publisher(Float64MultiArray, '~/contacts', 10)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.reset_srv = self.create_service(Trigger, '~/reset', self._reset)
@@ -242,6 +277,9 @@ class CpgSim(Node):
         self.state_msg = JointState(name=list(self.targets.names))
         self.odom_msg = Odometry()
         self.odom_msg.header.frame_id, self.odom_msg.child_frame_id = 'odom', 'base_link'
+        self.imu_msg = Imu()
+        self.imu_msg.header.frame_id = 'base_link'
+        self.feet_msg = JointState(name=self.profile.body.leg_names())
         self.contact_msg = Float64MultiArray()
         self.contact_msg.layout.dim = [MultiArrayDimension(
             label='legs', size=self.profile.body.n_legs,
@@ -265,7 +303,22 @@ class CpgSim(Node):
         t.linear.x, t.linear.y, t.linear.z = (float(x) for x in lin)
         t.angular.x, t.angular.y, t.angular.z = (float(x) for x in ang)
         self.odom_pub.publish(o)
-        self.contact_msg.data = w.foot_forces().tolist()
+        self.body_odom_pub.publish(o)
+        quat, gyro, acc = w.imu()
+        i = self.imu_msg
+        i.header.stamp = stamp
+        r = i.orientation
+        r.w, r.x, r.y, r.z = (float(x) for x in quat)
+        g, a = i.angular_velocity, i.linear_acceleration
+        g.x, g.y, g.z = (float(x) for x in gyro)
+        a.x, a.y, a.z = (float(x) for x in acc)
+        self.imu_pub.publish(i)
+        forces = w.foot_forces().tolist()
+        f = self.feet_msg
+        f.header.stamp = stamp
+        f.effort = forces
+        self.feet_pub.publish(f)
+        self.contact_msg.data = forces
         self.contact_pub.publish(self.contact_msg)
         down = w.fallen()
         if down and not self.fallen:
