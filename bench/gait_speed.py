@@ -94,13 +94,13 @@ def margins(profile, top, seconds, step=0.024):
     return 0
 
 
-def ramp(profile, top, seconds):
+def ramp(profile, top, seconds, feedback):
     from cpg_ros.sim.speed_ramp import ramp_run
     table = load_cost_table(profile.name)
-    r = ramp_run(profile, 'auto', top=top, seconds=seconds, table=table)
+    r = ramp_run(profile, 'auto', top=top, seconds=seconds, table=table, feedback=feedback)
     how = table.path if table is not None else 'no cost table: the Froude rule'
     print(f'# gait_speed --ramp {top:g}: {profile.name}, gait auto ({how}), 0.1 -> {top:g} '
-          f'-> 0.1 m/s over {seconds:g} s\n')
+          f'-> 0.1 m/s over {seconds:g} s, feedback {"on" if feedback else "off"}\n')
     print('| t s | command m/s | measured m/s | ratio | gait |\n|---|---|---|---|---|')
     for w in r.windows:
         print(f"| {w['t']:.0f} | {w['command']:.3f} | {w['speed']:.3f} | {w['ratio']:.2f} | "
@@ -130,6 +130,8 @@ def main(argv=None):
     p.add_argument('--ramp', type=float, default=None, metavar='TOP',
                    help='the auto ramp from 0.1 m/s to TOP and back (no sweep)')
     p.add_argument('--ramp-seconds', type=float, default=60.0)
+    p.add_argument('--feedback', choices=('on', 'off'), default='off',
+                   help='with --ramp: close the loop (body.feedback)')
     p.add_argument('--margins', type=float, default=None, metavar='TOP',
                    help='no simulation: the gaits the cost table\'s chooser takes on the ramp '
                    'to TOP and back at each hysteresis margin (the table\'s margin)')
@@ -138,7 +140,7 @@ def main(argv=None):
     if args.margins is not None:
         return margins(profile, args.margins, args.ramp_seconds)
     if args.ramp is not None:
-        return ramp(profile, args.ramp, args.ramp_seconds)
+        return ramp(profile, args.ramp, args.ramp_seconds, args.feedback == 'on')
     if args.table:
         table = load_cost_table(args.table)
         result = from_table(table)

@@ -234,8 +234,9 @@ def test_a_design_that_cannot_finish_in_time_stops_with_the_command_to_run(tmp_p
 
 
 def test_limit_cycles_are_kept_across_runs(tmp_path):
-    """The first run computes the six quadruped cycles and leaves them in the cache; the
-    next run has every one of them at configure (its log line says so)."""
+    """The first run computes the nine quadruped cycles (Table 5's six and the three Table 4
+    gaits of config/gaits.yaml) and leaves them in the cache; the next run has every one
+    of them at configure (its log line says so)."""
     env = {**os.environ, 'CPG_ROS_CACHE_DIR': str(tmp_path / 'cache')}
     logs = []
     for run in range(2):
@@ -245,13 +246,14 @@ def test_limit_cycles_are_kept_across_runs(tmp_path):
             msgs = receive(f'/{name}/joint_setpoints')
             assert len(msgs) >= 50
             end = time.monotonic() + 120      # the cycles computed behind the first
-            while len(list((tmp_path / 'cache').glob('*.npz'))) < 6 and \
+            while len(list((tmp_path / 'cache').glob('*.npz'))) < 9 and \
                     time.monotonic() < end:
                 time.sleep(0.1)
         finally:
             code, _, err = stop(proc)
         assert code == 0, err
         logs.append([ln for ln in err.splitlines() if 'active:' in ln][0])
-    assert len(list((tmp_path / 'cache').glob('*.npz'))) == 6
+    assert len(list((tmp_path / 'cache').glob('*.npz'))) == 9
     assert logs[0].endswith('limit cycles ready: walk')
-    assert logs[1].endswith('limit cycles ready: walk, pronk, pace, bound, trot, jump')
+    assert logs[1].endswith('limit cycles ready: walk, pronk, pace, bound, trot, jump, '
+                            'transverse_gallop, rotary_gallop, canter')

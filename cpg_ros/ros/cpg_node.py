@@ -8,8 +8,7 @@ Parameters in, ``sensor_msgs/JointState`` out (with a robot profile, the robot's
 targets, and ``joint_states`` in: how the joints follow them, and with ``imu``, ``odom`` and
 ``foot_contacts`` the closed loop, ``ros.body_inputs``, ``body.feedback``). See the
 README for the interface. With ``autostart`` the node configures and activates itself
-from a one-shot timer, once the executor spins, as soon as the limit cycle of the gait to
-start with is there: construction does not block and the transitions can be observed.
+once its first gait's limit cycle is there (``ros.startup``).
 """
 
 import gc
@@ -35,10 +34,9 @@ from cpg_ros.ros.executor import run_node
 from cpg_ros.ros.gait_interface import GaitInterface
 from cpg_ros.ros.node_parameters import configure
 from cpg_ros.ros.node_status import generator_status
-from cpg_ros.ros.parameters import ConfigError, refusal
+from cpg_ros.ros.parameters import refusal
+from cpg_ros.ros.startup import Startup
 from cpg_ros.ros.robot_io import OVERRIDE_PARAMS, CommandInput
-
-POLL_S = 0.05     # how often arrived limit cycles are taken over while some are missing
 
 
 class CpgNode(LifecycleNode):
@@ -81,10 +79,7 @@ class CpgNode(LifecycleNode):
                                      auto=self.auto)
         self.commands = (CommandInput(self, self._command, values['cmd_vel_timeout'])
                          if self.profile else None)
-        self._poll_timer = None
-        self._autostart, self._autostarting = None, False
-        if values['autostart']:
-            self._autostart = self.create_timer(0.0, self._start, clock=self.steady_clock)
+        self.startup = Startup(self, values['autostart'])
 
     @property
     def generator(self):
@@ -146,41 +141,10 @@ class CpgNode(LifecycleNode):
             self._rewind()
             self.source.set_command(vx, vy, wz)
 
-    # -- start-up --------------------------------------------------------------------
-
-    def _start(self):
-        """The one-shot autostart: configure and activate once the gait to start with has
-        its limit cycle (the EventsExecutor may still deliver an event of the timer after
-        it is cancelled)."""
-        if self._autostart is None:
-            return
-        self._autostart.cancel()
-        self.destroy_timer(self._autostart)
-        self._autostart = None
-        self._autostarting = True
-        self._begin()
-        self._poll()
-
-    def _begin(self):
-        if self.gaits.begin() and self._poll_timer is None:
-            self._poll_timer = self.create_timer(POLL_S, self._poll, clock=self.steady_clock)
-
-    def _poll(self):
-        missing = self.gaits.poll()
-        if self._autostarting and self.gaits.startable():
-            self._autostarting = False
-            if self.trigger_configure() == TransitionCallbackReturn.SUCCESS:
-                self.trigger_activate()
-            elif self.refusal:
-                raise ConfigError(self.refusal)    # run_node: one line, exit status 2
-        if not missing and self._poll_timer is not None:
-            self.destroy_timer(self._poll_timer)
-            self._poll_timer = None
-
     # -- lifecycle -------------------------------------------------------------------
 
     def on_configure(self, state):
-        self._begin()
+        self.startup.begin()
         gait, self.refusal = self.gaits.start_gait()
         if gait is None:
             self.get_logger().error(self.refusal)

@@ -22,8 +22,9 @@ import numpy as np
 
 from cpg_ros.body.auto_gait import AutoGait
 from cpg_ros.body.gait_choice import GaitChooser, leg_length, load_cost_table
+from cpg_ros.body.feedback.feedback import Feedback
 from cpg_ros.body.locomotion import Locomotion
-from cpg_ros.sim import metrics
+from cpg_ros.sim import metrics, sensors
 from cpg_ros.sim.world import World, stand
 
 BATCH = 12
@@ -78,11 +79,17 @@ def chooser_for(profile, gaits, table=None):
 
 def ramp_run(profile, gait='auto', top=1.0, low=0.1, seconds=60.0, stride_frequency=2.0,
              settle=0.3, hold=HOLD_S, window=WINDOW_S, cot_speeds=(0.2, 0.5, 1.0),
-             table=None, library=None):
-    """Run the ramp (module docstring); a ``RampResult``."""
+             table=None, library=None, feedback=False):
+    """Run the ramp (module docstring); a ``RampResult``. ``feedback``: close the loop
+    (``body.feedback.Feedback`` with the profile's gains, fed the simulated sensors before
+    each batch as ``world.simulate`` feeds it)."""
     world = World(profile, 'profile', 'profile')
-    loco = Locomotion(profile, 'walk' if gait == 'auto' else gait, stride_frequency,
-                      library=library, start='cycle')
+    fb = Feedback(profile) if feedback else None
+
+    def engine(first):
+        return Locomotion(profile, first, stride_frequency, library=library, start='cycle',
+                          feedback=fb)
+    loco = engine('walk' if gait == 'auto' else gait)
     switches = []
 
     def request(g):
@@ -100,8 +107,7 @@ def ramp_run(profile, gait='auto', top=1.0, low=0.1, seconds=60.0, stride_freque
         auto.speed = low
         first = chooser.preferred(low)
         if first != loco.gait:
-            loco = Locomotion(profile, first, stride_frequency, library=library,
-                              start='cycle')
+            loco = engine(first)
         auto.enable(first)
     loco.set_command(low, 0.0, 0.0, ramp=False)
     pose = loco.output.stance_pose()
@@ -122,6 +128,8 @@ def ramp_run(profile, gait='auto', top=1.0, low=0.1, seconds=60.0, stride_freque
         loco.set_command(v, 0.0, 0.0, ramp=False)
         if auto is not None and i >= n_hold:
             auto.step(v, BATCH * dt, loco.stride_frequency)
+        if fb is not None:
+            sensors.feed(world, fb)
         n = min(BATCH, steps - i)
         b = loco.run(dt, n)
         q_t, _ = b.targets.flat()
