@@ -227,8 +227,10 @@ def _cost_table(args, profile, lib):
     from cpg_ros.body.gait_choice import cost_table_path
     from cpg_ros.sim import cost_sweep
     gaits = [args.gait] if args.gait else list(lib.gaits(profile.body.n_legs))
+    feedback = args.feedback == 'on'
     res = cost_sweep.sweep(args.robot, gaits, args.joint_damping, workers=args.workers,
-                           gaits_file=args.gaits_file, log=lambda m: print(m, flush=True))
+                           gaits_file=args.gaits_file, feedback=feedback,
+                           log=lambda m: print(m, flush=True))
     print(cost_sweep.markdown(res))
     if args.write:
         path = args.out or str(cost_table_path(profile.name))
@@ -236,8 +238,9 @@ def _cost_table(args, profile, lib):
         source = f'cpg sim --cost-table --robot {args.robot}' + (
             f' --gait {args.gait}' if args.gait else '') + (
             f' --joint-damping {args.joint_damping:g}' if args.joint_damping is not None
-            else '') + ' --write'
+            else '') + (' --feedback on' if feedback else '') + ' --write'
         cond = {'joint_damping': damping, 'gains': 'the profile\'s (kp, kd)',
+                'feedback': 'on (body.feedback, the profile\'s gains)' if feedback else 'off',
                 'seconds': cost_sweep.SECONDS, 'frequencies': list(cost_sweep.FREQUENCIES),
                 'speed_step': cost_sweep.STEP, 'physics': '2 ms'}
         cost_sweep.write_table(path, cost_sweep.table_document(profile.name, res, cond,

@@ -12,6 +12,7 @@ goes on to the next speed (a gait may not go as slowly as 0.1 m/s), until ``pati
 speeds in a row gave none. Runs go to ``workers`` processes (``concurrent.futures``), one
 speed of every gait still going at a time.
 
+``feedback``: every run closed loop (``body.feedback.Feedback``, the profile's gains).
 ``joint_damping`` replaces the profile's joint damping (N m s/rad) for the whole sweep, in
 the model and in what the compensation is told (the Go2's profile states 2, its public
 model's). The result is a cost-table
@@ -42,26 +43,28 @@ def load(robot, joint_damping=None):
     return parse_profile(data, f'{profile.path}#damping={joint_damping:g}')
 
 
-def command(robot, gait, f, v, seconds, joint_damping=None):
+def command(robot, gait, f, v, seconds, joint_damping=None, feedback=False):
     """The ``cpg sim`` line of one run."""
     cmd = (f'cpg sim --robot {robot} --gait {gait} --stride-frequency {f:g} '
            f'--cmd-vel {v:g},0,0 --seconds {seconds:g}')
-    return cmd + (f' --joint-damping {joint_damping:g}' if joint_damping is not None else '')
+    return cmd + (f' --joint-damping {joint_damping:g}' if joint_damping is not None else
+                  '') + (' --feedback on' if feedback else '')
 
 
 def run(job):
     """One run (in a worker): a dict of what it measured."""
-    robot, gait, f, v, seconds, damping, gaits_file = job
+    robot, gait, f, v, seconds, damping, gaits_file, feedback = job
+    from cpg_ros.body.feedback.feedback import Feedback
     from cpg_ros.model.gaits import load_library
     from cpg_ros.sim.world import simulate
     profile = load(robot, damping)
     lib = load_library(gaits_file) if gaits_file else None
     r = simulate(profile, gait, f, seconds, cmd_vel=(v, 0.0, 0.0), kp='profile',
-                 kd='profile', library=lib)
+                 kd='profile', library=lib, feedback=Feedback(profile) if feedback else None)
     return {'gait': gait, 'stride_frequency': f, 'command': v, 'speed': r.speed,
             'cot': r.cost_of_transport, 'power': r.mechanical_power, 'fell': r.fell,
             'accepted': r.accepted, 'strides': r.cot_strides,
-            'source': command(robot, gait, f, v, seconds, damping)}
+            'source': command(robot, gait, f, v, seconds, damping, feedback)}
 
 
 def _best(runs, last_speed):
@@ -77,14 +80,14 @@ def _why(runs):
 
 def sweep(robot, gaits, joint_damping=None, seconds=SECONDS, frequencies=FREQUENCIES,
           start=START, step=STEP, top=TOP, workers=2, gaits_file=None, patience=PATIENCE,
-          log=None):
+          feedback=False, log=None):
     """{gait: {'points': [run dicts kept], 'top_speed': m/s, 'runs': every run}}."""
     out = {g: {'points': [], 'top_speed': 0.0, 'runs': [], 'misses': 0} for g in gaits}
     going = list(gaits)
     v = start
     with concurrent.futures.ProcessPoolExecutor(max_workers=workers) as pool:
         while going and v <= top + 1e-9:
-            jobs = [(robot, g, f, round(v, 3), seconds, joint_damping, gaits_file)
+            jobs = [(robot, g, f, round(v, 3), seconds, joint_damping, gaits_file, feedback)
                     for g in going for f in frequencies]
             results = list(pool.map(run, jobs))
             for g in list(going):
