@@ -51,7 +51,8 @@ def test_it_starts_on_the_first_gait_while_the_others_are_computed(held):
     msgs = held.collect(JointState, held.ns + '/joint_setpoints')
     assert held.spin_until(lambda: len(msgs) > 20)
     assert node.generator.gait == 'walk' and list(node.gaits.supply.ready) == ['walk']
-    assert sorted(held.worker.order) == ['bound', 'jump', 'pace', 'pronk', 'trot']
+    assert sorted(held.worker.order) == ['bound', 'canter', 'jump', 'pace', 'pronk',
+                                         'rotary_gallop', 'transverse_gallop', 'trot']
 
 
 def test_a_switch_to_a_gait_not_ready_waits_for_it_and_says_so(held):

@@ -20,6 +20,9 @@ NAMES = list(GAITS)
 CYCLES = {name: for_gait(g) for name, g in GAITS.items()}
 MAPS = maps_for(CYCLES)
 GO2 = load_profile('unitree_go2')
+# Table 4's gaits have two waveforms (x_2 is not x_1 shifted): read through cell 1's map a
+# B cell's phase wobbles over the stride (docs/design.md, Secondary gaits)
+TWO_WAVEFORMS = {'transverse_gallop', 'rotary_gallop', 'canter'}
 
 
 def circ(a):
@@ -34,7 +37,12 @@ def test_phase_on_the_limit_cycle_is_the_time_phase_of_each_cell(name):
     assert valid.all()
     # cell j at sample i is cell 1 at phase i / N + phi_j (x_j(t) = x_1(t + phi_j))
     expect = np.arange(cyc.samples)[:, None] / cyc.samples + cyc.phases[None, :4]
-    assert np.max(np.abs(circ(ph - expect))) < 1e-4
+    err = circ(ph - expect)
+    if name in TWO_WAVEFORMS:      # within 0.01 cycle, on average within 0.002 of its own
+        assert np.max(np.abs(err)) < 0.01                          # (measured 0.0069)
+        assert np.max(np.abs(np.mean(err, axis=0))) < 2e-3         # (0.0017, the canter)
+    else:
+        assert np.max(np.abs(err)) < 1e-4
     # phase 0 is where the cell's x rises through its mid level
     x = value[:, 0, :]
     x = np.vstack([x, x[:1]])          # the cycle closes: a crossing may fall at its seam
