@@ -4,11 +4,13 @@
 # top_speed is the gait's fastest point (beyond it every run fell or none gained speed).
 # Read by cpg_ros.body.gait_choice (GaitChooser); written by `cpg sim --cost-table --write`.
 robot: unitree_go2
-source: cpg sim --cost-table --robot unitree_go2 --write
+source: cpg sim --cost-table --robot unitree_go2 --feedback on --write
 conditions:
+  measured: 2026-12-17 12:48-13:00 UTC, tree of 10dd3c9, AMD EPYC 2 cores (shared)
   joint_damping:
   - 2.0
   gains: the profile's (kp, kd)
+  feedback: on (body.feedback, the profile's gains)
   seconds: 8.0
   frequencies:
   - 1.0
@@ -17,615 +19,540 @@ conditions:
   - 2.5
   speed_step: 0.1
   physics: 2 ms
-  compensation: on (the profile states its joint dynamics)
-  feedback: none (open loop)
-  measured: 2026-12-17 11:39-12:04 UTC, tree of 99eaada, AMD EPYC 2 cores (shared); speed and cot as
-    printed by the sweep (3 decimals)
-# The hysteresis: the Go2's curves lie within 10-20 % of each other over most speeds, so at
-# the default margin 0.1 the chooser changes gait 4 times up and 3 down on a 0.1 -> 1.0 ->
-# 0.1 m/s ramp; at 0.2, twice each way (`python bench/gait_speed.py --margins 1.0`).
+# The hysteresis: the Go2's curves lie within 10-20 % of each other over most speeds; at
+# the default margin 0.1 the chooser changes gait 5 times up and 3 down on a 0.1 -> 1.0 ->
+# 0.1 m/s ramp, at 0.2 three times up and twice down (`python bench/gait_speed.py --margins
+# 1.0`).
 margin: 0.2
 gaits:
   pronk:
-    top_speed: 0.569
+    top_speed: 0.5421
     points:
-    - speed: 0.048
-      cot: 11.329
+    - speed: 0.1072
+      cot: 5.9845
       stride_frequency: 2.0
       command: 0.1
       source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2 --cmd-vel 0.1,0,0 --seconds
-        8
-    - speed: 0.11
-      cot: 5.477
+        8 --feedback on
+    - speed: 0.1882
+      cot: 3.9298
       stride_frequency: 1.5
       command: 0.2
       source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 1.5 --cmd-vel 0.2,0,0 --seconds
-        8
-    - speed: 0.197
-      cot: 4.454
+        8 --feedback on
+    - speed: 0.2976
+      cot: 3.7873
       stride_frequency: 2.0
       command: 0.3
       source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2 --cmd-vel 0.3,0,0 --seconds
-        8
-    - speed: 0.274
-      cot: 4.249
+        8 --feedback on
+    - speed: 0.3735
+      cot: 3.6707
       stride_frequency: 2.0
       command: 0.4
       source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2 --cmd-vel 0.4,0,0 --seconds
-        8
-    - speed: 0.348
-      cot: 4.356
+        8 --feedback on
+    - speed: 0.3924
+      cot: 3.8352
       stride_frequency: 2.0
       command: 0.5
       source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2 --cmd-vel 0.5,0,0 --seconds
-        8
-    - speed: 0.378
-      cot: 4.513
-      stride_frequency: 2.5
+        8 --feedback on
+    - speed: 0.4376
+      cot: 3.4319
+      stride_frequency: 2.0
       command: 0.6
-      source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2.5 --cmd-vel 0.6,0,0 --seconds
-        8
-    - speed: 0.391
-      cot: 4.819
-      stride_frequency: 2.5
+      source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2 --cmd-vel 0.6,0,0 --seconds
+        8 --feedback on
+    - speed: 0.4653
+      cot: 3.3908
+      stride_frequency: 2.0
       command: 0.7
-      source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2.5 --cmd-vel 0.7,0,0 --seconds
-        8
-    - speed: 0.484
-      cot: 4.624
-      stride_frequency: 2.5
+      source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2 --cmd-vel 0.7,0,0 --seconds
+        8 --feedback on
+    - speed: 0.5297
+      cot: 3.2614
+      stride_frequency: 2.0
       command: 0.8
-      source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2.5 --cmd-vel 0.8,0,0 --seconds
-        8
-    - speed: 0.519
-      cot: 4.474
+      source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2 --cmd-vel 0.8,0,0 --seconds
+        8 --feedback on
+    - speed: 0.5421
+      cot: 3.8048
       stride_frequency: 2.5
       command: 0.9
       source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2.5 --cmd-vel 0.9,0,0 --seconds
-        8
-    - speed: 0.553
-      cot: 4.398
-      stride_frequency: 2.5
-      command: 1.0
-      source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2.5 --cmd-vel 1,0,0 --seconds
-        8
-    - speed: 0.569
-      cot: 4.758
-      stride_frequency: 2.5
-      command: 1.1
-      source: cpg sim --robot unitree_go2 --gait pronk --stride-frequency 2.5 --cmd-vel 1.1,0,0 --seconds
-        8
+        8 --feedback on
   pace:
-    top_speed: 0.997
+    top_speed: 0.6459
     points:
-    - speed: 0.098
-      cot: 6.753
+    - speed: 0.0555
+      cot: 21.6141
       stride_frequency: 1.5
       command: 0.1
       source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 1.5 --cmd-vel 0.1,0,0 --seconds
-        8
-    - speed: 0.186
-      cot: 3.929
-      stride_frequency: 1.5
-      command: 0.2
-      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 1.5 --cmd-vel 0.2,0,0 --seconds
-        8
-    - speed: 0.274
-      cot: 3.111
-      stride_frequency: 1.5
-      command: 0.3
-      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 1.5 --cmd-vel 0.3,0,0 --seconds
-        8
-    - speed: 0.36
-      cot: 2.846
-      stride_frequency: 1.5
-      command: 0.4
-      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 1.5 --cmd-vel 0.4,0,0 --seconds
-        8
-    - speed: 0.452
-      cot: 2.762
-      stride_frequency: 1.5
-      command: 0.5
-      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 1.5 --cmd-vel 0.5,0,0 --seconds
-        8
-    - speed: 0.547
-      cot: 2.796
-      stride_frequency: 1.5
-      command: 0.6
-      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 1.5 --cmd-vel 0.6,0,0 --seconds
-        8
-    - speed: 0.641
-      cot: 3.409
+        8 --feedback on
+    - speed: 0.1393
+      cot: 11.2529
       stride_frequency: 2.0
+      command: 0.2
+      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2 --cmd-vel 0.2,0,0 --seconds
+        8 --feedback on
+    - speed: 0.2342
+      cot: 9.9714
+      stride_frequency: 2.5
+      command: 0.3
+      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2.5 --cmd-vel 0.3,0,0 --seconds
+        8 --feedback on
+    - speed: 0.3602
+      cot: 5.5015
+      stride_frequency: 2.0
+      command: 0.4
+      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2 --cmd-vel 0.4,0,0 --seconds
+        8 --feedback on
+    - speed: 0.403
+      cot: 5.8464
+      stride_frequency: 2.0
+      command: 0.5
+      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2 --cmd-vel 0.5,0,0 --seconds
+        8 --feedback on
+    - speed: 0.5229
+      cot: 6.4455
+      stride_frequency: 2.5
+      command: 0.6
+      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2.5 --cmd-vel 0.6,0,0 --seconds
+        8 --feedback on
+    - speed: 0.5523
+      cot: 6.6276
+      stride_frequency: 2.5
       command: 0.7
-      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2 --cmd-vel 0.7,0,0 --seconds
-        8
-    - speed: 0.728
-      cot: 3.501
-      stride_frequency: 2.0
+      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2.5 --cmd-vel 0.7,0,0 --seconds
+        8 --feedback on
+    - speed: 0.6459
+      cot: 5.8101
+      stride_frequency: 2.5
       command: 0.8
-      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2 --cmd-vel 0.8,0,0 --seconds
-        8
-    - speed: 0.815
-      cot: 3.609
-      stride_frequency: 2.0
-      command: 0.9
-      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2 --cmd-vel 0.9,0,0 --seconds
-        8
-    - speed: 0.912
-      cot: 3.265
-      stride_frequency: 2.0
-      command: 1.0
-      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2 --cmd-vel 1,0,0 --seconds
-        8
-    - speed: 0.98
-      cot: 3.446
-      stride_frequency: 2.0
-      command: 1.1
-      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2 --cmd-vel 1.1,0,0 --seconds
-        8
-    - speed: 0.997
-      cot: 3.47
-      stride_frequency: 2.0
-      command: 1.2
-      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2 --cmd-vel 1.2,0,0 --seconds
-        8
+      source: cpg sim --robot unitree_go2 --gait pace --stride-frequency 2.5 --cmd-vel 0.8,0,0 --seconds
+        8 --feedback on
   bound:
-    top_speed: 0.76
+    top_speed: 0.8419
     points:
-    - speed: 0.089
-      cot: 5.075
-      stride_frequency: 1.5
+    - speed: 0.0921
+      cot: 7.5348
+      stride_frequency: 2.0
       command: 0.1
-      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 1.5 --cmd-vel 0.1,0,0 --seconds
-        8
-    - speed: 0.173
-      cot: 3.426
-      stride_frequency: 1.5
+      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 2 --cmd-vel 0.1,0,0 --seconds
+        8 --feedback on
+    - speed: 0.1912
+      cot: 4.375
+      stride_frequency: 2.0
       command: 0.2
-      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 1.5 --cmd-vel 0.2,0,0 --seconds
-        8
-    - speed: 0.256
-      cot: 3.162
-      stride_frequency: 1.5
+      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 2 --cmd-vel 0.2,0,0 --seconds
+        8 --feedback on
+    - speed: 0.3022
+      cot: 3.3236
+      stride_frequency: 2.0
       command: 0.3
-      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 1.5 --cmd-vel 0.3,0,0 --seconds
-        8
-    - speed: 0.353
-      cot: 3.216
-      stride_frequency: 1.5
+      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 2 --cmd-vel 0.3,0,0 --seconds
+        8 --feedback on
+    - speed: 0.4036
+      cot: 3.2351
+      stride_frequency: 2.0
       command: 0.4
-      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 1.5 --cmd-vel 0.4,0,0 --seconds
-        8
-    - speed: 0.465
-      cot: 3.378
-      stride_frequency: 1.5
+      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 2 --cmd-vel 0.4,0,0 --seconds
+        8 --feedback on
+    - speed: 0.5
+      cot: 3.3458
+      stride_frequency: 2.0
       command: 0.5
-      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 1.5 --cmd-vel 0.5,0,0 --seconds
-        8
-    - speed: 0.547
-      cot: 3.093
-      stride_frequency: 1.5
+      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 2 --cmd-vel 0.5,0,0 --seconds
+        8 --feedback on
+    - speed: 0.5635
+      cot: 2.8127
+      stride_frequency: 2.0
       command: 0.6
-      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 1.5 --cmd-vel 0.6,0,0 --seconds
-        8
-    - speed: 0.61
-      cot: 3.045
+      source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 2 --cmd-vel 0.6,0,0 --seconds
+        8 --feedback on
+    - speed: 0.6545
+      cot: 2.6232
       stride_frequency: 2.0
       command: 0.7
       source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 2 --cmd-vel 0.7,0,0 --seconds
-        8
-    - speed: 0.724
-      cot: 3.164
+        8 --feedback on
+    - speed: 0.7569
+      cot: 2.9005
       stride_frequency: 2.5
       command: 0.8
       source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 2.5 --cmd-vel 0.8,0,0 --seconds
-        8
-    - speed: 0.76
-      cot: 3.08
+        8 --feedback on
+    - speed: 0.8419
+      cot: 2.6697
       stride_frequency: 2.5
       command: 0.9
       source: cpg sim --robot unitree_go2 --gait bound --stride-frequency 2.5 --cmd-vel 0.9,0,0 --seconds
-        8
+        8 --feedback on
   trot:
-    top_speed: 1.187
+    top_speed: 1.129
     points:
-    - speed: 0.1
-      cot: 3.791
+    - speed: 0.101
+      cot: 3.7856
       stride_frequency: 1.0
       command: 0.1
       source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1 --cmd-vel 0.1,0,0 --seconds
-        8
-    - speed: 0.187
-      cot: 2.806
+        8 --feedback on
+    - speed: 0.2008
+      cot: 2.8694
       stride_frequency: 1.0
       command: 0.2
       source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1 --cmd-vel 0.2,0,0 --seconds
-        8
-    - speed: 0.272
-      cot: 2.843
-      stride_frequency: 1.0
+        8 --feedback on
+    - speed: 0.301
+      cot: 4.5387
+      stride_frequency: 1.5
       command: 0.3
-      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1 --cmd-vel 0.3,0,0 --seconds
-        8
-    - speed: 0.358
-      cot: 3.148
-      stride_frequency: 1.0
+      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1.5 --cmd-vel 0.3,0,0 --seconds
+        8 --feedback on
+    - speed: 0.3783
+      cot: 4.5662
+      stride_frequency: 1.5
       command: 0.4
-      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1 --cmd-vel 0.4,0,0 --seconds
-        8
-    - speed: 0.436
-      cot: 3.598
+      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1.5 --cmd-vel 0.4,0,0 --seconds
+        8 --feedback on
+    - speed: 0.4308
+      cot: 4.0345
       stride_frequency: 1.5
       command: 0.5
       source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1.5 --cmd-vel 0.5,0,0 --seconds
-        8
-    - speed: 0.51
-      cot: 3.325
+        8 --feedback on
+    - speed: 0.5327
+      cot: 3.4319
       stride_frequency: 1.5
       command: 0.6
       source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1.5 --cmd-vel 0.6,0,0 --seconds
-        8
-    - speed: 0.598
-      cot: 3.532
+        8 --feedback on
+    - speed: 0.623
+      cot: 3.5029
       stride_frequency: 1.5
       command: 0.7
       source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1.5 --cmd-vel 0.7,0,0 --seconds
-        8
-    - speed: 0.75
-      cot: 3.232
+        8 --feedback on
+    - speed: 0.7616
+      cot: 3.2363
       stride_frequency: 2.0
       command: 0.8
       source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 2 --cmd-vel 0.8,0,0 --seconds
-        8
-    - speed: 0.835
-      cot: 2.922
+        8 --feedback on
+    - speed: 0.8443
+      cot: 2.956
       stride_frequency: 2.0
       command: 0.9
       source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 2 --cmd-vel 0.9,0,0 --seconds
-        8
-    - speed: 0.919
-      cot: 3.065
+        8 --feedback on
+    - speed: 0.9154
+      cot: 3.1105
       stride_frequency: 2.0
       command: 1.0
       source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 2 --cmd-vel 1,0,0 --seconds
-        8
-    - speed: 0.997
-      cot: 3.226
+        8 --feedback on
+    - speed: 0.9967
+      cot: 3.2514
       stride_frequency: 2.0
       command: 1.1
       source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 2 --cmd-vel 1.1,0,0 --seconds
-        8
-    - speed: 1.011
-      cot: 3.261
-      stride_frequency: 2.0
+        8 --feedback on
+    - speed: 1.1117
+      cot: 3.5037
+      stride_frequency: 2.5
       command: 1.2
-      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 2 --cmd-vel 1.2,0,0 --seconds
-        8
-    - speed: 1.164
-      cot: 3.678
+      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 2.5 --cmd-vel 1.2,0,0 --seconds
+        8 --feedback on
+    - speed: 1.129
+      cot: 3.7202
       stride_frequency: 2.5
       command: 1.3
       source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 2.5 --cmd-vel 1.3,0,0 --seconds
-        8
-    - speed: 1.187
-      cot: 3.9
-      stride_frequency: 2.5
-      command: 1.4
-      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 2.5 --cmd-vel 1.4,0,0 --seconds
-        8
+        8 --feedback on
   jump:
-    top_speed: 1.03
+    top_speed: 0.8492
     points:
-    - speed: 0.126
-      cot: 3.288
-      stride_frequency: 1.5
+    - speed: 0.1028
+      cot: 5.292
+      stride_frequency: 2.0
       command: 0.1
-      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 1.5 --cmd-vel 0.1,0,0 --seconds
-        8
-    - speed: 0.195
-      cot: 2.99
-      stride_frequency: 1.5
+      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2 --cmd-vel 0.1,0,0 --seconds
+        8 --feedback on
+    - speed: 0.2014
+      cot: 4.6249
+      stride_frequency: 2.5
       command: 0.2
-      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 1.5 --cmd-vel 0.2,0,0 --seconds
-        8
-    - speed: 0.33
-      cot: 2.993
+      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2.5 --cmd-vel 0.2,0,0 --seconds
+        8 --feedback on
+    - speed: 0.2728
+      cot: 3.1381
       stride_frequency: 2.0
       command: 0.3
       source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2 --cmd-vel 0.3,0,0 --seconds
-        8
-    - speed: 0.419
-      cot: 3.134
+        8 --feedback on
+    - speed: 0.347
+      cot: 3.3173
       stride_frequency: 2.0
       command: 0.4
       source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2 --cmd-vel 0.4,0,0 --seconds
-        8
-    - speed: 0.497
-      cot: 3.412
+        8 --feedback on
+    - speed: 0.4304
+      cot: 3.3335
       stride_frequency: 2.0
       command: 0.5
       source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2 --cmd-vel 0.5,0,0 --seconds
-        8
-    - speed: 0.583
-      cot: 3.112
+        8 --feedback on
+    - speed: 0.5408
+      cot: 2.8491
       stride_frequency: 2.0
       command: 0.6
       source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2 --cmd-vel 0.6,0,0 --seconds
-        8
-    - speed: 0.633
-      cot: 3.067
+        8 --feedback on
+    - speed: 0.5652
+      cot: 3.1291
       stride_frequency: 2.0
       command: 0.7
       source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2 --cmd-vel 0.7,0,0 --seconds
-        8
-    - speed: 0.706
-      cot: 3.303
+        8 --feedback on
+    - speed: 0.7431
+      cot: 3.0639
       stride_frequency: 2.5
       command: 0.8
       source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2.5 --cmd-vel 0.8,0,0 --seconds
-        8
-    - speed: 0.738
-      cot: 3.237
+        8 --feedback on
+    - speed: 0.7882
+      cot: 3.049
       stride_frequency: 2.5
       command: 0.9
       source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2.5 --cmd-vel 0.9,0,0 --seconds
-        8
-    - speed: 0.796
-      cot: 3.468
+        8 --feedback on
+    - speed: 0.8492
+      cot: 3.2176
       stride_frequency: 2.5
       command: 1.0
       source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2.5 --cmd-vel 1,0,0 --seconds
-        8
-    - speed: 0.84
-      cot: 3.334
-      stride_frequency: 2.5
-      command: 1.1
-      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2.5 --cmd-vel 1.1,0,0 --seconds
-        8
-    - speed: 0.875
-      cot: 3.286
-      stride_frequency: 2.5
-      command: 1.2
-      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2.5 --cmd-vel 1.2,0,0 --seconds
-        8
-    - speed: 0.96
-      cot: 3.408
-      stride_frequency: 2.5
-      command: 1.3
-      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2.5 --cmd-vel 1.3,0,0 --seconds
-        8
-    - speed: 1.03
-      cot: 3.552
-      stride_frequency: 2.5
-      command: 1.4
-      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2.5 --cmd-vel 1.4,0,0 --seconds
-        8
+        8 --feedback on
   walk:
-    top_speed: 0.915
+    top_speed: 0.8608
     points:
-    - speed: 0.095
-      cot: 6.241
+    - speed: 0.1036
+      cot: 5.9411
       stride_frequency: 1.0
       command: 0.1
       source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 1 --cmd-vel 0.1,0,0 --seconds
-        8
-    - speed: 0.187
-      cot: 4.572
+        8 --feedback on
+    - speed: 0.2072
+      cot: 4.0507
       stride_frequency: 1.0
       command: 0.2
       source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 1 --cmd-vel 0.2,0,0 --seconds
-        8
-    - speed: 0.276
-      cot: 3.537
+        8 --feedback on
+    - speed: 0.2872
+      cot: 3.1719
       stride_frequency: 1.0
       command: 0.3
       source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 1 --cmd-vel 0.3,0,0 --seconds
-        8
-    - speed: 0.343
-      cot: 3.744
+        8 --feedback on
+    - speed: 0.3503
+      cot: 3.3657
       stride_frequency: 1.0
       command: 0.4
       source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 1 --cmd-vel 0.4,0,0 --seconds
-        8
-    - speed: 0.424
-      cot: 3.864
-      stride_frequency: 1.5
+        8 --feedback on
+    - speed: 0.499
+      cot: 4.9669
+      stride_frequency: 2.0
       command: 0.5
-      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 1.5 --cmd-vel 0.5,0,0 --seconds
-        8
-    - speed: 0.48
-      cot: 3.668
-      stride_frequency: 1.5
+      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 0.5,0,0 --seconds
+        8 --feedback on
+    - speed: 0.5459
+      cot: 4.8124
+      stride_frequency: 2.0
       command: 0.6
-      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 1.5 --cmd-vel 0.6,0,0 --seconds
-        8
-    - speed: 0.58
-      cot: 3.732
-      stride_frequency: 1.5
+      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 0.6,0,0 --seconds
+        8 --feedback on
+    - speed: 0.609
+      cot: 4.1853
+      stride_frequency: 2.0
       command: 0.7
-      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 1.5 --cmd-vel 0.7,0,0 --seconds
-        8
-    - speed: 0.688
-      cot: 3.707
+      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 0.7,0,0 --seconds
+        8 --feedback on
+    - speed: 0.6754
+      cot: 3.8838
       stride_frequency: 2.0
       command: 0.8
       source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 0.8,0,0 --seconds
-        8
-    - speed: 0.717
-      cot: 3.559
-      stride_frequency: 2.0
-      command: 0.9
-      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 0.9,0,0 --seconds
-        8
-    - speed: 0.766
-      cot: 3.832
-      stride_frequency: 2.0
-      command: 1.0
-      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 1,0,0 --seconds
-        8
-    - speed: 0.86
-      cot: 3.892
-      stride_frequency: 2.0
-      command: 1.1
-      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 1.1,0,0 --seconds
-        8
-    - speed: 0.876
-      cot: 3.918
-      stride_frequency: 2.0
-      command: 1.2
-      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 1.2,0,0 --seconds
-        8
-    - speed: 0.915
-      cot: 4.847
+        8 --feedback on
+    - speed: 0.8608
+      cot: 4.0607
       stride_frequency: 2.5
-      command: 1.3
-      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2.5 --cmd-vel 1.3,0,0 --seconds
-        8
+      command: 0.9
+      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2.5 --cmd-vel 0.9,0,0 --seconds
+        8 --feedback on
   transverse_gallop:
-    top_speed: 0.409
+    top_speed: 0.6641
     points:
-    - speed: 0.076
-      cot: 2.77
+    - speed: 0.1035
+      cot: 2.776
       stride_frequency: 1.0
       command: 0.1
       source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1 --cmd-vel 0.1,0,0
-        --seconds 8
-    - speed: 0.134
-      cot: 2.771
+        --seconds 8 --feedback on
+    - speed: 0.1996
+      cot: 2.3026
       stride_frequency: 1.0
       command: 0.2
       source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1 --cmd-vel 0.2,0,0
-        --seconds 8
-    - speed: 0.208
-      cot: 3.526
-      stride_frequency: 1.5
+        --seconds 8 --feedback on
+    - speed: 0.2557
+      cot: 2.4453
+      stride_frequency: 1.0
       command: 0.3
-      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1.5 --cmd-vel 0.3,0,0
-        --seconds 8
-    - speed: 0.328
-      cot: 3.653
-      stride_frequency: 2.0
+      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1 --cmd-vel 0.3,0,0
+        --seconds 8 --feedback on
+    - speed: 0.3032
+      cot: 2.8104
+      stride_frequency: 1.0
       command: 0.4
-      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 2 --cmd-vel 0.4,0,0
-        --seconds 8
-    - speed: 0.409
-      cot: 3.796
-      stride_frequency: 2.0
+      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1 --cmd-vel 0.4,0,0
+        --seconds 8 --feedback on
+    - speed: 0.315
+      cot: 2.6525
+      stride_frequency: 1.0
       command: 0.5
-      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 2 --cmd-vel 0.5,0,0
-        --seconds 8
+      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1 --cmd-vel 0.5,0,0
+        --seconds 8 --feedback on
+    - speed: 0.5384
+      cot: 2.937
+      stride_frequency: 2.0
+      command: 0.6
+      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 2 --cmd-vel 0.6,0,0
+        --seconds 8 --feedback on
+    - speed: 0.558
+      cot: 3.0766
+      stride_frequency: 2.0
+      command: 0.7
+      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 2 --cmd-vel 0.7,0,0
+        --seconds 8 --feedback on
+    - speed: 0.6641
+      cot: 3.2833
+      stride_frequency: 2.5
+      command: 0.8
+      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 2.5 --cmd-vel 0.8,0,0
+        --seconds 8 --feedback on
   rotary_gallop:
-    top_speed: 0.923
+    top_speed: 0.9496
     points:
-    - speed: 0.065
-      cot: 3.243
+    - speed: 0.0998
+      cot: 2.3807
       stride_frequency: 1.0
       command: 0.1
       source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1 --cmd-vel 0.1,0,0
-        --seconds 8
-    - speed: 0.136
-      cot: 2.543
+        --seconds 8 --feedback on
+    - speed: 0.1959
+      cot: 2.1155
       stride_frequency: 1.0
       command: 0.2
       source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1 --cmd-vel 0.2,0,0
-        --seconds 8
-    - speed: 0.239
-      cot: 2.953
-      stride_frequency: 1.5
+        --seconds 8 --feedback on
+    - speed: 0.2521
+      cot: 2.3112
+      stride_frequency: 1.0
       command: 0.3
-      source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1.5 --cmd-vel 0.3,0,0
-        --seconds 8
-    - speed: 0.33
-      cot: 3.224
+      source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1 --cmd-vel 0.3,0,0
+        --seconds 8 --feedback on
+    - speed: 0.3634
+      cot: 2.9178
       stride_frequency: 1.5
       command: 0.4
       source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1.5 --cmd-vel 0.4,0,0
-        --seconds 8
-    - speed: 0.433
-      cot: 3.446
+        --seconds 8 --feedback on
+    - speed: 0.4462
+      cot: 3.1933
       stride_frequency: 1.5
       command: 0.5
       source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1.5 --cmd-vel 0.5,0,0
-        --seconds 8
-    - speed: 0.528
-      cot: 3.275
-      stride_frequency: 2.0
+        --seconds 8 --feedback on
+    - speed: 0.5369
+      cot: 2.856
+      stride_frequency: 1.5
       command: 0.6
-      source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 2 --cmd-vel 0.6,0,0
-        --seconds 8
-    - speed: 0.597
-      cot: 3.119
+      source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1.5 --cmd-vel 0.6,0,0
+        --seconds 8 --feedback on
+    - speed: 0.6354
+      cot: 2.7723
       stride_frequency: 2.0
       command: 0.7
       source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 2 --cmd-vel 0.7,0,0
-        --seconds 8
-    - speed: 0.695
-      cot: 3.299
+        --seconds 8 --feedback on
+    - speed: 0.735
+      cot: 2.966
       stride_frequency: 2.0
       command: 0.8
       source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 2 --cmd-vel 0.8,0,0
-        --seconds 8
-    - speed: 0.765
-      cot: 3.116
+        --seconds 8 --feedback on
+    - speed: 0.7953
+      cot: 2.8718
       stride_frequency: 2.0
       command: 0.9
       source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 2 --cmd-vel 0.9,0,0
-        --seconds 8
-    - speed: 0.798
-      cot: 3.002
+        --seconds 8 --feedback on
+    - speed: 0.8789
+      cot: 2.665
       stride_frequency: 2.5
       command: 1.0
       source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 2.5 --cmd-vel 1,0,0
-        --seconds 8
-    - speed: 0.923
-      cot: 3.019
+        --seconds 8 --feedback on
+    - speed: 0.9496
+      cot: 2.857
       stride_frequency: 2.5
       command: 1.1
       source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 2.5 --cmd-vel 1.1,0,0
-        --seconds 8
+        --seconds 8 --feedback on
   canter:
-    top_speed: 0.586
+    top_speed: 0.6062
     points:
-    - speed: 0.08
-      cot: 2.241
+    - speed: 0.1012
+      cot: 2.0796
       stride_frequency: 1.0
       command: 0.1
       source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 1 --cmd-vel 0.1,0,0 --seconds
-        8
-    - speed: 0.159
-      cot: 2.174
-      stride_frequency: 1.0
+        8 --feedback on
+    - speed: 0.2
+      cot: 2.4616
+      stride_frequency: 1.5
       command: 0.2
-      source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 1 --cmd-vel 0.2,0,0 --seconds
-        8
-    - speed: 0.271
-      cot: 2.628
+      source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 1.5 --cmd-vel 0.2,0,0 --seconds
+        8 --feedback on
+    - speed: 0.3009
+      cot: 2.525
       stride_frequency: 1.5
       command: 0.3
       source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 1.5 --cmd-vel 0.3,0,0 --seconds
-        8
-    - speed: 0.359
-      cot: 2.959
+        8 --feedback on
+    - speed: 0.3819
+      cot: 2.755
       stride_frequency: 1.5
       command: 0.4
       source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 1.5 --cmd-vel 0.4,0,0 --seconds
-        8
-    - speed: 0.436
-      cot: 3.407
+        8 --feedback on
+    - speed: 0.4597
+      cot: 3.056
       stride_frequency: 1.5
       command: 0.5
       source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 1.5 --cmd-vel 0.5,0,0 --seconds
-        8
-    - speed: 0.523
-      cot: 3.583
-      stride_frequency: 2.5
+        8 --feedback on
+    - speed: 0.5162
+      cot: 3.2307
+      stride_frequency: 2.0
       command: 0.6
-      source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 2.5 --cmd-vel 0.6,0,0 --seconds
-        8
-    - speed: 0.586
-      cot: 3.794
+      source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 2 --cmd-vel 0.6,0,0 --seconds
+        8 --feedback on
+    - speed: 0.6062
+      cot: 3.7999
       stride_frequency: 2.5
       command: 0.7
       source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 2.5 --cmd-vel 0.7,0,0 --seconds
-        8
+        8 --feedback on

@@ -1,0 +1,49 @@
+"""Issue 19's acceptance ramp, offline (cpg_ros.sim.speed_ramp): the Go2 (damping 2, the
+closed loop) under a forward command from 0.1 to 1.0 m/s and back over 60 s with
+gait:=auto on its cost table (config/cost_tables/unitree_go2.yaml). The bounds are near
+what BENCHMARKS.md states (Gait by speed: no fall, two changes each way, 97 % of the 2 s
+windows within 15 % of the command, the worst 0.82, the cost of transport at 1.0 m/s
+9 % below the table's cheapest fixed gait)."""
+
+import pytest
+
+from cpg_ros.body.gait_choice import load_cost_table
+from cpg_ros.body.robot_profile import load_profile
+from cpg_ros.sim.speed_ramp import command_at, ramp_run
+
+
+def test_the_command_ramp():
+    """The ramp's shape: 0.1 -> 1.0 over the first half, back over the second."""
+    assert command_at(0.0, 0.1, 1.0, 60.0) == 0.1
+    assert command_at(30.0, 0.1, 1.0, 60.0) == pytest.approx(1.0)
+    assert command_at(15.0, 0.1, 1.0, 60.0) == pytest.approx(0.55)
+    assert command_at(45.0, 0.1, 1.0, 60.0) == pytest.approx(0.55)
+    assert command_at(60.0, 0.1, 1.0, 60.0) == pytest.approx(0.1)
+
+
+@pytest.fixture(scope='module')
+def ramp():
+    profile = load_profile('unitree_go2')
+    return ramp_run(profile, 'auto', top=1.0, seconds=60.0, feedback=True), profile
+
+
+def test_auto_on_the_ramp_never_falls_and_changes_gait_at_most_twice_each_way(ramp):
+    r, _ = ramp
+    assert not r.fell, r.fell_at
+    assert r.changes_up <= 2 and r.changes_down <= 2, r.gaits_used
+    assert len({g for _, g in r.gaits_used}) >= 3      # it does choose: not one gait
+
+
+def test_auto_on_the_ramp_holds_the_speed(ramp):
+    r, _ = ramp
+    assert r.within(0.15) >= 0.9, r.windows
+    assert r.worst_ratio()['ratio'] >= 0.75, r.worst_ratio()
+
+
+def test_auto_at_the_top_costs_no_more_than_the_cheapest_fixed_gait(ramp):
+    r, profile = ramp
+    table = load_cost_table(profile.name)
+    gait, cheapest = table.cheapest(1.0)
+    assert gait == 'trot'
+    up, down = r.cot[1.0]
+    assert up <= 1.1 * cheapest and down <= 1.1 * cheapest, (r.cot, cheapest)
