@@ -2,7 +2,7 @@
 both processes, and what the robot did.
 
 ``python bench/sim_node.py [--robot R] [--gait G] [--stride-frequency F] [--rate HZ]
-[--rtf X,..] [--seconds S] [--rounds N] [--quick]``
+[--rtf X,..] [--feedback on,off] [--seconds S] [--rounds N] [--quick]``
 
 Each round starts, for every real-time factor asked, ``cpg_node`` (the robot's profile,
 ``use_sim_time``, at ``--rate`` Hz of simulated time) and ``cpg_sim`` (``publish_clock``)
@@ -11,6 +11,8 @@ of wall time measures: the CPU of each process from /proc/<pid>/stat (% of one c
 simulated time that passed (from ``/clock``) over the wall time (the achieved real-time
 factor; 0 asked = as fast as possible), the setpoints received per simulated second, and
 the robot's forward speed in body lengths a stride and whether it fell (from ``~/odom``).
+``--feedback on,off`` runs cpg_node with its ``feedback`` parameter each way, in turn in
+every round (cpg_sim publishes the inputs it listens to): the closed loop's cost.
 """
 
 import argparse
@@ -58,7 +60,7 @@ rclpy.try_shutdown()
 '''
 
 
-def run(args, rtf, script):
+def run(args, rtf, script, feedback='on'):
     import json
     import subprocess
     env = benchlib.ros_env()
@@ -66,7 +68,8 @@ def run(args, rtf, script):
         node = ch.start([sys.executable, '-m', 'cpg_ros.ros.cpg_node', '--ros-args', '-p',
                          f'robot:={args.robot}', '-p', f'gait:={args.gait}', '-p',
                          f'stride_frequency_hz:={args.stride_frequency}', '-p',
-                         f'rate_hz:={args.rate}', '-p', 'use_sim_time:=true'], env)
+                         f'rate_hz:={args.rate}', '-p', 'use_sim_time:=true', '-p',
+                         f'feedback:={"true" if feedback == "on" else "false"}'], env)
         time.sleep(2.0)
         sim = ch.start([sys.executable, '-m', 'cpg_ros.ros.cpg_sim', '--ros-args', '-p',
                         f'robot:={args.robot}', '-p', f'real_time_factor:={rtf}'], env)
@@ -105,6 +108,7 @@ def main(argv=None):
     p.add_argument('--stride-frequency', type=float, default=2.0)
     p.add_argument('--rate', type=float, default=500.0, help='cpg_node rate_hz')
     p.add_argument('--rtf', default='1.0,0.5,2.0', help='real-time factors to run')
+    p.add_argument('--feedback', default='on', help='cpg_node feedback: on, off or on,off')
     p.add_argument('--seconds', type=float, default=10.0)
     p.add_argument('--rounds', type=int, default=2)
     p.add_argument('--quick', action='store_true')
@@ -119,10 +123,12 @@ def main(argv=None):
     rows = {}
     try:
         for r in range(args.rounds):
-            for rtf in [float(x) for x in args.rtf.split(',')]:
-                res = run(args, rtf, script)
-                rows.setdefault(rtf, []).append(res)
-                print(f'round {r + 1} rtf {rtf:g}: achieved {res["rtf"]:.3f}, cpg_node '
+            for rtf, fb in [(float(x), f) for x in args.rtf.split(',')
+                            for f in args.feedback.split(',')]:
+                res = run(args, rtf, script, fb)
+                rows.setdefault((rtf, fb), []).append(res)
+                print(f'round {r + 1} rtf {rtf:g} feedback {fb}: achieved {res["rtf"]:.3f}, '
+                      f'cpg_node '
                       f'{res["cpu_node"]:.1f} %, cpg_sim {res["cpu_sim"]:.1f} %, setpoints '
                       f'{res["setpoints_per_sim_s"]:.0f}/s sim, {res["bl_per_stride"]:.3f} '
                       f'BL/stride, fell {res["fell"]}', flush=True)
@@ -130,8 +136,8 @@ def main(argv=None):
         os.unlink(script)
     med = benchlib.median
     table = []
-    for rtf, rs in rows.items():
-        table.append([f'{rtf:g}', f'{med([x["rtf"] for x in rs]):.3f}',
+    for (rtf, fb), rs in rows.items():
+        table.append([f'{rtf:g}', fb, f'{med([x["rtf"] for x in rs]):.3f}',
                       f'{med([x["cpu_node"] for x in rs]):.1f}',
                       f'{med([x["cpu_sim"] for x in rs]):.1f}',
                       f'{med([x["cpu_node"] + x["cpu_sim"] for x in rs]):.1f}',
@@ -141,7 +147,8 @@ def main(argv=None):
     print()
     print(f'{args.robot}, {args.gait} at {args.stride_frequency:g} strides/s, cpg_node at '
           f'{args.rate:g} Hz of simulated time, {args.rounds} rounds of {args.seconds:g} s')
-    print(benchlib.table(table, ['real-time factor asked', 'achieved', 'cpg_node CPU %',
+    print(benchlib.table(table, ['real-time factor asked', 'feedback', 'achieved',
+                                 'cpg_node CPU %',
                                  'cpg_sim CPU %', 'both', 'setpoints / simulated s',
                                  'BL/stride', 'fell']))
     return 0

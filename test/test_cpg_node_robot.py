@@ -387,7 +387,11 @@ def test_compensated_setpoints_are_the_path_plus_the_torque_it_needs_over_kp():
     """With the compensation (the Go2's default) the node sends what Locomotion gives the
     controller (Targets.commanded), not the path."""
     from cpg_ros.body.locomotion import Locomotion
-    assert make().values['joint_compensation'] is True
+    node = make()
+    try:
+        assert node.values['joint_compensation'] is True
+    finally:
+        node.destroy_node()     # its latched ~/gait would be heard by later tests
     loco = Locomotion(GO2, 'trot', FREQ)
     t = loco.run(0.005, 400).targets
     sent, path = t.commanded()[0], t.flat()[0]

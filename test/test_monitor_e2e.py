@@ -26,7 +26,7 @@ from cpg_ros.model.symmetry import circular_distance
 from cpg_ros.ros import cpg_node
 
 FREQ = 5.0          # strides per second (cpg_node's stride_frequency_hz)
-DWELL = 1.6         # seconds in each gait: 8 strides
+DWELL = 2.4         # seconds in each gait: 12 strides (the jump settles in about 3)
 SEQUENCE = ['pronk', 'pace', 'bound', 'trot', 'jump', 'walk', 'stand', 'trot']
 LEGS = ['left_hind', 'right_hind', 'left_fore', 'right_fore']
 

@@ -254,11 +254,12 @@ class CpgSim(Node):
         try:
             for _ in range(max(steps, 0)):
                 self._step()
-        except Exception:  # noqa: BLE001
+        except BaseException:  # noqa: BLE001 - KeyboardInterrupt too: see below
             if self.context.ok():
                 raise
-            # SIGINT or SIGTERM shut the context down while stepping: the publishers are
-            # gone with it, and this is the normal way out
+            # SIGINT or SIGTERM shut the context down while stepping (the publishers are
+            # gone with it, or Python's KeyboardInterrupt lands in this callback, where the
+            # physics spends its time): this is the normal way out
 
     def _step(self):
         w, dt = self.world, self.world.dt
