@@ -60,15 +60,17 @@ def outputs(rig):
 def test_the_three_outputs_carry_the_same_samples(rig):
     sp, fc, jt = outputs(rig)
     assert rig.spin_until(lambda: len(sp) > 400 and len(fc) > 300 and len(jt) > 5, 30.0)
-    by_stamp = {ns(m): np.array(m.position) for m in sp}
     # every forward command is one tick's positions (the profile's joint order), led by
-    # its velocities times kd / kp (a position interface has no velocity field)
+    # its velocities times kd / kp (a position interface has no velocity field): the PD
+    # torque kp (q* - q) + kd (qd* - q') of the sample as kp (q* + (kd / kp) qd* - q) - kd q'
     lead = (GO2.controller.kd / GO2.controller.kp).reshape(-1)
     rows = np.array([np.array(m.position) + lead * np.array(m.velocity) for m in sp])
     for m in fc[-100:]:
         assert len(m.data) == 12
         assert np.min(np.max(np.abs(rows - np.array(m.data)), axis=1)) < 1e-12
-    # every trajectory point is the sample the node publishes at that time
+    # every trajectory point asks the PD for the torque of the sample the node publishes at
+    # that time (its positions P and velocities V: P + (kd / kp) V = q* + (kd / kp) qd*)
+    by_stamp = {ns(m): row for m, row in zip(sp, rows)}
     matched = 0
     for m in jt[:-2]:
         assert list(m.joint_names) == GO2.body.joint_names()
@@ -76,7 +78,8 @@ def test_the_three_outputs_carry_the_same_samples(rig):
         for p in m.points:
             t = t0 + p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec
             if t in by_stamp:
-                assert np.allclose(p.positions, by_stamp[t], atol=1e-5)
+                torque_row = np.array(p.positions) + lead * np.array(p.velocities)
+                assert np.allclose(torque_row, by_stamp[t], atol=1e-5)
                 matched += 1
         steps = np.diff([p.time_from_start.nanosec for p in m.points])
         assert np.all(steps == 10_000_000)           # a point every 10 ms
@@ -105,11 +108,13 @@ def test_a_trajectory_goes_out_at_once_after_a_switch_in_the_command_joints_orde
     assert list(m.joint_names) == ['FL_calf_joint', 'RL_hip_joint']
     del sp[:]
     rig.spin_for(0.3)
-    by_stamp = {ns(s): np.array(s.position)[order] for s in sp}
+    by_stamp = {ns(s): np.array(s.position)[order] + lead * np.array(s.velocity)[order]
+                for s in sp}
     t0 = ns(m)
-    hits = [(p, by_stamp[t0 + p.time_from_start.nanosec]) for p in m.points
+    hits = [(np.array(p.positions) + lead * np.array(p.velocities),
+             by_stamp[t0 + p.time_from_start.nanosec]) for p in m.points
             if t0 + p.time_from_start.nanosec in by_stamp]
-    assert hits and all(np.allclose(p.positions, q, atol=1e-5) for p, q in hits)
+    assert hits and all(np.allclose(row, q, atol=1e-5) for row, q in hits)
 
 
 def test_without_joint_state_no_setpoint_topics():

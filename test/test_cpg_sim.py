@@ -197,15 +197,16 @@ def node_status(diags):
     return None
 
 
-def forward_distance(outputs, sim_input, strides=6):
-    """cpg_node (Go2, trot at 2 strides/s, ``outputs``) and cpg_sim (``input``) as processes
-    in one namespace of their own: the body's forward travel over ``strides`` simulated
-    strides after the standing start (m), and whether it stayed up."""
+def forward_distance(outputs, sim_input, strides=6, feedback=False):
+    """cpg_node (Go2, trot at 2 strides/s, ``outputs``, ``feedback``) and cpg_sim
+    (``input``) as processes in one namespace of their own: the body's forward travel over
+    ``strides`` simulated strides after the standing start (m), and whether it stayed up."""
     space = f'/via_{sim_input}'
     node = start([sys.executable, '-m', 'cpg_ros.ros.cpg_node', '--ros-args', '-r',
                   f'__ns:={space}', '-p', 'robot:=unitree_go2', '-p', 'gait:=trot', '-p',
                   'stride_frequency_hz:=2.0', '-p', 'use_sim_time:=true', '-p',
-                  'feedback:=false', '-p', f'outputs:=[{",".join(outputs)}]'])
+                  f'feedback:={str(feedback).lower()}', '-p',
+                  f'outputs:=[{",".join(outputs)}]'])
     sim = start([sys.executable, '-m', 'cpg_ros.ros.cpg_sim', '--ros-args', '-r',
                  f'__ns:={space}', '-p', 'robot:=unitree_go2', '-p', f'input:={sim_input}',
                  '-p', f'lockstep_lead:={LOCKSTEP[sim_input]}'])
@@ -229,20 +230,19 @@ def forward_distance(outputs, sim_input, strides=6):
     return x1 - x0, up
 
 
-def test_the_go2_trots_through_each_controller_input():
-    """Through ros2_control's forward command and joint trajectory the Go2 trots about as
-    far as through JointState, without a fall (issue 20); open loop, the outputs
-    compared as such (closed loop the 50 Hz trajectory carries the feedback up to 20 ms
-    late: 0.84-0.91 of the JointState travel measured)."""
-    ref, up = forward_distance(['joint_state'], 'joint_state')
+@pytest.mark.parametrize('feedback', [False, True])
+def test_the_go2_trots_through_each_controller_input(feedback):
+    """Through ros2_control's forward command and joint trajectory the Go2 trots at least
+    90 % as far as through JointState, without a fall (issue 20), open loop (the outputs
+    compared as such) and closed loop (the trajectory carries the feedback up to 20 ms
+    late). Measured 2026-12-21: open loop 1.735 and 1.746 m against 1.733; closed loop
+    1.757 and 1.760 against 1.789."""
+    ref, up = forward_distance(['joint_state'], 'joint_state', feedback=feedback)
     assert up and ref > 0.5 * GO2.body.body_length * 6
-    # issue 20 asks 90 % of each; since the joint compensation the trajectory path makes
-    # 0.84-0.91 of it (measured 2026-12-17, open and closed loop): 0.8 guards that, the
-    # 90 % is missed (the issue's note)
-    for outputs, sim_input, share in ((['forward_command'], 'forward_command', 0.9),
-                                      (['joint_trajectory'], 'joint_trajectory', 0.8)):
-        d, up = forward_distance(outputs, sim_input)
-        assert up and d >= share * ref, (sim_input, d, ref)
+    for sim_input in ('forward_command', 'joint_trajectory'):
+        d, up = forward_distance([sim_input], sim_input, feedback=feedback)
+        print(f'{sim_input}: {d:.3f} m against {ref:.3f} m through joint_state')
+        assert up and d >= 0.9 * ref, (sim_input, d, ref)
 
 
 def test_an_unknown_command_joint_is_refused_at_start():

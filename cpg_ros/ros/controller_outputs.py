@@ -12,15 +12,20 @@
   from ``header.stamp``, the time of the last sample published), for
   ``joint_trajectory_controller``, which interpolates between the points itself; sent again
   at once after anything changed the engine (a switch, a command, a parameter), so that the
-  controller never follows a stale future.
+  controller never follows a stale future. With a robot profile the points are those whose
+  spline gives the drive's PD the torque of the setpoints at every instant
+  (``body/drive_spline.py``: P + (kd / kp) P' = q + (kd / kp) q'; P = q on a smooth path).
 
-Both carry the samples of ``~/joint_setpoints`` (the lookahead's, on the same grid).
+Both carry the samples of ``~/joint_setpoints`` (the lookahead's, on the same grid), as the
+same PD torque.
 """
 
+import numpy as np
 from builtin_interfaces.msg import Duration
 from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 from trajectory_msgs.msg import JointTrajectory, JointTrajectoryPoint
 
+from cpg_ros.body.drive_spline import DriveSpline
 from cpg_ros.ros.setpoint_topics import SetpointTopics
 
 OUTPUTS = ('joint_state', 'forward_command', 'joint_trajectory')
@@ -73,11 +78,15 @@ class TrajectoryOutput:
     """A lifecycle publisher of the lookahead's preview as a ``JointTrajectory``.
 
     ``names``/``index``: the command joints and their indices into a sample; ``rate_hz``,
-    ``horizon_s``: how often and how far ahead; ``period_s``: the tick period; ``offset``:
-    a callable giving the node clock's offset from the tick clock (ns)."""
+    ``horizon_s``: how often and how far ahead; ``offset``: a callable giving the node
+    clock's offset from the tick clock (ns); ``lead``: kd / kp of every joint (flat, the
+    node's order) for points giving the PD torque of the setpoints (``DriveSpline``), or
+    None: the samples as they are."""
 
-    def __init__(self, node, topic, names, index, lookahead, rate_hz, horizon_s, offset):
+    def __init__(self, node, topic, names, index, lookahead, rate_hz, horizon_s, offset,
+                 lead=None):
         self.node, self.lookahead, self.offset = node, lookahead, offset
+        self.spline = None if lead is None else DriveSpline([lead[i] for i in index])
         self.pub = node.create_lifecycle_publisher(JointTrajectory, topic, 10)
         self.names, self.index = list(names), list(index)
         self.interval_ns = int(round(1e9 / rate_hz))
@@ -107,17 +116,25 @@ class TrajectoryOutput:
         start = la.stamp_ns
         if start is None:
             return
-        pos, vel, times = la.preview(self.every, self.points)
+        idx = self.index
+        if self.spline is None:
+            pos, vel, times = la.preview(self.every, self.points)
+            pos, vel, times = pos[:, idx], vel[:, idx], np.asarray(times)
+        else:
+            # the spline integrates every tick's setpoint where they depend on the grid (a
+            # compensated robot's feedforward changes within a point spacing)
+            fine = self.every if getattr(la.source, 'grid_bound', False) else 1
+            pos, vel, times = la.preview(self.every // fine, self.points * fine)
+            times, pos, vel = self.spline.points(start, times, pos[:, idx], vel[:, idx],
+                                                 fine)
         msg = JointTrajectory(joint_names=self.names)
         stamp = msg.header.stamp
         stamp.sec, stamp.nanosec = divmod(start + self.offset(), 1_000_000_000)
-        idx = self.index
         points = []
-        for p, v, t in zip(pos.tolist(), vel.tolist(), times):
+        for p, v, t in zip(pos.tolist(), vel.tolist(), times.tolist()):
             sec, nsec = divmod(t - start, 1_000_000_000)
             points.append(JointTrajectoryPoint(
-                positions=[p[i] for i in idx], velocities=[v[i] for i in idx],
-                time_from_start=Duration(sec=sec, nanosec=nsec)))
+                positions=p, velocities=v, time_from_start=Duration(sec=sec, nanosec=nsec)))
         msg.points = points
         self.pub.publish(msg)
         self.sent += 1
@@ -148,7 +165,7 @@ class Outputs:
         self.trajectory = (TrajectoryOutput(node, values['trajectory_topic'], names, index,
                                             lookahead, values['trajectory_rate_hz'],
                                             values['trajectory_horizon_s'],
-                                            lambda: self.topics.offset_ns)
+                                            lambda: self.topics.offset_ns, lead)
                            if 'joint_trajectory' in kinds else None)
         sinks = [self.topics.publish]
         if self.forward is not None:

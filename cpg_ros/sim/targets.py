@@ -13,6 +13,8 @@ from collections import Counter
 
 import numpy as np
 
+from cpg_ros.body.drive_spline import hermite
+
 REASONS = ('unknown_names', 'length_mismatch', 'non_finite', 'duplicate_names', 'unusable')
 
 
@@ -148,19 +150,7 @@ class TrajectoryTargets(JointTargets):
         if self._traj is None:
             return super().current(now)
         idx, t, q, qd = self._traj
-        k = int(np.searchsorted(t, now, side='right')) - 1
-        if k < 0:
-            self.q[idx], self.qd[idx] = q[0], 0.0
-        elif k >= len(t) - 1:
-            self.q[idx], self.qd[idx] = q[-1], 0.0    # past the end: hold the last point
-        else:
-            h = t[k + 1] - t[k]
-            s = (now - t[k]) / h
-            s2, s3 = s * s, s * s * s
-            h00, h10, h01, h11 = 2 * s3 - 3 * s2 + 1, s3 - 2 * s2 + s, 3 * s2 - 2 * s3, s3 - s2
-            self.q[idx] = h00 * q[k] + h10 * h * qd[k] + h01 * q[k + 1] + h11 * h * qd[k + 1]
-            d00, d10, d01, d11 = 6 * s2 - 6 * s, 3 * s2 - 4 * s + 1, 6 * s - 6 * s2, 3 * s2 - 2 * s
-            self.qd[idx] = (d00 * q[k] + d01 * q[k + 1]) / h + d10 * qd[k] + d11 * qd[k + 1]
+        self.q[idx], self.qd[idx] = hermite(now, t, q, qd)
         return self.q, self.qd
 
     def reset(self):
