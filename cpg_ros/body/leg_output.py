@@ -83,6 +83,29 @@ class Targets:
         return self.q_cmd.reshape(n, -1), self.qd_cmd.reshape(n, -1)
 
 
+def stand_vector(like, body_height=None):
+    """The stand's shaping vector: that of ``like`` (its duty factor, heights and widths) at
+    ``body_height`` (None: ``like``'s), neither stepping nor lifting."""
+    v = np.array(like)
+    if body_height is not None:
+        v[SHAPE_INDEX['body_height']] = body_height
+    v[SHAPE_INDEX['swing_height']] = 0.0
+    v[SHAPE_INDEX['step_length']] = 0.0
+    v[SHAPE_INDEX['moving']] = 0.0
+    return v
+
+
+def stride_scale(rate, f, lo, hi):
+    """Per-leg stride factors (n, legs) for leg phase rates ``rate`` (n, legs) at stride
+    frequencies ``f`` (n,), within [lo, hi]: a leg whose phase runs off the beat during a
+    switch strides longer (slow) or shorter (fast), so that every stance foot moves with the
+    ground at the speed of the stride frequency; legs slowing down together (into the
+    stand) keep their strides: the reference is the fastest leg's rate if that is slower."""
+    ref = np.minimum(f[:, None], np.max(rate, axis=1, keepdims=True))
+    moving = ref > 0.05 * f[:, None]
+    return np.where(moving, np.clip(ref / np.maximum(rate, 1e-9), lo, hi), 1.0)
+
+
 class LegOutput:
     """Joint targets for ``profile`` from leg phases (see the module docstring).
 
@@ -124,15 +147,8 @@ class LegOutput:
         ``overrides``; ``stand`` keeps the duty factor, heights and widths of ``like`` (a
         vector) but neither steps nor lifts."""
         if gait == STAND:
-            if like is None:
-                like = self._vector(self.profile.shaping.default)
-            v = np.array(like)
-            if 'body_height' in self.overrides:
-                v[SHAPE_INDEX['body_height']] = self.overrides['body_height']
-            v[SHAPE_INDEX['swing_height']] = 0.0
-            v[SHAPE_INDEX['step_length']] = 0.0
-            v[SHAPE_INDEX['moving']] = 0.0
-            return v
+            return stand_vector(self._vector(self.profile.shaping.default) if like is None
+                                else like, self.overrides.get('body_height'))
         v = self._vector(self.profile.shaping.gait_shape(gait))
         for name, value in self.overrides.items():
             v[SHAPE_INDEX[name]] = value
@@ -272,17 +288,10 @@ class LegOutput:
         self._cmd.advance(adv[-1])
         scale = None
         if self.rate_compensation and phase_rate is not None:
-            # a leg whose phase runs off the beat during a switch strides longer (slow) or
-            # shorter (fast), so that every stance foot moves with the ground at the speed
-            # of the stride frequency; legs slowing down together (into the stand) keep
-            # their strides: the reference is the fastest leg's rate if that is slower
-            lo, hi = self.rate_compensation
             # (the reference: the network's rate, before the feedback's events)
             base = rate if adjust is None or adjust.network_rate is None else np.where(
                 np.isfinite(adjust.network_rate), adjust.network_rate, 0.0)
-            ref = np.minimum(f[:, None], np.max(base, axis=1, keepdims=True))
-            moving = ref > 0.05 * f[:, None]
-            scale = np.where(moving, np.clip(ref / np.maximum(base, 1e-9), lo, hi), 1.0)
+            scale = stride_scale(base, f, *self.rate_compensation)
         return self.targets(phase, rate, shapes, strides, scale, adjust=adjust)
 
     def targets(self, phase, rate, shapes, strides, scale=None, adjust=None):

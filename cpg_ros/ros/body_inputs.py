@@ -32,16 +32,32 @@ WARN_S = 5.0           # throttle of the WARN about dropped messages
 
 
 class BodyInput:
-    """A subscription of ``node`` to ``topic`` (``msg_type``) calling ``on_message``."""
+    """A subscription of ``node`` to ``topic`` (``msg_type``) calling ``on_message``; its
+    diagnostics are ``<key>_received`` and ``<key>_dropped`` (by reason)."""
 
-    def __init__(self, node, msg_type, topic, depth=5):
-        self.node = node
+    def __init__(self, node, msg_type, topic, key, depth=5):
+        self.node, self.key = node, key
         self.dropped = {}
+        self.received = 0
+        self._orders = {}       # a message's names -> the indices of the wanted names in it
         self.sub = node.create_subscription(msg_type, topic, self.on_message,
                                             sensor_data(depth))
 
     def on_message(self, msg):
         raise NotImplementedError
+
+    def order(self, names, wanted):
+        """The indices of ``wanted`` in a message's ``names``, or False if one is missing
+        (kept for up to 16 different name lists)."""
+        key = tuple(names)
+        order = self._orders.get(key)
+        if order is None:
+            at = {n: i for i, n in enumerate(key)}
+            order = (np.array([at[n] for n in wanted]) if all(n in at for n in wanted)
+                     else False)
+            if len(self._orders) < 16:
+                self._orders[key] = order
+        return order
 
     def drop(self, reason, text):
         self.dropped[reason] = self.dropped.get(reason, 0) + 1
@@ -50,7 +66,9 @@ class BodyInput:
 
     def status(self):
         """Key-value pairs for the node's diagnostics."""
-        return {}
+        return {f'{self.key}_received': str(self.received),
+                f'{self.key}_dropped': ', '.join(
+                    f'{k} {v}' for k, v in sorted(self.dropped.items())) or 'none'}
 
     def destroy(self):
         self.node.destroy_subscription(self.sub)
@@ -62,11 +80,9 @@ class JointStatesInput(BodyInput):
     ``offset``: a callable giving the node clock's offset from it (ns)."""
 
     def __init__(self, node, feedback, names, clock, offset):
-        super().__init__(node, JointState, 'joint_states')
+        super().__init__(node, JointState, 'joint_states', 'joint_states')
         self.feedback, self.clock, self.offset = feedback, clock, offset
         self.names = list(names)
-        self.where = {n: i for i, n in enumerate(self.names)}
-        self._orders = {}       # the message's names -> indices of the robot's joints in it
         self.body = None        # the closed loop (a ``Feedback``), if any
 
     @classmethod
@@ -76,19 +92,8 @@ class JointStatesInput(BodyInput):
         return cls(node, feedback, locomotion.profile.body.joint_names(),
                    lambda: node.ticker.clock, lambda: node.outputs.topics.offset_ns)
 
-    def _order(self, names):
-        key = tuple(names)
-        order = self._orders.get(key)
-        if order is None:
-            at = {n: i for i, n in enumerate(key)}
-            order = (np.array([at[n] for n in self.names]) if all(n in at for n in self.names)
-                     else False)
-            if len(self._orders) < 16:
-                self._orders[key] = order
-        return order
-
     def on_message(self, msg):
-        order = self._order(msg.name)
+        order = self.order(msg.name, self.names)
         n = len(msg.name)
         if order is False:
             have = set(msg.name)
@@ -104,6 +109,7 @@ class JointStatesInput(BodyInput):
         if not (np.all(np.isfinite(q)) and np.all(np.isfinite(qd))
                 and (effort is None or np.all(np.isfinite(effort)))):
             return self.drop('non_finite', 'a non-finite position, velocity or effort')
+        self.received += 1
         now = self.clock().now().nanoseconds
         stamp = msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
         t = stamp - self.offset() if stamp else now
@@ -113,8 +119,7 @@ class JointStatesInput(BodyInput):
 
     def status(self):
         out = self.feedback.status(self.clock().now().nanoseconds)
-        out['joint_states_dropped'] = (', '.join(f'{k} {v}' for k, v in sorted(
-            self.dropped.items())) or 'none')
+        out.update(super().status())
         return out
 
 
@@ -122,9 +127,8 @@ class ImuInput(BodyInput):
     """``imu`` for ``feedback`` (a ``body.feedback.Feedback``)."""
 
     def __init__(self, node, feedback):
-        super().__init__(node, Imu, 'imu')
+        super().__init__(node, Imu, 'imu', 'imu')
         self.feedback = feedback
-        self.received = 0
 
     def on_message(self, msg):
         o, w, a = msg.orientation, msg.angular_velocity, msg.linear_acceleration
@@ -136,18 +140,13 @@ class ImuInput(BodyInput):
         self.received += 1
         self.feedback.imu(quat, gyro, acc)
 
-    def status(self):
-        return {'imu_received': str(self.received),
-                'imu_dropped': _counts(self.dropped)}
-
 
 class OdomInput(BodyInput):
     """``odom`` for ``feedback``: the body's twist."""
 
     def __init__(self, node, feedback):
-        super().__init__(node, Odometry, 'odom')
+        super().__init__(node, Odometry, 'odom', 'odom')
         self.feedback = feedback
-        self.received = 0
 
     def on_message(self, msg):
         lin, ang = msg.twist.twist.linear, msg.twist.twist.angular
@@ -157,30 +156,17 @@ class OdomInput(BodyInput):
         self.received += 1
         self.feedback.odom(v, w)
 
-    def status(self):
-        return {'odom_received': str(self.received),
-                'odom_dropped': _counts(self.dropped)}
-
 
 class FootContactsInput(BodyInput):
     """``foot_contacts`` for ``feedback``, by the profile's leg ``names`` (cell order)."""
 
     def __init__(self, node, feedback, names):
-        super().__init__(node, JointState, 'foot_contacts')
+        super().__init__(node, JointState, 'foot_contacts', 'foot_contacts')
         self.feedback = feedback
         self.names = list(names)
-        self.received = 0
-        self._orders = {}
 
     def on_message(self, msg):
-        key = tuple(msg.name)
-        order = self._orders.get(key)
-        if order is None:
-            at = {n: i for i, n in enumerate(key)}
-            order = (np.array([at[n] for n in self.names]) if all(n in at for n in self.names)
-                     else False)
-            if len(self._orders) < 16:
-                self._orders[key] = order
+        order = self.order(msg.name, self.names)
         if order is False or len(msg.effort) != len(msg.name):
             return self.drop('legs', f'expected the efforts (N) of the legs '
                              f'{", ".join(self.names)} by name')
@@ -189,14 +175,6 @@ class FootContactsInput(BodyInput):
             return self.drop('non_finite', 'a non-finite foot force')
         self.received += 1
         self.feedback.foot_forces(force)
-
-    def status(self):
-        return {'foot_contacts_received': str(self.received),
-                'foot_contacts_dropped': _counts(self.dropped)}
-
-
-def _counts(dropped):
-    return ', '.join(f'{k} {v}' for k, v in sorted(dropped.items())) or 'none'
 
 
 FEEDBACK_PARAMS = ('feedback', 'feedback_timeout')     # the node's, in this order
