@@ -301,3 +301,52 @@ def test_a_preview_is_what_the_ticks_then_serve_and_changes_nothing(switch):
         if (k - 37) % 10 == 0:
             j = (k - 37) // 10 - 1
             assert np.allclose(pos[j], pa, atol=TOL) and np.allclose(vel[j], va, atol=VTOL)
+
+
+class CostlySource:
+    """A source whose batches cost ``fixed`` + ``per_sample`` n seconds on a fake clock."""
+
+    switching = False
+
+    def __init__(self, clock, fixed, per_sample):
+        self.clock, self.fixed, self.per_sample = clock, fixed, per_sample
+        self.calls = 0
+
+    def save(self):
+        return None
+
+    def compute(self, dt, n):
+        from cpg_ros.scheduling.sources import Block
+        self.clock[0] += self.fixed + self.per_sample * n
+        self.calls += 1
+        return Block(np.zeros((n, 2)), np.zeros((n, 2)), np.zeros(n), None, None)
+
+    def resume(self, saved, block, k):
+        pass
+
+    def skip(self, seconds):
+        pass
+
+
+@pytest.mark.parametrize('fixed, per_sample, halved', [
+    (2.6e-3, 0.0, False),        # the Go2's output stage: 2.6 ms a call, whatever its size
+    (0.0, 0.1e-3, True),         # a cost per sample: 25 of them make the next tick wait
+])
+def test_a_batch_is_halved_only_where_halving_helps(monkeypatch, fixed, per_sample, halved):
+    """A batch that makes the next tick wait halves the next one, unless its cost is per
+    call: then batches of one tick each would each cost as much, and the ticks would fall
+    behind for good (cpg_node with the Go2 profile ran at 100 % of a core)."""
+    from cpg_ros.scheduling import lookahead
+    clock = [0.0]
+    monkeypatch.setattr(lookahead.time, 'perf_counter', lambda: clock[0])
+    src = CostlySource(clock, fixed, per_sample)
+    la = Lookahead(src, PERIOD_NS)
+    limit = la.depth_limit
+    assert limit == 25
+    for k in range(400):
+        served(la, 10 ** 9 + k * PERIOD_NS)
+    if halved:
+        assert la.depth < limit // 2
+    else:       # halved once at most: a quarter of a 1 ms tick is 2.6 ms / 12 ticks
+        assert la.depth >= limit // 2
+        assert src.calls <= 400 // (limit // 2) + 2   # a batch every 12 ticks or more

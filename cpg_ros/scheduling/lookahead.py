@@ -22,16 +22,23 @@ a parameter, a command), ``rewind()`` puts the source back at the last sample se
 How many ticks go in a batch is a matter of cost (it moves the values only within the
 integration error): at most ``horizon`` seconds' worth (and ``max_depth``); a batch that
 took longer than 0.7 period (the next tick would wait) halves the next one, which then
-grows back by one a batch. During a switch of the signal source, which is integrated step
-by step and costs more a step, each tick computes its own sample: computing more at once
-would only make one tick wait (the robot source, whose output stage costs per call, keeps
-batching).
+grows back by one a batch, unless half as many ticks at that cost would take more than a
+quarter of their time (``HALVING_SHARE``): a robot's output stage costs per call more than
+per sample (about 2.5 ms a call for the Go2, compensated and closed loop), and batches of
+one tick each would fall behind a 500 Hz grid for good. During a switch of the signal
+source, which is integrated step by step and costs more a step, each tick computes its own
+sample: computing more at once would only make one tick wait (the robot source, whose
+output stage costs per call, keeps batching).
 """
 
 import array
 import time
 
 import numpy as np
+
+# a batch that makes the next tick wait is halved only while the halves, were they to cost
+# as much as it did, would take at most this share of the ticks' time
+HALVING_SHARE = 0.25
 
 
 class Lookahead:
@@ -190,7 +197,12 @@ class Lookahead:
         self.cursor, self.count = 0, depth
         if switching:
             return
-        if time.perf_counter() - t0 > 0.7 * self.dt:  # the next tick would wait
-            self.depth = max(1, depth // 2)
+        took = time.perf_counter() - t0
+        if took > 0.7 * self.dt:                      # the next tick would wait
+            half = max(1, depth // 2)
+            # unless a batch costs per call more than per sample (a robot's output stage):
+            # then a smaller one would cost as much, and batches of one fall behind
+            if took / half <= HALVING_SHARE * self.dt:
+                self.depth = half
         elif depth < self.depth_limit:
             self.depth = depth + 1
