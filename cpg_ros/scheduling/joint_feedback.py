@@ -5,12 +5,15 @@ positions and velocities sent, the path's positions, the legs' stance flags) in 
 ring: the tick records one in O(1), without allocating. ``JointFeedback`` takes each
 measured joint state (the ROS adapter, ``ros/body_inputs.py``, matched its joints by name
 and dropped the non-finite), finds the sample in force at the measurement's time and
-gives both to a ``body.tracking_estimator.TrackingEstimator`` (one sample: bounded work,
-in the subscription's callback): the legs' tracking error against the path, and each
-joint's damping. With the adaptation on, the estimate goes to the engine's compensation
-(``Locomotion.set_joint_damping``: it takes effect from the next batch computed, reached
-at the compensation's rate, so no rewind is needed). A stream older than ``timeout``
-seconds (no message, or only stale ones) adapts nothing, and says so.
+keeps both; every ``BATCH`` measurements go together to a
+``body.tracking_estimator.TrackingEstimator`` (the subscription's callback copies two
+rows, and every ``BATCH``-th runs the estimator once for all of them: one at a time it
+cost about 0.9 ms a message, a fifth of a core at cpg_sim's 200 Hz): the legs' tracking
+error against the path, and each joint's damping. With the adaptation on, the estimate goes
+to the engine's compensation (``Locomotion.set_joint_damping``: it takes effect from the
+next batch computed, reached at the compensation's rate, so no rewind is needed). A stream
+older than ``timeout`` seconds (no message, or only stale ones) adapts nothing, and says
+so.
 """
 
 import numpy as np
@@ -19,6 +22,7 @@ from cpg_ros.body.leg_dynamics import leg_inertia
 from cpg_ros.body.tracking_estimator import TrackingEstimator
 
 RING = 256        # samples sent kept (at 1 kHz, a quarter of a second)
+BATCH = 8         # measurements the estimator takes at once (40 ms at 200 Hz)
 SLACK_NS = 100_000    # a stamp's error through the clock offset (its read: < 20 us)
 
 
@@ -87,6 +91,15 @@ class JointFeedback:
         self.used = 0
         self.stale = 0               # measurements older than the timeout at arrival
         self.unmatched = 0           # no sample sent for their time
+        j = self.shape[0] * self.shape[1]
+        # the measurements waiting for the estimator, with the samples in force at them
+        names = ('q_s', 'qd_s', 'path', 'q', 'qd', 'effort')
+        self._buf = {k: np.zeros((BATCH, j)) for k in names}
+        self._buf['stance'] = np.zeros((BATCH, self.shape[0]), dtype=bool)
+        self._t = np.zeros(BATCH, dtype=np.int64)
+        self._n = 0
+        self._efforts = None         # whether the waiting ones carry efforts
+        self._since = None           # the measurement time before the first waiting one
 
     @property
     def timeout(self):
@@ -123,21 +136,53 @@ class JointFeedback:
         prev = self._last_meas
         if prev is not None and t_ns <= prev:
             return False                 # a repeat, or out of order
-        # after a gap the last measurement is too old to difference against
-        dt = 0.0 if prev is None or t_ns - prev > self.timeout_ns else (t_ns - prev) * 1e-9
+        efforts = effort is not None
+        if self._n and (t_ns - prev > self.timeout_ns or efforts != self._efforts):
+            self.flush()
+        if self._n == 0:
+            # after a gap the last measurement is too old to difference against
+            self._since = None if prev is None or t_ns - prev > self.timeout_ns else prev
+            self._efforts = efforts
         self._last_meas = t_ns
-        s = self.sent
-        shape = self.shape
-        q, qd = np.reshape(q, shape), np.reshape(qd, shape)
-        self.estimator.update(s.q[i].reshape(shape), s.qd[i].reshape(shape), q, qd, dt,
-                              swing=~s.stance[i], q_ref=s.path[i].reshape(shape),
-                              effort=None if effort is None else np.reshape(effort, shape),
-                              mass=leg_inertia(self.body, q, self.armature))
-        self.used += 1
+        b, k, s = self._buf, self._n, self.sent
+        b['q_s'][k], b['qd_s'][k], b['path'][k] = s.q[i], s.qd[i], s.path[i]
+        b['stance'][k] = s.stance[i]
+        b['q'][k], b['qd'][k] = q, qd
+        self._t[k] = t_ns
+        if efforts:
+            b['effort'][k] = effort
+        self._n = k + 1
         self.last_ns = now_ns
+        if self._n == BATCH:
+            self.flush()
+        return True
+
+    def flush(self):
+        """Give the waiting measurements to the estimator (and its estimate to the
+        compensation, with the adaptation on)."""
+        n = self._n
+        if not n:
+            return
+        self._n = 0
+        b, t = self._buf, self._t
+        start, since = 0, self._since
+        if since is None:                # the first after a gap: a start, nothing to
+            self._update(b, 0, 1, 0.0)   # difference against
+            start, since = 1, int(t[0])
+        if n > start:                    # their mean interval (the stream's jitter aside)
+            self._update(b, start, n, (int(t[n - 1]) - since) * 1e-9 / (n - start))
+        self.used += n
         if self.adapt:
             self.locomotion.set_joint_damping(self.estimator.damping)
-        return True
+
+    def _update(self, b, a, z, dt):
+        shape = (z - a,) + self.shape
+        q = b['q'][a:z].reshape(shape)
+        self.estimator.update(b['q_s'][a:z].reshape(shape), b['qd_s'][a:z].reshape(shape),
+                              q, b['qd'][a:z].reshape(shape), dt, swing=~b['stance'][a:z],
+                              q_ref=b['path'][a:z].reshape(shape),
+                              effort=b['effort'][a:z].reshape(shape) if self._efforts
+                              else None, mass=leg_inertia(self.body, q, self.armature))
 
     def status(self, now_ns):
         """Key-value pairs for the node's diagnostics."""
