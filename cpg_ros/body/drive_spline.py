@@ -26,7 +26,6 @@ stays continuous from one trajectory to the next.
 """
 
 import numpy as np
-from scipy.signal import lfilter
 
 
 def hermite(t, times, q, qd):
@@ -79,12 +78,15 @@ class DriveSpline:
         # tick's P is the exact solution, P_i = a P_i-1 + (1 - a) u_i + (a h - tau (1 - a)) m_i
         slope = np.diff(u, axis=0, prepend=(2.0 * u[0] - u[1])[None] if len(u) > 1
                         else u[:1]) / h
-        P = u.copy()
-        for lead in np.unique(tau[tau > 0.0]):
-            cols = tau == lead
-            a = np.exp(-h / lead)
-            x = (1.0 - a) * u[:, cols] + (a * h - lead * (1.0 - a)) * slope[:, cols]
-            P[:, cols] = lfilter([1.0], [1.0, -a], x, axis=0, zi=(a * p0[cols])[None, :])[0]
+        moving = tau > 0.0
+        a = np.exp(-h / np.where(moving, tau, 1.0))
+        c = np.where(moving, a * h - tau * (1.0 - a), 0.0)
+        a = np.where(moving, a, 0.0)              # no damping: P = u
+        x = (1.0 - a) * u + c * slope
+        P = np.empty_like(u)
+        p = p0
+        for k in range(len(u)):                   # (scipy.signal would cost 1.7 s to import)
+            p = P[k] = a * p + x[k]
         V = np.where(tau > 0.0, (u - P) / np.where(tau > 0.0, tau, 1.0), qd)
         pick = slice(every - 1, None, every)
         out = (times_ns[pick], P[pick], V[pick])
