@@ -6,7 +6,9 @@ two orbits are apart.
 ``python bench/limit_cycles.py [--legs 4,6,20]``
 
 Per gait of the library: seconds of each (one run each, in turn), the period difference and
-the largest difference of the tabulated states.
+the largest difference of the tabulated states. The Table 4 secondary gaits are left out:
+they have no eigenvector seed to settle from (their cycles start from the state ``cpg
+design`` stored).
 """
 
 import argparse
@@ -29,11 +31,14 @@ def main(argv=None):
     from cpg_ros.rhythm import limit_cycle as lc
     from cpg_ros.model.gaits import load_library
     from cpg_ros.model.stability import eigenvector_seed
+    from cpg_ros.model.symmetry import SecondaryPattern
     print(f'# limit_cycles; {benchlib.machine()}', flush=True)
     lib = load_library()
     rows = []
     for legs in (int(x) for x in args.legs.split(',')):
         for name, gait in lib.gaits(legs).items():
+            if isinstance(gait.pattern, SecondaryPattern):
+                continue
             net = gait.network()
             z0 = eigenvector_seed(net, gait.pattern, lc.SEED_AMPLITUDE)
             t = time.perf_counter()
