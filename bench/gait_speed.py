@@ -74,23 +74,31 @@ def picture(result, path, title, froude_marks=()):
 
 
 def margins(profile, top, seconds, step=0.024):
-    from cpg_ros.body.gait_choice import GaitChooser
+    import dataclasses
+    from cpg_ros.body.gait_choice import GaitChooser, covering_gaits
     from cpg_ros.sim.speed_ramp import command_at
     table = load_cost_table(profile.name)
     print(f'# the chooser alone on {table.path}: 0.1 -> {top:g} -> 0.1 m/s over {seconds:g} s '
           '(2 strides/s for the hold)\n')
-    print('| margin | changes up | changes down | gaits |\n|---|---|---|---|')
-    for m in (0.05, 0.1, 0.15, 0.2, 0.25, 0.3):
-        ch = GaitChooser(table, margin=m)
-        ch.current = ch.preferred(0.1)
-        seq, t = [(0.0, ch.current)], 0.0
-        while t < seconds:
-            g = ch.update(command_at(t, 0.1, top, seconds), 2.0 * step)
-            if g != seq[-1][1]:
-                seq.append((t, g))
-            t += step
-        up = sum(t <= 0.5 * seconds for t, _ in seq[1:])
-        print(f'| {m:g} | {up} | {len(seq) - 1 - up} | {" -> ".join(g for _, g in seq)} |')
+    if table.cover is not None:
+        print(f'the table\'s cover {table.cover:g} keeps '
+              f'{", ".join(covering_gaits(table, table.cover))}\n')
+    print('| cover | margin | changes up | changes down | gaits |\n|---|---|---|---|---|')
+    covers = [None] + ([table.cover] if table.cover is not None else [])
+    for cover in covers:
+        t_ = dataclasses.replace(table, cover=cover)
+        for m in (0.05, 0.1, 0.15, 0.2, 0.25, 0.3):
+            ch = GaitChooser(t_, margin=m)
+            ch.current = ch.preferred(0.1)
+            seq, t = [(0.0, ch.current)], 0.0
+            while t < seconds:
+                g = ch.update(command_at(t, 0.1, top, seconds), 2.0 * step)
+                if g != seq[-1][1]:
+                    seq.append((t, g))
+                t += step
+            up = sum(t <= 0.5 * seconds for t, _ in seq[1:])
+            print(f'| {"none" if cover is None else f"{cover:g}"} | {m:g} | {up} | '
+                  f'{len(seq) - 1 - up} | {" -> ".join(g for _, g in seq)} |')
     return 0
 
 

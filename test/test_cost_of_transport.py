@@ -91,3 +91,17 @@ def test_a_sweep_of_numpy_figures_is_written_and_read_back(tmp_path):
     t = load_cost_table(str(path))
     p = t.curves['trot'].points[0]
     assert (p.speed, p.cot, p.command, t.curves['trot'].top_speed) == (0.3001, 3.25, 0.3, 0.569)
+
+
+def test_the_sweep_keeps_the_cheapest_run_that_goes_the_speed_asked():
+    """At a commanded 0.5 m/s: a cheap run at 0.44 m/s (88 %) and a dearer one at 0.47 m/s
+    (94 %): the point is the dearer one, which holds 90 % of the command; with none holding
+    it, the cheapest of those that gained speed; a fall or a run no faster than the last
+    point is never kept."""
+    def r(speed, cot, fell=False):
+        return {'speed': speed, 'cot': cot, 'fell': fell, 'command': 0.5}
+    cheap, held, fast_fall = r(0.44, 2.0), r(0.47, 2.6), r(0.50, 1.0, fell=True)
+    assert cost_sweep._best([cheap, held, fast_fall], 0.3) is held
+    assert cost_sweep._best([cheap, r(0.42, 2.4)], 0.3) is cheap
+    assert cost_sweep._best([cheap, held], 0.455) is held      # the cheap one gained none
+    assert cost_sweep._best([r(0.3, 1.0)], 0.3) is None

@@ -401,12 +401,14 @@ def test_compensated_setpoints_are_the_path_plus_the_torque_it_needs_over_kp():
 @pytest.mark.parametrize('rig', [{'gait': 'auto'}], indirect=True)
 def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed(rig):
     """gait:=auto on the Go2 with its cost table (config/cost_tables/unitree_go2.yaml, read
-    here as a file): at rest the gait of the cheapest first point (the canter, 2.241); at
-    1.1 m/s only the trot's curve reaches (top 1.187 m/s; the next fastest, the jump,
-    1.030), and the stride frequency becomes that of the trot's point nearest 1.1 m/s;
+    here as a file): the table's cover (0.15) keeps the rotary gallop and the trot, and at
+    rest the chooser takes the cheaper first point of those two (the rotary gallop, 2.381,
+    against the trot's 3.786; the canter's 2.080 is not among them); at 1.1 m/s only the
+    trot's curve reaches (top 1.129 m/s; the next fastest, the rotary gallop, 0.950), and
+    the stride frequency becomes that of the trot's point nearest 1.1 m/s;
     ~/gait says 'auto: <gait>', the diagnostics why; setting a gait ends auto,
-    ~/set_gait/auto takes it up again from the gait running (the pace, which does not reach
-    1.1 m/s: the trot again after a stride)."""
+    ~/set_gait/auto takes it up again (from the gait running if the chooser has it; the
+    pace is not among the covering gaits: the trot at once)."""
     import yaml
     from std_msgs.msg import String
     from cpg_ros.ros.qos import LATCHED
@@ -416,7 +418,7 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
     nearest = min(trot, key=lambda p: abs(p['speed'] - 1.1))['stride_frequency']
     said = rig.collect(String, rig.ns + '/gait', LATCHED)
     pub = rig.probe.create_publisher(Twist, rig.space + '/cmd_vel', 10)
-    assert rig.spin_until(lambda: said and said[-1].data == 'auto: canter', 30.0)
+    assert rig.spin_until(lambda: said and said[-1].data == 'auto: rotary_gallop', 30.0)
     assert rig.node.get_parameter('gait').value == 'auto'
     fast = Twist()
     fast.linear.x = 1.1
@@ -436,8 +438,8 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
     rig.node.set_parameters([Parameter('gait', value='pace')])
     assert command_until(lambda: said[-1].data == 'pace', 2.0)
     assert 'gait_choice' not in status_of(rig.node)
-    answer = rig.call(Trigger, rig.ns + '/set_gait/auto')   # from the gait running, then
-    assert answer.success and answer.message == 'pace -> auto: pace', answer.message
+    answer = rig.call(Trigger, rig.ns + '/set_gait/auto')
+    assert answer.success and answer.message == 'pace -> auto: trot', answer.message
     assert command_until(lambda: said[-1].data == 'auto: trot', 2.0)
     assert rig.node.get_parameter('gait').value == 'auto'
 

@@ -162,3 +162,36 @@ def test_the_tables_margin_is_the_choosers_hysteresis(tmp_path):
     assert GaitChooser(table, start='walk', margin=0.1).update(0.5, 2.0) == 'trot'
     with pytest.raises(CostTableError, match='margin must be in'):
         parse_cost_table(dict(doc, margin=1.5))
+
+
+def _flat(gait, cots, top=1.0):
+    """A curve through (0.1, cots[0]), (0.2, cots[1]), ... m/s."""
+    return {'top_speed': top, 'points': [
+        {'speed': round(0.1 * (k + 1), 3), 'cot': c, 'stride_frequency': 1.0,
+         'command': round(0.1 * (k + 1), 3)} for k, c in enumerate(cots)]}
+
+
+def test_the_tables_cover_keeps_the_fewest_gaits_near_the_cheapest():
+    """Two gaits whose costs zigzag about each other within 5 % and a third 20 % dearer
+    throughout but the cheapest above 0.75 m/s: with cover 0.1 the chooser uses the one
+    of the two pair gaits that stays within 10 % everywhere, and the third only where it
+    alone is: one change up the ramp; without the cover it changes at every zigzag."""
+    a = [1.00, 1.04, 1.00, 1.04, 1.00, 1.04, 1.00, 1.50, 1.50, 1.50]
+    b = [1.04, 1.00, 1.04, 1.00, 1.04, 1.00, 1.04, 1.50, 1.50, 1.50]
+    c = [1.20, 1.20, 1.20, 1.20, 1.20, 1.20, 1.20, 1.00, 1.00, 1.00]
+    doc = {'robot': 'r', 'cover': 0.1,
+           'gaits': {'walk': _flat('walk', a), 'trot': _flat('trot', b),
+                     'bound': _flat('bound', c)}}
+    table = parse_cost_table(doc)
+    assert table.cover == 0.1
+    kept = GaitChooser(table, margin=0.0, hold_strides=0.0).gaits
+    assert len(kept) == 2 and 'bound' in kept and kept != ['walk', 'trot']
+
+    def changes(chooser):
+        seen = [chooser.update(v, 1.0) for v in np.arange(0.1, 1.0, 0.01)]
+        return sum(x != y for x, y in zip(seen, seen[1:]))
+    assert changes(GaitChooser(table, margin=0.0, hold_strides=0.0)) == 1
+    assert changes(GaitChooser(parse_cost_table(dict(doc, cover=None)), margin=0.0,
+                               hold_strides=0.0)) >= 6
+    with pytest.raises(CostTableError, match='cover must be in'):
+        parse_cost_table(dict(doc, cover=-0.1))

@@ -1,12 +1,14 @@
 # Mechanical cost of transport by gait and speed, measured in MuJoCo (cpg_ros.sim.cost_sweep):
 # CoT = sum |tau q_dot| / (m g v) over whole strides (sim/metrics.py). Every point is the
-# cheapest of the stride frequencies tried at that commanded speed, its `source` the run;
+# cheapest of the stride frequencies tried at that commanded speed that reached 90 % of it
+# (or, if none did, the cheapest), its `source` the run;
 # top_speed is the gait's fastest point (beyond it every run fell or none gained speed).
 # Read by cpg_ros.body.gait_choice (GaitChooser); written by `cpg sim --cost-table --write`.
 robot: unitree_go2
 source: cpg sim --cost-table --robot unitree_go2 --feedback on --write
 conditions:
-  measured: 2026-12-17 12:48-13:00 UTC, tree of 10dd3c9, AMD EPYC 2 cores (shared)
+  measured: 2026-12-21 23:53-00:02 UTC, the tree of 553706a with the sweep's rule that a run
+    must reach 90 % of its command to be preferred, AMD EPYC 2 cores
   joint_damping:
   - 2.0
   gains: the profile's (kp, kd)
@@ -24,6 +26,13 @@ conditions:
 # 0.1 m/s ramp, at 0.2 three times up and twice down (`python bench/gait_speed.py --margins
 # 1.0`).
 margin: 0.2
+# The gaits used: the curves cross within the runs' noise (the canter, the rotary and the
+# transverse gallop and the bound within 10-20 % of each other below 0.9 m/s), so the
+# cheapest changes at every crossing. With cover 0.15 the chooser keeps the fewest gaits
+# within 15 % of the cheapest at every speed, the rotary gallop and the trot: one change up
+# and one down, each 0 % and 4 % above the cheapest at 0.2 and 0.5 m/s, 0 % at 1.0
+# (`python bench/gait_speed.py --margins 1.0`).
+cover: 0.15
 gaits:
   pronk:
     top_speed: 0.5421
@@ -217,23 +226,23 @@ gaits:
       command: 0.4
       source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1.5 --cmd-vel 0.4,0,0 --seconds
         8 --feedback on
-    - speed: 0.4308
-      cot: 4.0345
-      stride_frequency: 1.5
+    - speed: 0.5048
+      cot: 4.061
+      stride_frequency: 2.0
       command: 0.5
-      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1.5 --cmd-vel 0.5,0,0 --seconds
+      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 2 --cmd-vel 0.5,0,0 --seconds
         8 --feedback on
-    - speed: 0.5327
-      cot: 3.4319
-      stride_frequency: 1.5
+    - speed: 0.6053
+      cot: 4.0842
+      stride_frequency: 2.0
       command: 0.6
-      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1.5 --cmd-vel 0.6,0,0 --seconds
+      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 2 --cmd-vel 0.6,0,0 --seconds
         8 --feedback on
-    - speed: 0.623
-      cot: 3.5029
-      stride_frequency: 1.5
+    - speed: 0.6869
+      cot: 3.542
+      stride_frequency: 2.0
       command: 0.7
-      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 1.5 --cmd-vel 0.7,0,0 --seconds
+      source: cpg sim --robot unitree_go2 --gait trot --stride-frequency 2 --cmd-vel 0.7,0,0 --seconds
         8 --feedback on
     - speed: 0.7616
       cot: 3.2363
@@ -292,17 +301,17 @@ gaits:
       command: 0.3
       source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2 --cmd-vel 0.3,0,0 --seconds
         8 --feedback on
-    - speed: 0.347
-      cot: 3.3173
-      stride_frequency: 2.0
+    - speed: 0.3969
+      cot: 3.609
+      stride_frequency: 2.5
       command: 0.4
-      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2 --cmd-vel 0.4,0,0 --seconds
+      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2.5 --cmd-vel 0.4,0,0 --seconds
         8 --feedback on
-    - speed: 0.4304
-      cot: 3.3335
-      stride_frequency: 2.0
+    - speed: 0.4789
+      cot: 3.8245
+      stride_frequency: 2.5
       command: 0.5
-      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2 --cmd-vel 0.5,0,0 --seconds
+      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2.5 --cmd-vel 0.5,0,0 --seconds
         8 --feedback on
     - speed: 0.5408
       cot: 2.8491
@@ -310,11 +319,11 @@ gaits:
       command: 0.6
       source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2 --cmd-vel 0.6,0,0 --seconds
         8 --feedback on
-    - speed: 0.5652
-      cot: 3.1291
-      stride_frequency: 2.0
+    - speed: 0.671
+      cot: 3.5002
+      stride_frequency: 2.5
       command: 0.7
-      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2 --cmd-vel 0.7,0,0 --seconds
+      source: cpg sim --robot unitree_go2 --gait jump --stride-frequency 2.5 --cmd-vel 0.7,0,0 --seconds
         8 --feedback on
     - speed: 0.7431
       cot: 3.0639
@@ -355,11 +364,11 @@ gaits:
       command: 0.3
       source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 1 --cmd-vel 0.3,0,0 --seconds
         8 --feedback on
-    - speed: 0.3503
-      cot: 3.3657
-      stride_frequency: 1.0
+    - speed: 0.4015
+      cot: 5.5122
+      stride_frequency: 2.0
       command: 0.4
-      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 1 --cmd-vel 0.4,0,0 --seconds
+      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 0.4,0,0 --seconds
         8 --feedback on
     - speed: 0.499
       cot: 4.9669
@@ -373,17 +382,17 @@ gaits:
       command: 0.6
       source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 0.6,0,0 --seconds
         8 --feedback on
-    - speed: 0.609
-      cot: 4.1853
-      stride_frequency: 2.0
+    - speed: 0.698
+      cot: 4.8922
+      stride_frequency: 2.5
       command: 0.7
-      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 0.7,0,0 --seconds
+      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2.5 --cmd-vel 0.7,0,0 --seconds
         8 --feedback on
-    - speed: 0.6754
-      cot: 3.8838
-      stride_frequency: 2.0
+    - speed: 0.8012
+      cot: 4.2251
+      stride_frequency: 2.5
       command: 0.8
-      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2 --cmd-vel 0.8,0,0 --seconds
+      source: cpg sim --robot unitree_go2 --gait walk --stride-frequency 2.5 --cmd-vel 0.8,0,0 --seconds
         8 --feedback on
     - speed: 0.8608
       cot: 4.0607
@@ -406,35 +415,35 @@ gaits:
       command: 0.2
       source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1 --cmd-vel 0.2,0,0
         --seconds 8 --feedback on
-    - speed: 0.2557
-      cot: 2.4453
-      stride_frequency: 1.0
+    - speed: 0.2983
+      cot: 2.7089
+      stride_frequency: 1.5
       command: 0.3
-      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1 --cmd-vel 0.3,0,0
+      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1.5 --cmd-vel 0.3,0,0
         --seconds 8 --feedback on
-    - speed: 0.3032
-      cot: 2.8104
-      stride_frequency: 1.0
+    - speed: 0.3609
+      cot: 2.8774
+      stride_frequency: 1.5
       command: 0.4
-      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1 --cmd-vel 0.4,0,0
+      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1.5 --cmd-vel 0.4,0,0
         --seconds 8 --feedback on
-    - speed: 0.315
-      cot: 2.6525
-      stride_frequency: 1.0
+    - speed: 0.4817
+      cot: 3.379
+      stride_frequency: 2.0
       command: 0.5
-      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 1 --cmd-vel 0.5,0,0
+      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 2 --cmd-vel 0.5,0,0
         --seconds 8 --feedback on
-    - speed: 0.5384
-      cot: 2.937
-      stride_frequency: 2.0
+    - speed: 0.5841
+      cot: 3.3239
+      stride_frequency: 2.5
       command: 0.6
-      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 2 --cmd-vel 0.6,0,0
+      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 2.5 --cmd-vel 0.6,0,0
         --seconds 8 --feedback on
-    - speed: 0.558
-      cot: 3.0766
-      stride_frequency: 2.0
+    - speed: 0.6392
+      cot: 3.4607
+      stride_frequency: 2.5
       command: 0.7
-      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 2 --cmd-vel 0.7,0,0
+      source: cpg sim --robot unitree_go2 --gait transverse_gallop --stride-frequency 2.5 --cmd-vel 0.7,0,0
         --seconds 8 --feedback on
     - speed: 0.6641
       cot: 3.2833
@@ -457,11 +466,11 @@ gaits:
       command: 0.2
       source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1 --cmd-vel 0.2,0,0
         --seconds 8 --feedback on
-    - speed: 0.2521
-      cot: 2.3112
-      stride_frequency: 1.0
+    - speed: 0.2968
+      cot: 2.7596
+      stride_frequency: 1.5
       command: 0.3
-      source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1 --cmd-vel 0.3,0,0
+      source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1.5 --cmd-vel 0.3,0,0
         --seconds 8 --feedback on
     - speed: 0.3634
       cot: 2.9178
@@ -469,17 +478,17 @@ gaits:
       command: 0.4
       source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1.5 --cmd-vel 0.4,0,0
         --seconds 8 --feedback on
-    - speed: 0.4462
-      cot: 3.1933
-      stride_frequency: 1.5
+    - speed: 0.4849
+      cot: 3.5677
+      stride_frequency: 2.0
       command: 0.5
-      source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1.5 --cmd-vel 0.5,0,0
+      source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 2 --cmd-vel 0.5,0,0
         --seconds 8 --feedback on
-    - speed: 0.5369
-      cot: 2.856
-      stride_frequency: 1.5
+    - speed: 0.5494
+      cot: 3.0315
+      stride_frequency: 2.0
       command: 0.6
-      source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 1.5 --cmd-vel 0.6,0,0
+      source: cpg sim --robot unitree_go2 --gait rotary_gallop --stride-frequency 2 --cmd-vel 0.6,0,0
         --seconds 8 --feedback on
     - speed: 0.6354
       cot: 2.7723
@@ -544,11 +553,11 @@ gaits:
       command: 0.5
       source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 1.5 --cmd-vel 0.5,0,0 --seconds
         8 --feedback on
-    - speed: 0.5162
-      cot: 3.2307
-      stride_frequency: 2.0
+    - speed: 0.5886
+      cot: 3.6082
+      stride_frequency: 2.5
       command: 0.6
-      source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 2 --cmd-vel 0.6,0,0 --seconds
+      source: cpg sim --robot unitree_go2 --gait canter --stride-frequency 2.5 --cmd-vel 0.6,0,0 --seconds
         8 --feedback on
     - speed: 0.6062
       cot: 3.7999

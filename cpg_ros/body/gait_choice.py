@@ -8,6 +8,13 @@ of each gait against its measured speed, ``config/cost_tables/<robot>.yaml``, wr
 hysteresis: the gait in use is kept until another is cheaper by ``margin`` (relative) for
 a whole stride (``hold_strides``), so a noisy speed near a crossing does not chatter.
 
+A horse uses three gaits, not every gait it can play. A table whose curves lie within a
+few per cent of each other (within the noise of the runs that measured them) crosses
+again and again, and the cheapest gait changes with every crossing. The table's ``cover``
+(relative) makes the chooser use only the fewest gaits that keep within ``cover`` of the
+cheapest at every speed of the table (``covering_gaits``, a greedy set cover on a 0.01
+m/s grid); the hysteresis acts among those.
+
 A profile without a table falls back on the Froude number Fr = v^2 / (g h), h the leg
 length (the hip height: the stance's body height, ``leg_length``): walk below 0.35 (the
 walk-trot transition of horses, Griffin, Main & Farley, J. Exp. Biol. 2004), trot to 2.5
@@ -25,6 +32,7 @@ The table's format (every number with the command that measured it)::
     source: cpg sim --cost-table --robot unitree_go2 --write
     conditions: {...}                 # what the sweep held fixed (damping, gains, ...)
     margin: 0.2                       # optional: the hysteresis (default 0.1)
+    cover: 0.15                       # optional: only the gaits covering the cheapest
     gaits:
       trot:
         top_speed: 0.9                # m/s: fastest measured before it fell or stopped
@@ -109,6 +117,7 @@ class CostTable:
     conditions: dict = field(default_factory=dict)
     path: str = ''
     margin: float = None      # the hysteresis this robot's curves need (None: MARGIN)
+    cover: float = None       # use the gaits within this of the cheapest (None: all)
 
     def gaits(self):
         return list(self.curves)
@@ -123,6 +132,32 @@ class CostTable:
         names = [g for g in self.curves if among is None or g in among]
         best = min(names, key=lambda g: self.cost(g, speed), default=None)
         return (best, self.cost(best, speed)) if best is not None else (None, math.inf)
+
+
+def covering_gaits(table, cover, among=None, step=0.01):
+    """The fewest gaits (of ``among``, default all; greedy: each time the gait within
+    ``cover`` of the cheapest at the most speeds not yet covered) such that at every speed
+    from the slowest point to the fastest top speed one of them costs at most (1 + cover)
+    times the cheapest; in the order chosen."""
+    names = [g for g in table.curves if among is None or g in among]
+    pts = [p.speed for g in names for p in table.curves[g].points]
+    if not pts:
+        return names
+    top = max(table.curves[g].top_speed for g in names)
+    n = max(1, int(math.floor((top - min(pts)) / step + 1e-9)) + 1)
+    grid = [min(pts) + k * step for k in range(n)]
+    best = [table.cheapest(v, names)[1] for v in grid]
+    within = {g: {k for k, v in enumerate(grid) if best[k] < math.inf
+                  and table.cost(g, v) <= (1.0 + cover) * best[k]} for g in names}
+    left = {k for k in range(n) if best[k] < math.inf}
+    chosen = []
+    while left:
+        g = max(names, key=lambda g: len(within[g] & left))
+        if not within[g] & left:
+            break
+        chosen.append(g)
+        left -= within[g]
+    return chosen
 
 
 def _number(path, where, entry, key):
@@ -153,13 +188,19 @@ def parse_cost_table(data, path='<data>'):
         pts.sort(key=lambda p: p.speed)
         curves[str(gait)] = CostCurve(str(gait), tuple(pts),
                                       _number(path, where, entry, 'top_speed'))
-    margin = None
-    if data.get('margin') is not None:
-        margin = _number(path, 'the table', data, 'margin')
-        if not 0.0 <= margin < 1.0:
-            raise CostTableError(f'{path}: margin must be in [0, 1), got {margin!r}')
+    margin, cover = (_fraction(path, data, key) for key in ('margin', 'cover'))
     return CostTable(str(data.get('robot', '')), curves, str(data.get('source', '')),
-                     dict(data.get('conditions') or {}), str(path), margin)
+                     dict(data.get('conditions') or {}), str(path), margin, cover)
+
+
+def _fraction(path, data, key):
+    """The table's optional relative field ``key`` in [0, 1), or None."""
+    if data.get(key) is None:
+        return None
+    v = _number(path, 'the table', data, key)
+    if not 0.0 <= v < 1.0:
+        raise CostTableError(f'{path}: {key} must be in [0, 1), got {v!r}')
+    return v
 
 
 def cost_table_path(robot):
@@ -190,8 +231,8 @@ class GaitChooser:
     """The gait for the commanded speed (module docstring): from ``table`` (a
     ``CostTable``), else by the Froude number with ``leg_length`` (m). ``gaits``: the gaits
     that may be chosen (default: the table's, or walk, trot and the first of ``GALLOPS``
-    for the Froude rule); ``start``: the gait in use at first (default: the choice at
-    speed 0)."""
+    for the Froude rule), of which the table's ``cover`` keeps the covering gaits;
+    ``start``: the gait in use at first (default: the choice at speed 0)."""
 
     def __init__(self, table=None, leg_length=None, gaits=None, margin=None,
                  hold_strides=HOLD_STRIDES, thresholds=(FROUDE_WALK_TROT, FROUDE_TROT_GALLOP),
@@ -205,6 +246,9 @@ class GaitChooser:
         self.thresholds = tuple(thresholds)
         if table is not None:
             self.gaits = [g for g in table.gaits() if gaits is None or g in gaits]
+            if table.cover is not None:
+                keep = set(covering_gaits(table, table.cover, self.gaits))
+                self.gaits = [g for g in self.gaits if g in keep]
         else:
             avail = list(gaits) if gaits is not None else ['walk', 'trot', GALLOPS[0]]
             gallop = next((g for g in GALLOPS if g in avail), None)

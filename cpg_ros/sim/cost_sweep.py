@@ -5,8 +5,11 @@ For each gait the commanded forward speed rises from ``start`` in steps of ``ste
 at each speed the gait runs (``world.simulate``, the profile's PD gains) at every stride
 frequency of ``frequencies`` with that speed commanded (the output stage sets the step,
 within the legs' reach), and the point kept is the run that did not fall and moved faster
-than the gait's last point, with the lowest cost of transport (so each gait runs at its own
-cheapest stride frequency, as an animal picks its own). A gait's top speed is its last
+than the gait's last point, with the lowest cost of transport of those that held the
+command (at least ``HOLD`` of it), or of all such runs if none held it (so each gait runs
+at its own cheapest stride frequency that goes the speed asked, as an animal picks its
+own; a cheaper run that fell short would be a cost at a speed nobody asked for, and a
+chooser using it would under-speed). A gait's top speed is its last
 point: at the next speed every run fell or none gained speed. A gait without a point yet
 goes on to the next speed (a gait may not go as slowly as 0.1 m/s), until ``patience``
 speeds in a row gave none. Runs go to ``workers`` processes (``concurrent.futures``), one
@@ -28,6 +31,7 @@ TOP = 3.0                            # m/s: no command beyond this
 SECONDS = 8.0                        # per run; the first (3 + 1) / f s are not measured
 GAIN = 0.01                          # m/s: a point must be this much faster than the last
 PATIENCE = 3                         # speeds without a point before a gait's first one
+HOLD = 0.9                           # share of the command a run must reach to be preferred
 
 
 def load(robot, joint_damping=None):
@@ -70,7 +74,8 @@ def run(job):
 def _best(runs, last_speed):
     ok = [r for r in runs if not r['fell'] and math.isfinite(r['cot'])
           and r['speed'] > last_speed + GAIN]
-    return min(ok, key=lambda r: r['cot'], default=None)
+    held = [r for r in ok if r['speed'] >= HOLD * r['command']]
+    return min(held or ok, key=lambda r: r['cot'], default=None)
 
 
 def _why(runs):
@@ -130,7 +135,8 @@ def table_document(robot, result, conditions, source):
 HEADER = '''\
 # Mechanical cost of transport by gait and speed, measured in MuJoCo (cpg_ros.sim.cost_sweep):
 # CoT = sum |tau q_dot| / (m g v) over whole strides (sim/metrics.py). Every point is the
-# cheapest of the stride frequencies tried at that commanded speed, its `source` the run;
+# cheapest of the stride frequencies tried at that commanded speed that reached 90 % of it
+# (or, if none did, the cheapest), its `source` the run;
 # top_speed is the gait's fastest point (beyond it every run fell or none gained speed).
 # Read by cpg_ros.body.gait_choice (GaitChooser); written by `cpg sim --cost-table --write`.
 '''
