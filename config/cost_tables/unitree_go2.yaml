@@ -21,17 +21,18 @@ conditions:
   - 2.5
   speed_step: 0.1
   physics: 2 ms
-# The hysteresis: the Go2's curves lie within 10-20 % of each other over most speeds; at
-# the default margin 0.1 the chooser changes gait 5 times up and 3 down on a 0.1 -> 1.0 ->
-# 0.1 m/s ramp, at 0.2 three times up and twice down (`python bench/gait_speed.py --margins
+# The hysteresis: the Go2's curves lie within 10-20 % of each other over most speeds; on the
+# whole table the chooser changes gait 6 times up and 3 down on a 0.1 -> 1.0 -> 0.1 m/s ramp
+# at margin 0.1, 3 times up and twice down at 0.2 (`python bench/gait_speed.py --margins
 # 1.0`).
 margin: 0.2
-# The gaits used: the curves cross within the runs' noise (the canter, the rotary and the
-# transverse gallop and the bound within 10-20 % of each other below 0.9 m/s), so the
-# cheapest changes at every crossing. With cover 0.15 the chooser keeps the fewest gaits
-# within 15 % of the cheapest at every speed, the rotary gallop and the trot: one change up
-# and one down, each 0 % and 4 % above the cheapest at 0.2 and 0.5 m/s, 0 % at 1.0
-# (`python bench/gait_speed.py --margins 1.0`).
+# The gaits used: the curves cross within the runs' noise (the canter, the rotary gallop,
+# the bound and the jump within 10-20 % of each other below 0.9 m/s), so the cheapest
+# changes at every crossing. With cover 0.15 the chooser keeps the fewest gaits within 15 %
+# of the cheapest at every speed, the rotary gallop and the trot, and changes once up and
+# once down at any margin (the same command); on the ramp in MuJoCo its cost of transport
+# was 2-7 % above the cheapest fixed gait's at 0.2 m/s, 12 % above at 0.5 and 7 % below at
+# 1.0 (`python bench/gait_speed.py --ramp 1.0 --feedback on`).
 cover: 0.15
 gaits:
   pronk:
