@@ -7,7 +7,7 @@
 robot: unitree_go2
 source: cpg sim --cost-table --robot unitree_go2 --feedback on --write
 conditions:
-  measured: 2026-12-21 23:53-00:02 UTC, the tree of 553706a with the sweep's rule that a run
+  measured: 2026-12-21 23:54-00:00 UTC, the tree of 553706a with the sweep's rule that a run
     must reach 90 % of its command to be preferred, AMD EPYC 2 cores
   joint_damping:
   - 2.0
