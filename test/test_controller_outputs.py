@@ -106,8 +106,7 @@ def test_a_trajectory_goes_out_at_once_after_a_switch_in_the_command_joints_orde
     assert time.monotonic() - asked < 0.9          # not the 1 Hz schedule: at once
     m = jt[-1]
     assert list(m.joint_names) == ['FL_calf_joint', 'RL_hip_joint']
-    del sp[:]
-    rig.spin_for(0.3)
+    rig.spin_for(0.3)          # the samples its points are at (matched by their stamps)
     by_stamp = {ns(s): np.array(s.position)[order] + lead * np.array(s.velocity)[order]
                 for s in sp}
     t0 = ns(m)
