@@ -48,6 +48,22 @@ def ns(m):
     return m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
 
 
+class ByStamp:
+    """Setpoint rows by their stamps; ``at(t)`` the row stamped within 0.1 ms of ``t`` (a
+    tenth of a tick: the node reads its clock offset anew now and then, so two messages'
+    stamps of one sample may differ by microseconds), or None."""
+
+    def __init__(self, stamps, rows):
+        order = np.argsort(stamps)
+        self.t = np.asarray(stamps, dtype=np.int64)[order]
+        self.rows = [rows[i] for i in order]
+
+    def at(self, t):
+        k = int(np.searchsorted(self.t, t))
+        near = [j for j in (k - 1, k) if 0 <= j < len(self.t) and abs(self.t[j] - t) < 100_000]
+        return self.rows[near[0]] if near else None
+
+
 def outputs(rig):
     """What the node sends on its three outputs (the default topics), as it comes."""
     return (rig.collect(JointState, rig.space + '/cpg_node/joint_setpoints', 1000),
@@ -70,16 +86,17 @@ def test_the_three_outputs_carry_the_same_samples(rig):
         assert np.min(np.max(np.abs(rows - np.array(m.data)), axis=1)) < 1e-12
     # every trajectory point asks the PD for the torque of the sample the node publishes at
     # that time (its positions P and velocities V: P + (kd / kp) V = q* + (kd / kp) qd*)
-    by_stamp = {ns(m): row for m, row in zip(sp, rows)}
+    by_stamp = ByStamp([ns(m) for m in sp], list(rows))
     matched = 0
     for m in jt[:-2]:
         assert list(m.joint_names) == GO2.body.joint_names()
         t0 = ns(m)
         for p in m.points:
             t = t0 + p.time_from_start.sec * 1_000_000_000 + p.time_from_start.nanosec
-            if t in by_stamp:
+            row = by_stamp.at(t)
+            if row is not None:
                 torque_row = np.array(p.positions) + lead * np.array(p.velocities)
-                assert np.allclose(torque_row, by_stamp[t], atol=1e-5)
+                assert np.allclose(torque_row, row, atol=1e-5)
                 matched += 1
         steps = np.diff([p.time_from_start.nanosec for p in m.points])
         assert np.all(steps == 10_000_000)           # a point every 10 ms
@@ -107,12 +124,12 @@ def test_a_trajectory_goes_out_at_once_after_a_switch_in_the_command_joints_orde
     m = jt[-1]
     assert list(m.joint_names) == ['FL_calf_joint', 'RL_hip_joint']
     rig.spin_for(0.3)          # the samples its points are at (matched by their stamps)
-    by_stamp = {ns(s): np.array(s.position)[order] + lead * np.array(s.velocity)[order]
-                for s in sp}
+    by_stamp = ByStamp([ns(s) for s in sp], [np.array(s.position)[order] + lead
+                                             * np.array(s.velocity)[order] for s in sp])
     t0 = ns(m)
     hits = [(np.array(p.positions) + lead * np.array(p.velocities),
-             by_stamp[t0 + p.time_from_start.nanosec]) for p in m.points
-            if t0 + p.time_from_start.nanosec in by_stamp]
+             by_stamp.at(t0 + p.time_from_start.nanosec)) for p in m.points]
+    hits = [(row, q) for row, q in hits if q is not None]
     assert hits and all(np.allclose(row, q, atol=1e-5) for row, q in hits)
 
 
