@@ -2,7 +2,8 @@
 per gait.
 
 ``python bench/gait_speed.py [--robot unitree_go2] [--joint-damping D] [--gaits a,b]
-[--workers 2] [--png docs/gait_speed_go2.png] [--table FILE] [--json FILE]``
+[--workers 2] [--png docs/gait_speed_go2.png] [--table FILE] [--json FILE]``;
+``--ramp TOP [--ramp-seconds S] [--feedback on]``; ``--margins TOP``; ``--usable``
 
 Every gait of the library for the robot's leg count (the six primary gaits of Table 5 and
 the Table 4 secondary gaits ``cpg design`` found), from 0.1 m/s in steps of 0.1 m/s to
@@ -102,6 +103,23 @@ def margins(profile, top, seconds, step=0.024):
     return 0
 
 
+def usable(profile):
+    """Each gait's usable range by the cost table (``CostCurve.usable`` to its reach)."""
+    from cpg_ros.body.gait_choice import GaitChooser
+    table = load_cost_table(profile.name)
+    reach = GaitChooser(table).reach
+    print(f'# usable ranges of {os.path.relpath(table.path)} (reach {reach:g}; the chooser '
+          f'uses {", ".join(GaitChooser(table).gaits)})\n')
+    print('| gait | top speed m/s | usable speed m/s | stride frequency /s | step m |\n'
+          '|---|---|---|---|---|')
+    for g, curve in table.curves.items():
+        u = curve.usable(reach)
+        (v0, v1), (f0, f1), (s0, s1) = u['speed'], u['stride_frequency'], u['step']
+        print(f'| {g} | {curve.top_speed:.3f} | {v0:.2f}-{v1:.2f} | {f0:g}-{f1:g} | '
+              f'{s0:.3f}-{s1:.3f} |')
+    return 0
+
+
 def ramp(profile, top, seconds, feedback):
     from cpg_ros.sim.speed_ramp import ramp_run
     table = load_cost_table(profile.name)
@@ -109,10 +127,11 @@ def ramp(profile, top, seconds, feedback):
     how = table.path if table is not None else 'no cost table: the Froude rule'
     print(f'# gait_speed --ramp {top:g}: {profile.name}, gait auto ({how}), 0.1 -> {top:g} '
           f'-> 0.1 m/s over {seconds:g} s, feedback {"on" if feedback else "off"}\n')
-    print('| t s | command m/s | measured m/s | ratio | gait |\n|---|---|---|---|---|')
+    print('| t s | command m/s | measured m/s | ratio | gait | heading deg |\n'
+          '|---|---|---|---|---|---|')
     for w in r.windows:
         print(f"| {w['t']:.0f} | {w['command']:.3f} | {w['speed']:.3f} | {w['ratio']:.2f} | "
-              f"{w['gait']} |")
+              f"{w['gait']} | {w['heading_deg']:.0f} |")
     worst = r.worst_ratio(0.1)
     print(f'\nfell: {"at %.1f s" % r.fell_at if r.fell else "no"}; gait changes up '
           f'{r.changes_up}, down {r.changes_down}: {r.gaits_used}; windows within 15 %: '
@@ -143,8 +162,12 @@ def main(argv=None):
     p.add_argument('--margins', type=float, default=None, metavar='TOP',
                    help='no simulation: the gaits the cost table\'s chooser takes on the ramp '
                    'to TOP and back at each hysteresis margin (the table\'s margin)')
+    p.add_argument('--usable', action='store_true',
+                   help='no simulation: each gait\'s usable range by the cost table')
     args = p.parse_args(argv)
     profile = load_profile(args.robot)
+    if args.usable:
+        return usable(profile)
     if args.margins is not None:
         return margins(profile, args.margins, args.ramp_seconds)
     if args.ramp is not None:

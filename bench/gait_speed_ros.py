@@ -1,6 +1,7 @@
 """Issue 19's ramp over ROS: cpg_sim (the Go2) driven by cpg_node with ``gait:=auto``.
 
-``python bench/gait_speed_ros.py [--top 1.0] [--seconds 60] [--feedback on|off] [--json F]``
+``python bench/gait_speed_ros.py [--top 1.0] [--low 0.1] [--seconds 60] [--feedback on|off]
+[--gait auto|G --stride-frequency F] [--rate HZ] [--lead S] [--json F]``
 
 cpg_sim (``robot:=unitree_go2``, ``lockstep_lead:=0.007``: simulated time waits for
 cpg_node) and cpg_node (``robot:=unitree_go2 gait:=auto use_sim_time:=true``, feedback on
@@ -81,11 +82,13 @@ def run(args):
     from cpg_ros.ros.cpg_sim import CpgSim
     space = '/ramp'
     sim = CpgSim(node_name='cpg_sim', namespace=space, parameter_overrides=[
-        Parameter('robot', value='unitree_go2'), Parameter('lockstep_lead', value=0.007)])
+        Parameter('robot', value='unitree_go2'), Parameter('lockstep_lead', value=args.lead)])
     node = CpgNode(node_name='cpg_node', namespace=space, parameter_overrides=[
         Parameter(k, value=v) for k, v in {
-            'robot': 'unitree_go2', 'gait': 'auto', 'use_sim_time': True,
-            'cmd_vel_timeout': 5.0, 'feedback': args.feedback == 'on'}.items()])
+            'robot': 'unitree_go2', 'gait': args.gait, 'use_sim_time': True,
+            'stride_frequency_hz': args.stride_frequency,
+            'cmd_vel_timeout': 5.0, 'feedback': args.feedback == 'on',
+            'rate_hz': args.rate}.items()])
     h = Harness(sim, node)
     got = Samples()
     wall = time.perf_counter()
@@ -141,7 +144,7 @@ def measure(args, got, start, end, falls, mass, gravity):
         if x > ramp0 and g != last:
             switches.append((x - ramp0, g))
             last = g
-    res = speed_ramp.RampResult('unitree_go2', 'auto', args.low, args.top, args.seconds,
+    res = speed_ramp.RampResult('unitree_go2', args.gait, args.low, args.top, args.seconds,
                                 float('nan'))
     if falls:
         res.fell_at = end - ramp0
@@ -156,6 +159,12 @@ def main(argv=None):
     p.add_argument('--low', type=float, default=0.1)
     p.add_argument('--seconds', type=float, default=60.0)
     p.add_argument('--feedback', choices=('on', 'off'), default='on')
+    p.add_argument('--gait', default='auto', help='cpg_node\'s gait (a fixed one: '
+                   '--stride-frequency too)')
+    p.add_argument('--stride-frequency', type=float, default=2.0)
+    p.add_argument('--rate', type=float, default=200.0,
+                   help="cpg_node's rate_hz (simulated time)")
+    p.add_argument('--lead', type=float, default=0.007, help="cpg_sim's lockstep_lead, s")
     p.add_argument('--json', help='write the windows and the summary here')
     args = p.parse_args(argv)
     os.environ.setdefault('ROS_DOMAIN_ID', str(random.SystemRandom().randint(120, 215)))
@@ -168,7 +177,7 @@ def main(argv=None):
         rclpy.try_shutdown()
     res = measure(args, got, start, end, falls, mass, gravity)
     worst = res.worst_ratio(lo=args.low)
-    print(f'ramp {args.low}-{args.top} m/s over {args.seconds:.0f} s, gait:=auto, feedback '
+    print(f'ramp {args.low}-{args.top} m/s over {args.seconds:.0f} s, gait:={args.gait}, feedback '
           f'{args.feedback}, over ROS: {wall:.0f} s wall for {end - start:.1f} s simulated')
     print(f'fell: {"at %.1f s" % res.fell_at if res.fell else "no"}; gaits: '
           + ' -> '.join(f'{g} ({t:.1f} s)' for t, g in res.gaits_used)

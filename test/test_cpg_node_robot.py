@@ -435,6 +435,10 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
     assert rig.node.get_parameter('stride_frequency_hz').value == nearest
     why = status_of(rig.node)['gait_choice']
     assert why.startswith('auto: trot at 1.10 m/s: cost of transport trot '), why
+    # the trot's points of the table up to its reach (0.85 of its top speed 1.129 m/s):
+    # 0.101 m/s at 1 stride/s (the shortest step) to 0.9154 m/s at 2 (0.458 m)
+    assert status_of(rig.node)['gait_usable'] == \
+        'trot: 0.10-0.96 m/s, 1-2 strides/s, steps 0.101-0.458 m'
     rig.node.set_parameters([Parameter('gait', value='pace')])
     assert command_until(lambda: said[-1].data == 'pace', 2.0)
     assert 'gait_choice' not in status_of(rig.node)

@@ -195,3 +195,47 @@ def test_the_tables_cover_keeps_the_fewest_gaits_near_the_cheapest():
                                hold_strides=0.0)) >= 6
     with pytest.raises(CostTableError, match='cover must be in'):
         parse_cost_table(dict(doc, cover=-0.1))
+
+
+def _points(gait, top, rows):
+    """A curve of (speed, cot, stride_frequency) rows."""
+    return {'top_speed': top, 'points': [
+        {'speed': v, 'cot': c, 'stride_frequency': f, 'command': v} for v, c, f in rows]}
+
+
+def test_the_tables_reach_leaves_a_gait_before_its_top_speed():
+    """The gallop is 30 % cheaper than the trot up to its top speed of 1.0 m/s, more than the
+    margin of 0.2: without a reach the chooser keeps it to 1.0. With reach 0.8 the trot takes
+    over once the command passes 0.8 m/s, after the hold, without the margin; below 0.8
+    the gallop is preferred again."""
+    gallop = _points('gallop', 1.0, [(0.2, 1.0, 1.0), (0.6, 1.0, 2.0), (1.0, 1.0, 2.5)])
+    trot = _points('trot', 1.2, [(0.2, 1.3, 1.0), (0.6, 1.3, 2.0), (1.2, 1.3, 2.0)])
+    doc = {'robot': 'r', 'margin': 0.2, 'gaits': {'gallop': gallop, 'trot': trot}}
+    plain = GaitChooser(parse_cost_table(doc), start='gallop')
+    assert plain.update(0.95, 2.0) == 'gallop'
+    ch = GaitChooser(parse_cost_table(dict(doc, reach=0.8)), start='gallop')
+    assert ch.update(0.79, 2.0) == 'gallop'
+    assert ch.update(0.85, 0.5) == 'gallop'          # the hold: one whole stride
+    assert ch.update(0.85, 0.6) == 'trot'
+    assert ch.preferred(0.7) == 'gallop'
+    # both past their reach (trot's 0.96): the cheapest that goes that fast
+    assert GaitChooser(parse_cost_table(dict(doc, reach=0.8))).preferred(0.99) == 'gallop'
+    # past the gallop's top speed, the trot past its reach too: the trot, by the margin
+    # (the gallop's cost is infinite there)
+    assert GaitChooser(parse_cost_table(dict(doc, reach=0.8)), start='gallop').update(
+        1.1, 2.0) == 'trot'
+    for bad in (0.0, 1.5, 'x'):
+        with pytest.raises(CostTableError, match='reach'):
+            parse_cost_table(dict(doc, reach=bad))
+
+
+def test_a_gaits_usable_range_is_its_points_within_reach():
+    """Points (0.2 m/s, 1 Hz), (0.45, 1.5), (0.8, 2) and top 0.9: within reach 0.8 (0.72
+    m/s) the first two, so stride frequencies 1-1.5 Hz and steps 0.2-0.3 m."""
+    doc = {'robot': 'r', 'gaits': {'trot': _points('trot', 0.9, [
+        (0.2, 1.0, 1.0), (0.45, 1.0, 1.5), (0.8, 1.0, 2.0)])}}
+    u = parse_cost_table(doc).curves['trot'].usable(0.8)
+    assert u['speed'] == pytest.approx((0.2, 0.72))
+    assert u['stride_frequency'] == (1.0, 1.5)
+    assert u['step'] == pytest.approx((0.2, 0.3))
+    assert parse_cost_table(doc).curves['trot'].usable()['stride_frequency'] == (1.0, 2.0)

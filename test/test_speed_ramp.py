@@ -1,11 +1,14 @@
 """Issue 19's acceptance ramp, offline (cpg_ros.sim.speed_ramp): the Go2 (damping 2, the
 closed loop) under a forward command from 0.1 to 1.0 m/s and back over 60 s with
 gait:=auto on its cost table (config/cost_tables/unitree_go2.yaml, its cover keeping the
-rotary gallop and the trot). The bounds are near what BENCHMARKS.md states (Gait by speed:
-no fall, one change each way, 90 % of the 2 s windows within 15 % of the command, the
-worst 0.76; the cost of transport 2-7 % above the table's cheapest fixed gait at 0.2 m/s,
-7 % below it at 1.0 m/s, and 12 % above it at 0.5 m/s, where issue 19's 10 % is
-missed)."""
+rotary gallop and the trot, its reach leaving each gait at 85 % of its top speed). The
+bounds are near what BENCHMARKS.md states (Gait by speed: no fall, one change each way,
+90-93 % of the 2 s windows within 15 % of the command, the worst 0.73-0.78; the cost of
+transport 2-4 % above the table's cheapest fixed gait at 0.2 m/s, 3 % below it at 1.0 m/s,
+and 12 % above it at 0.5 m/s, where issue 19's 10 % is missed). The ramp is run over 56, 60
+and 64 s: the switch into the trot falls elsewhere in the stride each time, and without the
+reach (the switch made at the rotary gallop's top speed) the 56 s ramp fell and the 64 s
+ramp turned 70 degrees at the switch while the 60 s ramp passed."""
 
 import pytest
 
@@ -23,21 +26,36 @@ def test_the_command_ramp():
     assert command_at(60.0, 0.1, 1.0, 60.0) == pytest.approx(0.1)
 
 
+RUNS = {}
+
+
+def run(seconds):
+    if seconds not in RUNS:
+        profile = load_profile('unitree_go2')
+        RUNS[seconds] = ramp_run(profile, 'auto', top=1.0, seconds=seconds,
+                                 feedback=True), profile
+    return RUNS[seconds]
+
+
+@pytest.fixture(scope='module', params=[56.0, 60.0, 64.0])
+def ramps(request):
+    return run(request.param)
+
+
 @pytest.fixture(scope='module')
 def ramp():
-    profile = load_profile('unitree_go2')
-    return ramp_run(profile, 'auto', top=1.0, seconds=60.0, feedback=True), profile
+    return run(60.0)
 
 
-def test_auto_on_the_ramp_never_falls_and_changes_gait_at_most_twice_each_way(ramp):
-    r, _ = ramp
+def test_auto_on_the_ramp_never_falls_and_changes_gait_at_most_twice_each_way(ramps):
+    r, _ = ramps
     assert not r.fell, r.fell_at
     assert r.changes_up <= 2 and r.changes_down <= 2, r.gaits_used
     assert [g for _, g in r.gaits_used] == ['rotary_gallop', 'trot', 'rotary_gallop']
 
 
-def test_auto_on_the_ramp_holds_the_speed(ramp):
-    r, _ = ramp
+def test_auto_on_the_ramp_holds_the_speed(ramps):
+    r, _ = ramps
     assert r.within(0.15) >= 0.85, r.windows
     assert r.worst_ratio()['ratio'] >= 0.7, r.worst_ratio()
 

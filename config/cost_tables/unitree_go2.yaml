@@ -34,6 +34,13 @@ margin: 0.2
 # was 2-7 % above the cheapest fixed gait's at 0.2 m/s, 12 % above at 0.5 and 7 % below at
 # 1.0 (`python bench/gait_speed.py --ramp 1.0 --feedback on`).
 cover: 0.15
+# The reach: the rotary gallop's top speed is 0.95 m/s (at 2.5 strides/s); a switch to the
+# trot (2 strides/s) made there, where the chooser had kept it, fell on the 56 s ramp and
+# turned the trunk 70 degrees on the 64 s one (the 60 s ramp passed). Leaving each gait at
+# 85 % of its top speed (the rotary gallop at 0.81 m/s, both gaits at 2 strides/s) none of
+# the three fell or turned more than 20 degrees (`python bench/gait_speed.py --ramp 1.0
+# --ramp-seconds S --feedback on`, S = 56, 60, 64; 2026-12-22).
+reach: 0.85
 gaits:
   pronk:
     top_speed: 0.5421

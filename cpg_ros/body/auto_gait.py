@@ -80,6 +80,18 @@ class AutoGait:
             return
         self.set_frequency(curve.nearest(self.speed).stride_frequency, FREQUENCY_STEP)
 
+    def usable(self):
+        """The current gait's usable range from the cost table (``CostCurve.usable``, to
+        the table's reach) as text, or '' without a table."""
+        c = self.chooser
+        curve = c.table.curves.get(c.current) if c.table is not None else None
+        u = curve.usable(c.reach) if curve is not None else None
+        if u is None:
+            return ''
+        (v0, v1), (f0, f1), (s0, s1) = u['speed'], u['stride_frequency'], u['step']
+        return (f'{c.current}: {v0:.2f}-{v1:.2f} m/s, {f0:g}-{f1:g} strides/s, steps '
+                f'{s0:.3f}-{s1:.3f} m')
+
     def why(self):
         """The reason of the current choice, for the diagnostics."""
         c, v = self.chooser, self.speed

@@ -15,6 +15,14 @@ again and again, and the cheapest gait changes with every crossing. The table's 
 cheapest at every speed of the table (``covering_gaits``, a greedy set cover on a 0.01
 m/s grid); the hysteresis acts among those.
 
+A horse leaves the trot before the trot gives out. A gait's ``top_speed`` is the fastest
+it went in the sweep, at the edge of what it can do, and a switch made there is a switch out
+of a gait that is already failing. The table's ``reach`` (relative, default 1) makes a gait
+usable only up to ``reach`` times its top speed: beyond that the chooser prefers the gaits
+still within their reach, and one of those takes over without the margin (the hold still
+applies). ``CostCurve.usable`` gives each gait's usable speeds, stride frequencies and
+steps (the table's points up to its reach): what the profile's table says the gait can do.
+
 A profile without a table falls back on the Froude number Fr = v^2 / (g h), h the leg
 length (the hip height: the stance's body height, ``leg_length``): walk below 0.35 (the
 walk-trot transition of horses, Griffin, Main & Farley, J. Exp. Biol. 2004), trot to 2.5
@@ -33,6 +41,7 @@ The table's format (every number with the command that measured it)::
     conditions: {...}                 # what the sweep held fixed (damping, gains, ...)
     margin: 0.2                       # optional: the hysteresis (default 0.1)
     cover: 0.15                       # optional: only the gaits covering the cheapest
+    reach: 0.85                       # optional: a gait is used up to this times its top
     gaits:
       trot:
         top_speed: 0.9                # m/s: fastest measured before it fell or stopped
@@ -108,6 +117,19 @@ class CostCurve:
         """The measured point nearest ``speed`` (its stride frequency and command)."""
         return min(self.points, key=lambda p: abs(p.speed - speed))
 
+    def usable(self, reach=1.0):
+        """What the gait can do, from the points measured up to ``reach`` times its top
+        speed: {'speed': (slowest point, reach * top), 'stride_frequency': (lo, hi) Hz,
+        'step': (lo, hi) m a stride (speed / stride frequency)}; None without points."""
+        top = reach * self.top_speed
+        pts = [p for p in self.points if p.speed <= top] or list(self.points[:1])
+        if not pts:
+            return None
+        steps = [p.speed / p.stride_frequency for p in pts]
+        freqs = [p.stride_frequency for p in pts]
+        return {'speed': (pts[0].speed, top), 'stride_frequency': (min(freqs), max(freqs)),
+                'step': (min(steps), max(steps))}
+
 
 @dataclass(frozen=True)
 class CostTable:
@@ -118,6 +140,7 @@ class CostTable:
     path: str = ''
     margin: float = None      # the hysteresis this robot's curves need (None: MARGIN)
     cover: float = None       # use the gaits within this of the cheapest (None: all)
+    reach: float = None       # a gait is used up to this times its top speed (None: 1)
 
     def gaits(self):
         return list(self.curves)
@@ -189,8 +212,13 @@ def parse_cost_table(data, path='<data>'):
         curves[str(gait)] = CostCurve(str(gait), tuple(pts),
                                       _number(path, where, entry, 'top_speed'))
     margin, cover = (_fraction(path, data, key) for key in ('margin', 'cover'))
+    reach = None
+    if data.get('reach') is not None:
+        reach = _number(path, 'the table', data, 'reach')
+        if not 0.0 < reach <= 1.0:
+            raise CostTableError(f'{path}: reach must be in (0, 1], got {reach!r}')
     return CostTable(str(data.get('robot', '')), curves, str(data.get('source', '')),
-                     dict(data.get('conditions') or {}), str(path), margin, cover)
+                     dict(data.get('conditions') or {}), str(path), margin, cover, reach)
 
 
 def _fraction(path, data, key):
@@ -243,6 +271,7 @@ class GaitChooser:
         if margin is None:
             margin = table.margin if table is not None and table.margin is not None else MARGIN
         self.margin, self.hold = float(margin), float(hold_strides)
+        self.reach = table.reach if table is not None and table.reach is not None else 1.0
         self.thresholds = tuple(thresholds)
         if table is not None:
             self.gaits = [g for g in table.gaits() if gaits is None or g in gaits]
@@ -265,14 +294,24 @@ class GaitChooser:
     def preferred(self, speed):
         """The gait the rule wants at ``speed`` without hysteresis."""
         if self.table is not None:
-            return self.table.cheapest(speed, self.gaits)[0] or self.gaits[0]
+            within = [g for g in self.gaits if self._within_reach(g, speed)]
+            return (self.table.cheapest(speed, within or self.gaits)[0]
+                    or self.gaits[0])
         fr = froude(speed, self.leg)
         rank = sum(fr > th for th in self.thresholds)
         return self.gaits[rank]
 
+    def _within_reach(self, gait, speed):
+        curve = self.table.curves.get(gait)
+        return curve is not None and speed <= self.reach * curve.top_speed
+
     def _beats(self, other, speed):
-        """``other`` is better than the current gait by the margin at ``speed``."""
+        """``other`` is better than the current gait by the margin at ``speed``, or (with
+        a table) the current gait is past its reach and ``other`` is not."""
         if self.table is not None:
+            if (not self._within_reach(self.current, speed)
+                    and self._within_reach(other, speed)):
+                return True
             now, new = self.table.cost(self.current, speed), self.table.cost(other, speed)
             return new < math.inf and now > (1.0 + self.margin) * new
         # past the threshold by the margin: the Froude number over (1 + margin) going up,

@@ -158,7 +158,8 @@ def _measure(res, trace, series, done, n_hold, dt, window, cot_speeds, switches)
         w = path.window(a, a + k)
         c = float(np.mean(cmd[a + 1:a + k + 1]))
         res.windows.append({'t': round((a - n_hold) * dt, 3), 'command': c, 'speed': w[0],
-                            'ratio': w[0] / c, 'gait': gait_at[a + k]})
+                            'ratio': w[0] / c, 'gait': gait_at[a + k],
+                            'heading_deg': math.degrees(path.yaw[a + k] - path.heading0)})
     half = 0.5 * res.seconds
     res.gaits_used = [(0.0, gait_at[n_hold + 1])] + list(switches)
     res.changes_up = sum(t <= half for t, _ in switches)
