@@ -448,6 +448,52 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
     assert rig.node.get_parameter('gait').value == 'auto'
 
 
+def test_auto_holds_its_choice_for_a_stride_of_simulated_time():
+    """With use_sim_time the chooser's hold (a whole stride: 1 s at rest's 1 stride/s, the
+    table's first point) is simulated time: with /clock at a tenth of the wall clock, 3 s
+    of wall time at 1.1 m/s (0.3 simulated s) leave the rotary gallop in place; at the
+    wall clock's pace again the trot takes over. (Timed on the steady clock the hold was
+    over after 1 s of wall time.)"""
+    from rosgraph_msgs.msg import Clock
+    from std_msgs.msg import String
+    from builtin_interfaces.msg import Time
+    from cpg_ros.ros.qos import LATCHED
+    from rosharness import Harness, all_cycles
+    node = make(gait='auto', use_sim_time=True)
+    h = Harness(node)
+    sim = {'t': 1.0, 'pace': 1.0}
+    clock = h.probe.create_publisher(Clock, '/clock', 10)
+
+    def tick():
+        sim['t'] += 0.005 * sim['pace']
+        t = sim['t']
+        clock.publish(Clock(clock=Time(sec=int(t), nanosec=int((t % 1.0) * 1e9))))
+    h.probe.create_timer(0.005, tick)
+    try:
+        said = h.collect(String, node.get_fully_qualified_name() + '/gait', LATCHED)
+        assert h.spin_until(lambda: node.active and all_cycles(node), 120.0)
+        assert h.spin_until(lambda: said and said[-1].data == 'auto: rotary_gallop', 30.0)
+        pub = h.probe.create_publisher(Twist, node.get_namespace() + '/cmd_vel', 10)
+        fast = Twist()
+        fast.linear.x = 1.1
+        sim['pace'] = 0.1
+        t0 = sim['t']
+        for _ in range(60):
+            pub.publish(fast)
+            h.spin_for(0.05)
+        assert sim['t'] - t0 < 0.5, sim          # the clock ran slow (a loaded machine too)
+        assert said[-1].data == 'auto: rotary_gallop', [m.data for m in said]
+        sim['pace'] = 1.0
+        for _ in range(100):
+            pub.publish(fast)
+            h.spin_for(0.05)
+            if said[-1].data == 'auto: trot':
+                break
+        assert said[-1].data == 'auto: trot', [m.data for m in said]
+    finally:
+        h.close()
+
+
 def test_auto_without_a_robot_is_refused():
     with pytest.raises(ConfigError, match="gait 'auto' needs a robot profile"):
         CpgNode(node_name='cpg_auto_robotless',

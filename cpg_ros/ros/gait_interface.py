@@ -1,8 +1,9 @@
 """The gait side of ``cpg_node``'s interface: ``~/gait``, the ``~/set_gait/<gait>``
 services and the ``gait`` parameter kept equal to the gait controller's target
 (``scheduling.gait_control``, which owns the state; this is its ROS adapter); with a robot,
-``gait:=auto`` (``body.auto_gait``, stepped from a timer on the steady clock with the last
-commanded forward speed)."""
+``gait:=auto`` (``body.auto_gait``, stepped with the last commanded forward speed from a
+timer on the node's clock: with ``use_sim_time`` simulated time, so that the chooser's hold
+of a whole stride is a simulated stride however fast the simulation runs)."""
 
 from rclpy.parameter import Parameter
 from std_msgs.msg import String
@@ -30,7 +31,7 @@ class GaitInterface:
             auto.request, auto.set_frequency = self._auto_request, self._auto_frequency
             self.services.append(node.create_service(Trigger, f'~/set_gait/{AUTO}',
                                                      self.auto_service))
-            self.timer = node.create_timer(AUTO_S, self._auto_step, clock=node.steady_clock)
+            self.timer = node.create_timer(AUTO_S, self._auto_step)   # the node's clock
 
     def set(self, value):
         """The ``gait`` parameter was set to ``value`` (accepted)."""
