@@ -72,3 +72,43 @@ def test_auto_costs_about_what_the_cheapest_fixed_gait_does(ramp, speed, fixed, 
     assert gait == fixed
     up, down = r.cot[speed]
     assert up <= share * cheapest and down <= share * cheapest, (r.cot, cheapest)
+
+
+def test_a_lower_stride_frequency_keeps_the_speed():
+    """The rotary gallop at 0.25 m/s, closed loop, its stride frequency set from 1.5 to 1
+    stride/s at 7 s (as gait:=auto does on the ramp at 0.25 m/s, the table's points at
+    1.5 and 1): each 1 s window after the change holds at least 0.9 of the command. The
+    network changing its frequency at once, ahead of the output stage's ramp, ran the
+    strides drawn for 1.5 at 1: 0.80 in the window of the change."""
+    from cpg_ros.body.feedback.feedback import Feedback
+    from cpg_ros.body.locomotion import Locomotion
+    from cpg_ros.sim import metrics, sensors
+    from cpg_ros.sim.world import World, stand
+    profile = load_profile('unitree_go2')
+    world = World(profile, 'profile', 'profile')
+    fb = Feedback(profile)
+    loco = Locomotion(profile, 'rotary_gallop', 1.5, start='cycle', feedback=fb)
+    loco.set_command(0.25, 0.0, 0.0, ramp=False)
+    pose = loco.output.stance_pose()
+    world.reset(pose)
+    stand(world, pose, 0.3)
+    dt, batch = world.dt, 12
+    steps = int(11.0 / dt)
+    trace = metrics.RunTrace(world, steps, 0)
+    i = 0
+    while i < steps:
+        if i * dt >= 7.0 and loco.stride_frequency == 1.5:
+            loco.set_stride_frequency(1.0)
+        sensors.feed(world, fb)
+        n = min(batch, steps - i)
+        b = loco.run(dt, n)
+        q_s, qd_s = b.targets.commanded()
+        q_t, _ = b.targets.flat()
+        for k in range(n):
+            world.step(q_s[k], qd_s[k])
+            trace.sample(i + k + 1, world, q_t[k], b.targets.stance[k])
+        i += n
+    path = metrics.Path(trace, i, dt)
+    k = int(round(1.0 / dt))
+    after = [path.window(a, a + k)[0] / 0.25 for a in range(int(7.0 / dt), i - k + 1, k)]
+    assert len(after) == 4 and min(after) >= 0.9, after
