@@ -116,8 +116,7 @@ class Locomotion:
 
     @property
     def stride_frequency(self):
-        """The stride frequency asked (the end of a ramp in progress)."""
-        return self.output.target_frequency
+        return self.generator.stride_frequency
 
     def switch(self, gait):
         """A steered switch to ``gait`` (or ``stand``); False if it is already the gait.
@@ -136,11 +135,7 @@ class Locomotion:
         self.output.set_command(vx, vy, wz, ramp)
 
     def set_stride_frequency(self, f):
-        """The stride frequency, ramped over the output stage's ``ramp_strides``; the
-        network follows the ramp batch by batch (``run``). Were the network to change at
-        once, the strides drawn for the ramp's frequency would be run at the new one: the
-        Go2's rotary gallop slowed to 0.77 of its command for a stride when its frequency
-        went from 1.5 to 1 stride/s (the step drawn for 1.5 run at 1)."""
+        self.generator.stride_frequency = float(f)
         self.output.set_stride_frequency(f)
 
     def add(self, name, gait, cycle):
@@ -178,7 +173,6 @@ class Locomotion:
     def run(self, dt, n):
         """The next ``n`` samples, ``dt`` seconds apart: a ``Batch``."""
         gen = self.generator
-        gen.stride_frequency = self.output.stride_frequency    # the ramp's, at its start
         legs = self.profile.body.n_legs
         if gen.transition is None and gen.gait != STAND:
             s = batching.run(gen, dt, n)
