@@ -1,12 +1,12 @@
 """Issue 19's acceptance ramp over ROS (``ros_ramp``, as ``bench/gait_speed_ros.py`` runs
 it): cpg_sim's Go2 in lockstep with cpg_node (``gait:=auto``, feedback on,
 ``use_sim_time``), a forward cmd_vel from 0.1 to 1.0 m/s and back over 60 s of simulated
-time. The bounds are near what BENCHMARKS.md states for it (Gait by speed, two runs on
-595e4e0 and 04fe190 and two on 82652fe): no fall, the rotary gallop, the trot and the
-rotary gallop again; 76-83 % of the 2 s windows within 15 % of the command, the worst
-0.56-0.81; the cost of transport against the table's cheapest fixed gait +7-21 % at 0.2
-m/s and +10-25 % at 0.5 (issue 19's 10 % missed), -1 to +5 % at 1.0. Before the table's reach the same ramp
-held 38-66 % of its windows and fell once in five runs."""
+time. The bounds are near what BENCHMARKS.md states for it (Gait by speed: three runs on
+595e4e0 and 04fe190, two on 82652fe): no fall, the rotary gallop, the trot and the rotary
+gallop again; 76-83 % of the 2 s windows within 15 % of the command, the worst 0.56-0.81;
+the cost of transport against the table's cheapest fixed gait +7-21 % at 0.2 m/s and
++10-25 % at 0.5 (issue 19's 10 % missed), -1 to +5 % at 1.0. Before the table's reach the
+same ramp held 38-66 % of its windows and fell once in five runs."""
 
 from types import SimpleNamespace
 
