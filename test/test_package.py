@@ -15,7 +15,7 @@ PACKAGE = REPO / 'cpg_ros'
 ROSDEP = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'yaml': 'python3-yaml',
           'matplotlib': 'python3-matplotlib', 'pytest': 'python3-pytest',
           'setuptools': 'python3-setuptools', 'urdf_parser_py': 'urdfdom_py'}
-LOCAL_TEST_MODULES = {'rosharness', 'conftest', 'fakes',
+LOCAL_TEST_MODULES = {'rosharness', 'conftest', 'fakes', 'ros_ramp',
                       'test_monitor_e2e'}   # test_secondary_monitor drives cpg_node as it does
 # modules from pip only, with no rosdep key in package.xml (README: cpg_sim, Bags): module
 # -> the distribution pinned in requirements.txt; the package imports them lazily, inside
