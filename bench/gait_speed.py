@@ -107,9 +107,10 @@ def usable(profile):
     """Each gait's usable range by the cost table (``CostCurve.usable`` to its reach)."""
     from cpg_ros.body.gait_choice import GaitChooser
     table = load_cost_table(profile.name)
-    reach = GaitChooser(table).reach
+    chooser = GaitChooser(table)
+    reach = chooser.reach
     print(f'# usable ranges of {os.path.relpath(table.path)} (reach {reach:g}; the chooser '
-          f'uses {", ".join(GaitChooser(table).gaits)})\n')
+          f'uses {", ".join(chooser.gaits)})\n')
     print('| gait | top speed m/s | usable speed m/s | stride frequency /s | step m |\n'
           '|---|---|---|---|---|')
     for g, curve in table.curves.items():

@@ -212,22 +212,20 @@ def parse_cost_table(data, path='<data>'):
         curves[str(gait)] = CostCurve(str(gait), tuple(pts),
                                       _number(path, where, entry, 'top_speed'))
     margin, cover = (_fraction(path, data, key) for key in ('margin', 'cover'))
-    reach = None
-    if data.get('reach') is not None:
-        reach = _number(path, 'the table', data, 'reach')
-        if not 0.0 < reach <= 1.0:
-            raise CostTableError(f'{path}: reach must be in (0, 1], got {reach!r}')
+    reach = _fraction(path, data, 'reach', share=True)
     return CostTable(str(data.get('robot', '')), curves, str(data.get('source', '')),
                      dict(data.get('conditions') or {}), str(path), margin, cover, reach)
 
 
-def _fraction(path, data, key):
-    """The table's optional relative field ``key`` in [0, 1), or None."""
+def _fraction(path, data, key, share=False):
+    """The table's optional relative field ``key`` in [0, 1) (``share``: in (0, 1]), or
+    None."""
     if data.get(key) is None:
         return None
     v = _number(path, 'the table', data, key)
-    if not 0.0 <= v < 1.0:
-        raise CostTableError(f'{path}: {key} must be in [0, 1), got {v!r}')
+    if not (0.0 < v <= 1.0 if share else 0.0 <= v < 1.0):
+        raise CostTableError(f'{path}: {key} must be in {"(0, 1]" if share else "[0, 1)"}, '
+                             f'got {v!r}')
     return v
 
 

@@ -41,8 +41,9 @@ def generator_status(node):
             values.update(node.body_inputs.status())
         if node.auto is not None and node.auto.on:
             values['gait_choice'] = f'auto: {node.auto.why()}'
-            if node.auto.usable():
-                values['gait_usable'] = node.auto.usable()
+            usable = node.auto.usable()
+            if usable:
+                values['gait_usable'] = usable
     status = DiagnosticStatus(name=f'{node.get_name()}: pattern generator',
                               hardware_id=node.get_fully_qualified_name(),
                               values=[KeyValue(key=k, value=v) for k, v in values.items()])
