@@ -225,6 +225,41 @@ def test_the_level_frame_takes_out_the_trunks_tilt():
 # -- speed, posture, placement through the whole chain -----------------------------------
 
 
+def _yaw_through(gait, batches_before=60, batches_during=20):
+    """The stride's yaw (rad) of a trot whose trunk turns right at 0.05 rad/s against a
+    straight command, before and during a switch to ``gait``."""
+    fb = Feedback(GO2)
+    loco = chain(feedback=fb)
+
+    def feed(fb, k):
+        fb.odom((0.5, 0.0, 0.0), (0.0, 0.0, -0.05))
+    before = [t.stride[-1, 2] for t in batches(loco, batches_before, feed)]
+    loco.switch(gait)
+    during = [t.stride[-1, 2] for t in batches(loco, batches_during, feed)]
+    return before, during, loco
+
+
+def test_the_yaw_loop_keeps_the_heading_lost_through_a_switch():
+    # the yaw integral is the heading lost: a switch stops the proportional part, but the
+    # turn still measured goes on adding to the integral instead of it being forgotten
+    before, during, loco = _yaw_through('walk')
+    assert loco.output.switching
+    assert before[-1] > 0.0                     # turning left against the drift
+    yaw_ki = Gains().yaw_ki
+    # without the proportional part the stride drops by kp e / f, then grows with e
+    assert np.all(np.diff(during[1:]) > 0.0)
+    assert during[-1] > before[-1] - Gains().yaw_kp * 0.05 / 2.0 + yaw_ki * 0.01 / 2.0
+
+
+def test_the_yaw_loop_forgets_the_heading_while_standing():
+    # standing there is no heading to hold: the correction decays (over 0.5 s) once the
+    # blend into the stand is over, though the measured turn goes on
+    before, _, loco = _yaw_through('stand', batches_during=200)
+    assert not loco.output.switching
+    assert before[-1] > 0.02
+    assert abs(loco.feedback.speed.correction[2]) < 0.1 * 2.0 * before[-1]
+
+
 def test_the_speed_loop_lengthens_the_step_when_slow_and_never_beyond_its_share_of_reach():
     shape = GO2.shaping.gait_shape('trot')
     cap = Gains().stride_share * 2.0 * shape.reach[0] / shape.duty

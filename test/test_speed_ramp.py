@@ -60,6 +60,13 @@ def test_auto_on_the_ramp_holds_the_speed(ramps):
     assert r.worst_ratio()['ratio'] >= 0.7, r.worst_ratio()
 
 
+def test_auto_on_the_ramp_keeps_its_heading(ramps):
+    # BENCHMARKS: within 9 deg of the start heading in every window (16 deg off at the end
+    # when the yaw loop forgot the heading at the switches and the start)
+    r, _ = ramps
+    assert max(abs(w['heading_deg']) for w in r.windows) <= 12.0, r.windows
+
+
 @pytest.mark.parametrize('speed, fixed, share', [
     (0.2, 'rotary_gallop', 1.1),       # issue 19: within 10 % of the cheapest fixed gait
     (1.0, 'trot', 1.1),

@@ -97,8 +97,8 @@ class Feedback:
         g = self.gains
         shape = output.current_shape()
         self._duty = float(shape[SHAPE_INDEX['duty']])
-        self._active = (float(shape[SHAPE_INDEX['moving']]) >= MOVING
-                        and not output.switching)
+        moving = float(shape[SHAPE_INDEX['moving']])
+        self._active = moving >= MOVING and not output.switching
         f = output.stride_frequency
         cmd = output.command_velocity()
         elapsed = n * dt if self._last is None else self.time - self._last
@@ -117,7 +117,7 @@ class Feedback:
         self.posture.begin(st.roll, st.pitch, elapsed, g, True,
                            float(shape[SHAPE_INDEX['body_pitch']]))
         self.speed.begin(st.velocity, st.yaw_rate, cmd, self.posture.slopes, elapsed, g,
-                         self._active)
+                         self._active, moving > 0.0)
         self.placement.begin(st.velocity_fast, cmd, g, self._active)
         self.time += n * dt
 

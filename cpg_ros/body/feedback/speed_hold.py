@@ -8,7 +8,10 @@ stride by the legs' reach. e = v_cmd - v, v the trunk's velocity low-passed over
 u = kp e + ki int e, each bounded (``*_max``). The integral stops where the stride is at
 its reach in the direction it would push (anti-windup), and while the gait is not moving
 steadily (standing, a switch, the standing start); without the measurement it decays over
-0.5 s.
+0.5 s. The yaw's integral is the heading lost against the command, so it goes on
+integrating through a switch and the standing start (``moving``), where only its
+proportional part stops: a heading lost there is won back after (the Go2's ramp of
+issue 19 ended 16 deg off its heading when it decayed there, 4 deg with this).
 """
 
 import math
@@ -30,9 +33,11 @@ class SpeedHold:
         self.saturated = np.zeros(3, dtype=np.int8)   # +1/-1: the stride at its bound
         self.best = None            # (speed, correction): the fastest forward seen lately
 
-    def begin(self, velocity, yaw_rate, command, slopes, elapsed, gains, active):
+    def begin(self, velocity, yaw_rate, command, slopes, elapsed, gains, active,
+              moving=False):
         """``velocity`` (3,) or None, ``yaw_rate`` or None, ``command`` (vx, vy, wz),
-        ``slopes`` the posture's (a, b)."""
+        ``slopes`` the posture's (a, b); ``active``: the gait moves steadily, ``moving``:
+        it moves at all (a switch, the standing start)."""
         err = np.zeros(3)
         known = np.zeros(3, dtype=bool)
         ceiling = math.inf
@@ -49,9 +54,10 @@ class SpeedHold:
         kp = np.array([gains.speed_kp, gains.lateral_kp, gains.yaw_kp])
         ki = np.array([gains.speed_ki, gains.lateral_ki, gains.yaw_ki])
         lim = np.array([gains.speed_max, gains.lateral_max, gains.yaw_max])
-        grow = known & active & ~(np.sign(err) == self.saturated)
+        on = known & np.array([active, active, active or moving])
+        grow = on & ~(np.sign(err) == self.saturated)
         self.integral = np.where(grow, self.integral + err * elapsed,
-                                 np.where(known & active, self.integral,
+                                 np.where(on, self.integral,
                                           self.integral * math.exp(-elapsed / RELEASE)))
         cap = np.where(ki > 0.0, lim / np.maximum(ki, 1e-12), 0.0)
         self.integral = np.clip(self.integral, -cap, cap)
