@@ -3,6 +3,8 @@ stride frequency it takes from a cost table, and the reasons it gives."""
 
 import math
 
+import pytest
+
 from cpg_ros.body.gait_choice import (CostCurve, CostPoint, CostTable, GaitChooser,
                                       leg_length)
 from cpg_ros.body.robot_profile import load_profile
@@ -25,7 +27,10 @@ def table():
 
 class Recorder:
     def __init__(self):
-        self.requests, self.frequencies = [], []
+        self.requests, self.frequencies, self.gains = [], [], []
+
+    def gain(self, g, step):
+        self.gains.append(g)
 
     def request(self, gait):
         self.requests.append(gait)
@@ -84,3 +89,22 @@ def test_off_it_asks_for_nothing_and_on_it_starts_from_the_running_gait():
 def test_without_walk_trot_and_a_gallop_the_rule_cannot_choose():
     assert AutoGait.for_profile(load_profile('hexapod'), ['tripod', 'metachronal',
                                                           'stand']) is None
+
+
+def test_a_cost_table_draws_the_step_longer_by_its_shortfall_within_the_reach():
+    # the trot commanded 0.63 m/s made 0.6 (gain 1.05), 1.0 made 1.0; reach 0.8 of 1.0
+    pts = (CostPoint(0.6, 1.0, 2.0, 0.63, ''), CostPoint(1.0, 1.0, 2.0, 1.0, ''))
+    t = CostTable('t', {'trot': CostCurve('trot', pts, 1.0)}, reach=0.8)
+    rec = Recorder()
+    auto = AutoGait(GaitChooser(t), rec.request, rec.frequency, rec.gain)
+    auto.speed = 0.6
+    auto.enable('trot')
+    assert rec.gains == [pytest.approx(1.05)]
+    auto.step(0.7, 0.1, 2.0)                  # 0.7 m/s: a quarter of the way to 1.0
+    assert rec.gains[-1] == pytest.approx(1.0375)
+    assert 'step x1.038' in auto.why()
+    auto.step(0.85, 0.1, 2.0)                 # beyond the reach (0.8 m/s): as commanded
+    assert rec.gains[-1] == 1.0
+    auto.step(0.6, 0.1, 2.0)
+    auto.disable()                            # off: as commanded again
+    assert rec.gains[-2:] == [pytest.approx(1.05), 1.0]

@@ -421,7 +421,6 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
     assert rig.spin_until(lambda: said and said[-1].data == 'auto: rotary_gallop', 30.0)
     assert rig.node.get_parameter('gait').value == 'auto'
     fast = Twist()
-    fast.linear.x = 1.1
 
     def command_until(cond, seconds):
         for _ in range(int(seconds * 20)):
@@ -430,8 +429,17 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
             if cond():
                 return True
         return False
+    # 0.7 m/s, the rotary gallop's: its points commanded 0.7 and 0.8 m/s made 0.635 and
+    # 0.735, so the step is drawn 9 % longer than commanded, bounded at 5 % (STEP_GAIN)
+    fast.linear.x = 0.7
+    assert command_until(lambda: rig.node.source.step_gain != 1.0, 2.0)
+    assert rig.node.source.step_gain == pytest.approx(1.05)
+    assert said[-1].data == 'auto: rotary_gallop'
+    fast.linear.x = 1.1
     assert command_until(lambda: said[-1].data == 'auto: trot', 3.0)
     assert rig.node.gaits.running == 'trot'
+    # 1.1 m/s is past the trot's reach (0.96 m/s): the step as commanded
+    assert command_until(lambda: rig.node.source.step_gain == 1.0, 1.0)
     assert rig.node.get_parameter('stride_frequency_hz').value == nearest
     why = status_of(rig.node)['gait_choice']
     assert why.startswith('auto: trot at 1.10 m/s: cost of transport trot '), why

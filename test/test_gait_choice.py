@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from cpg_ros.body.gait_choice import (CostCurve, CostPoint, CostTable, CostTableError,
-                                      GaitChooser, froude, leg_length, load_cost_table,
-                                      parse_cost_table)
+                                      STEP_GAIN, GaitChooser, froude, leg_length,
+                                      load_cost_table, parse_cost_table)
 from cpg_ros.body.robot_profile import load_profile
 
 
@@ -239,3 +239,19 @@ def test_a_gaits_usable_range_is_its_points_within_reach():
     assert u['stride_frequency'] == (1.0, 1.5)
     assert u['step'] == pytest.approx((0.2, 0.3))
     assert parse_cost_table(doc).curves['trot'].usable()['stride_frequency'] == (1.0, 2.0)
+
+
+def test_the_step_gain_is_the_tables_command_over_its_speed():
+    # points commanded 0.2, 0.416, 0.612 that made 0.2, 0.4, 0.6 m/s: gains 1, 1.04, 1.02
+    made = [(0.2, 0.2), (0.416, 0.4), (0.612, 0.6)]
+    pts = tuple(CostPoint(v, 1.0, 2.0, c, '') for c, v in made)
+    curve = CostCurve('trot', pts, 0.6)
+    assert curve.step_gain(0.1) == pytest.approx(1.0)       # below: the first point's
+    assert curve.step_gain(0.3) == pytest.approx(1.02)      # halfway between 1 and 1.04
+    assert curve.step_gain(0.5) == pytest.approx(1.03)
+    assert curve.step_gain(0.9) == pytest.approx(1.02)      # beyond: the last point's
+    # bounded by STEP_GAIN: a point that made half its command, one that made twice it
+    slow = CostCurve('trot', (CostPoint(0.2, 1.0, 2.0, 0.4, ''),), 0.2)
+    fast = CostCurve('trot', (CostPoint(0.4, 1.0, 2.0, 0.2, ''),), 0.4)
+    assert slow.step_gain(0.2) == STEP_GAIN[1] and fast.step_gain(0.4) == STEP_GAIN[0]
+    assert STEP_GAIN[0] < 1.0 < STEP_GAIN[1]

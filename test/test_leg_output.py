@@ -190,6 +190,22 @@ def test_negative_command_walks_backward_and_the_reach_limits_the_step():
     assert np.all(np.isfinite(tg.q))
 
 
+def test_the_step_gain_draws_the_forward_step_longer_not_the_command():
+    out = LegOutput(GO2, 'trot', 2.0)
+    out.set_command(0.4, 0.1, 0.2, ramp=False)
+    out.set_step_gain(1.1)
+    tg = synthetic(out, 2.0, 0.002, 200)
+    # forward 1.1 x 0.4 m/s at 2 strides/s; sideways and the turn as commanded
+    assert np.allclose(tg.stride[-1], [0.22, 0.05, 0.1])
+    assert out.command_velocity() == pytest.approx((0.4, 0.1, 0.2))   # what is held
+    saved = out.save()
+    out.set_step_gain(1.0)
+    out.restore(saved)
+    assert out.step_gain == 1.1
+    with pytest.raises(ValueError, match='step gain'):
+        out.set_step_gain(float('nan'))
+
+
 def test_stride_frequency_change_ramps_without_a_jump():
     out = LegOutput(GO2, 'walk', 1.0, rate_compensation=None)
     out.set_command(0.2, ramp=False)

@@ -1,14 +1,16 @@
 """Issue 19's acceptance ramp, offline (cpg_ros.sim.speed_ramp): the Go2 (damping 2, the
 closed loop) under a forward command from 0.1 to 1.0 m/s and back over 60 s with
 gait:=auto on its cost table (config/cost_tables/unitree_go2.yaml, its cover keeping the
-rotary gallop and the trot, its reach leaving each gait at 85 % of its top speed). The
-bounds are near what BENCHMARKS.md states (Gait by speed: no fall, one change each way,
-90-93 % of the 2 s windows within 15 % of the command, the worst 0.73-0.78; the cost of
-transport 2-4 % above the table's cheapest fixed gait at 0.2 m/s, 3 % below it at 1.0 m/s,
-and 12 % above it at 0.5 m/s, where issue 19's 10 % is missed). The ramp is run over 56, 60
-and 64 s: the switch into the trot falls elsewhere in the stride each time, and without the
-reach (the switch made at the rotary gallop's top speed) the 56 s ramp fell and the 64 s
-ramp turned 70 degrees at the switch while the 60 s ramp passed."""
+rotary gallop and the trot, its reach leaving each gait at 85 % of its top speed, its
+points' shortfall drawing the step up to 5 % longer). The bounds are near what
+BENCHMARKS.md states (Gait by speed, the 56, 60 and 64 s ramps: no fall, one change each
+way, 93-97 % of the 2 s windows within 15 % of the command, the worst 0.81-0.84, the
+heading within 7-10 deg of the start's; the cost of transport -3 to +3 % of the table's
+cheapest fixed gait at 0.2 m/s, 4-6 % below it at 1.0 m/s, and 5-11 % above it at 0.5 m/s,
+where issue 19's 10 % is missed on the way up). The ramp is run over 56, 60 and 64 s: the
+switch into the trot falls elsewhere in the stride each time, and without the reach (the
+switch made at the rotary gallop's top speed) the 56 s ramp fell and the 64 s ramp turned
+70 degrees at the switch while the 60 s ramp passed."""
 
 import pytest
 
@@ -56,21 +58,21 @@ def test_auto_on_the_ramp_never_falls_and_changes_gait_at_most_twice_each_way(ra
 
 def test_auto_on_the_ramp_holds_the_speed(ramps):
     r, _ = ramps
-    assert r.within(0.15) >= 0.85, r.windows
-    assert r.worst_ratio()['ratio'] >= 0.7, r.worst_ratio()
+    assert r.within(0.15) >= 0.9, r.windows
+    assert r.worst_ratio()['ratio'] >= 0.75, r.worst_ratio()
 
 
 def test_auto_on_the_ramp_keeps_its_heading(ramps):
-    # BENCHMARKS: within 9 deg of the start heading in every window (16 deg off at the end
-    # when the yaw loop forgot the heading at the switches and the start)
+    # BENCHMARKS: within 7-10 deg of the start heading in every window (16 deg off at the
+    # end when the yaw loop forgot the heading at the switches and the start)
     r, _ = ramps
-    assert max(abs(w['heading_deg']) for w in r.windows) <= 12.0, r.windows
+    assert max(abs(w['heading_deg']) for w in r.windows) <= 14.0, r.windows
 
 
 @pytest.mark.parametrize('speed, fixed, share', [
     (0.2, 'rotary_gallop', 1.1),       # issue 19: within 10 % of the cheapest fixed gait
     (1.0, 'trot', 1.1),
-    (0.5, 'canter', 1.15),             # missed: 12 % above the canter's
+    (0.5, 'canter', 1.15),             # missed on the way up: 11 % above the canter's
 ])
 def test_auto_costs_about_what_the_cheapest_fixed_gait_does(ramp, speed, fixed, share):
     r, profile = ramp

@@ -1,13 +1,14 @@
 """Issue 19's acceptance ramp over ROS (``ros_ramp``, as ``bench/gait_speed_ros.py`` runs
 it): cpg_sim's Go2 in lockstep with cpg_node (``gait:=auto``, feedback on,
 ``use_sim_time``), a forward cmd_vel from 0.1 to 1.0 m/s and back over 60 s of simulated
-time. The bounds are near what BENCHMARKS.md states for it (Gait by speed: three runs on
-595e4e0 and 04fe190, two on 82652fe): no fall, the rotary gallop, the trot and the rotary
-gallop again; 69-83 % of the 2 s windows within 15 % of the command (69 % in the landing
-CI run of 17e2195), the worst 0.56-0.81;
-the cost of transport against the table's cheapest fixed gait +7-21 % at 0.2 m/s and
-+10-25 % at 0.5 (issue 19's 10 % missed), -1 to +5 % at 1.0. Before the table's reach the
-same ramp held 38-66 % of its windows and fell once in five runs."""
+time. The bounds are near what BENCHMARKS.md states for it (Gait by speed, over ROS: five
+runs of the tree with the yaw loop's heading kept, two of them with the step gain): no
+fall, the rotary gallop, the trot and the rotary gallop again; 86-93 % of the 2 s windows
+within 15 % of the command (90-93 % with the step gain; before the heading was kept 69-83
+%, and 69 % failed the landing CI run of 17e2195), the worst 0.78 or 1.20; the cost of
+transport against the table's cheapest fixed gait +5-9 % at 0.2 m/s, +10-15 % at 0.5
+(issue 19's 10 % missed), -4 to -1 % at 1.0; once, before the heading was kept, a stumble
+at 0.5 m/s on the way down cost 75 % more there."""
 
 from types import SimpleNamespace
 
@@ -37,11 +38,11 @@ def _ratios(ramp):
 
 
 def test_over_ros_auto_holds_the_speed_in_most_windows(ramp):
-    assert ramp.within(0.15) >= 0.6, _ratios(ramp)
+    assert ramp.within(0.15) >= 0.8, _ratios(ramp)
     assert ramp.worst_ratio(lo=0.1)['ratio'] >= 0.5, ramp.worst_ratio(lo=0.1)
 
 
-@pytest.mark.parametrize('speed, share', [(0.2, 1.25), (0.5, 1.3), (1.0, 1.1)])
+@pytest.mark.parametrize('speed, share', [(0.2, 1.2), (0.5, 1.3), (1.0, 1.1)])
 def test_over_ros_auto_costs_near_the_cheapest_fixed_gait(ramp, speed, share):
     cheapest = load_cost_table('unitree_go2').cheapest(speed)[1]
     up, down = ramp.cot[speed]

@@ -6,28 +6,36 @@ time since the last step. When the chooser changes its gait (after its hysteresi
 node's gait controller is asked to switch (the steered switch of any other change). With a
 cost table the stride frequency follows too: that of the table's measured point of the
 gait nearest the commanded speed (the frequency the sweep found cheapest there), so that
-cmd_vel sets the stride frequency and the step together. ``why`` says the reason of the
-choice for the diagnostics.
+cmd_vel sets the stride frequency and the step together; and the step is drawn longer
+than the command by the table's command over its measured speed there
+(``CostCurve.step_gain``: the closed loop of the sweep fell that much short, the rotary
+gallop's 9-13 % from 0.6 m/s up on the Go2). ``why`` says the reason of the choice for
+the diagnostics.
 """
 
 from cpg_ros.body.gait_choice import (GaitChooser, froude, leg_length, load_cost_table)
 
 AUTO = 'auto'            # the gait parameter's value
 FREQUENCY_STEP = 0.05    # relative: a smaller change of the stride frequency is not made
+GAIN_STEP = 0.01         # relative: nor a smaller change of the step gain
 
 
 class AutoGait:
     """``chooser``: a ``GaitChooser``; ``request(gait)``: switch the engine to ``gait``;
     ``set_frequency(hz, step)``: the stride frequency, unless within ``step`` (relative) of
-    the one in use (called only with a cost table)."""
+    the one in use; ``set_step_gain(gain, step)``: the step gain likewise (both called only
+    with a cost table; the gain back to 1 when auto is turned off)."""
 
-    def __init__(self, chooser, request, set_frequency=None):
+    def __init__(self, chooser, request, set_frequency=None, set_step_gain=None):
         self.chooser, self.request, self.set_frequency = chooser, request, set_frequency
+        self.set_step_gain = set_step_gain
         self.on = False
         self.speed = 0.0
+        self.step_gain = 1.0
 
     @classmethod
-    def for_profile(cls, profile, gait_names, request=None, set_frequency=None):
+    def for_profile(cls, profile, gait_names, request=None, set_frequency=None,
+                    set_step_gain=None):
         """The chooser of ``profile`` among ``gait_names``: its cost table if it has one,
         else the Froude rule (which needs walk, trot and a gallop among them); None if
         neither can choose."""
@@ -39,7 +47,7 @@ class AutoGait:
                 chooser = GaitChooser(leg_length=leg_length(profile), gaits=gait_names)
         except ValueError:
             return None
-        return cls(chooser, request, set_frequency)
+        return cls(chooser, request, set_frequency, set_step_gain)
 
     @property
     def gait(self):
@@ -59,6 +67,9 @@ class AutoGait:
 
     def disable(self):
         self.on = False
+        self.step_gain = 1.0
+        if self.set_step_gain is not None and self.chooser.table is not None:
+            self.set_step_gain(1.0, 0.0)
 
     def step(self, speed, seconds, stride_frequency):
         """``speed``: the commanded forward speed (m/s); ``seconds`` since the last step at
@@ -73,12 +84,18 @@ class AutoGait:
         self._frequency()
 
     def _frequency(self):
-        if self.set_frequency is None or self.chooser.table is None:
+        if self.chooser.table is None:
             return
         curve = self.chooser.table.curves.get(self.chooser.current)
         if curve is None or not curve.points:
             return
-        self.set_frequency(curve.nearest(self.speed).stride_frequency, FREQUENCY_STEP)
+        if self.set_frequency is not None:
+            self.set_frequency(curve.nearest(self.speed).stride_frequency, FREQUENCY_STEP)
+        # past the gait's reach the table's shortfall is no guide: the step as commanded
+        reach = self.chooser.reach * curve.top_speed
+        self.step_gain = curve.step_gain(self.speed) if self.speed <= reach else 1.0
+        if self.set_step_gain is not None:
+            self.set_step_gain(self.step_gain, GAIN_STEP)
 
     def usable(self):
         """The current gait's usable range from the cost table (``CostCurve.usable``, to
@@ -99,7 +116,7 @@ class AutoGait:
             costs = ', '.join(f'{g} {c.table.cost(g, v):.2f}' for g in c.gaits
                               if c.table.cost(g, v) < float('inf'))
             text = (f'{c.current} at {v:.2f} m/s: cost of transport {costs or "none"} '
-                    f'({c.table.path})')
+                    f'({c.table.path}); step x{self.step_gain:.3f}')
         else:
             text = (f'{c.current} at {v:.2f} m/s: Froude number {froude(v, c.leg):.2f} '
                     f'(walk below {c.thresholds[0]:g}, trot below {c.thresholds[1]:g}; leg '

@@ -53,6 +53,8 @@ The table's format (every number with the command that measured it)::
 import math
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from cpg_ros.errors import CpgError
 from cpg_ros.share import config_path, read_yaml
 
@@ -61,6 +63,7 @@ FROUDE_WALK_TROT = 0.35      # Griffin et al. 2004
 FROUDE_TROT_GALLOP = 2.5     # Alexander & Jayes 1983 (2 to 3)
 GALLOPS = ('transverse_gallop', 'rotary_gallop', 'bound')   # the fallback's gallop, in order
 MARGIN = 0.1                 # relative: another gait must be 10 % cheaper to take over
+STEP_GAIN = (0.8, 1.05)      # the bounds of CostCurve.step_gain
 HOLD_STRIDES = 1.0
 
 
@@ -116,6 +119,17 @@ class CostCurve:
     def nearest(self, speed):
         """The measured point nearest ``speed`` (its stride frequency and command)."""
         return min(self.points, key=lambda p: abs(p.speed - speed))
+
+    def step_gain(self, speed):
+        """The points' command over their measured speed at ``speed`` (linear between the
+        points by measured speed, the end points' beyond them), within ``STEP_GAIN``: how
+        much longer than the command the step must be drawn for the body to make ``speed``
+        at the table's stride frequency (the sweep's closed loop fell short by that)."""
+        if not self.points:
+            return 1.0
+        g = float(np.interp(speed, [p.speed for p in self.points],
+                            [p.command / p.speed for p in self.points]))
+        return min(max(g, STEP_GAIN[0]), STEP_GAIN[1])
 
     def usable(self, reach=1.0):
         """What the gait can do, from the points measured up to ``reach`` times its top

@@ -137,6 +137,7 @@ class LegOutput:
         self._shape = Ramp.held(self.shape_vector(gait), self.window, smooth=True)
         self._freq = Ramp.held(float(stride_frequency), self.ramp_strides)
         self._cmd = Ramp.held(None, self.ramp_strides)
+        self.step_gain = 1.0          # the forward command's step drawn this much longer
         self.clamped_total = 0
         self.unreachable_total = 0
 
@@ -230,6 +231,19 @@ class LegOutput:
         self._cmd = (Ramp(now, cmd, self.ramp_strides) if ramp else
                      Ramp.held(cmd, self.ramp_strides))
 
+    def set_step_gain(self, gain):
+        """Draw the commanded forward step ``gain`` times longer (``gait:=auto``: the cost
+        table's command over its measured speed, ``CostCurve.step_gain``); the command the
+        feedback holds the body to stays the one given."""
+        if not (np.isfinite(gain) and gain > 0.0):
+            raise ValueError(f'step gain must be > 0, got {gain!r}')
+        self.step_gain = float(gain)
+
+    def _gained(self, cmd):
+        if cmd is None or self.step_gain == 1.0:
+            return cmd
+        return (cmd[0] * self.step_gain,) + tuple(cmd[1:])
+
     @property
     def stride_frequency(self):
         return self._freq.value
@@ -258,7 +272,7 @@ class LegOutput:
         if self._cmd.end is None:
             out = np.array([shape[SHAPE_INDEX['step_length']], 0.0, 0.0])
         else:
-            out = np.asarray(self._cmd.end, dtype=float) / self._freq.end
+            out = np.asarray(self._gained(self._cmd.end), dtype=float) / self._freq.end
         return out * shape[SHAPE_INDEX['moving']]
 
     # -- the batch ----------------------------------------------------------------------
@@ -281,7 +295,8 @@ class LegOutput:
         f = self._freq.value_at(f_prog)
         adv = np.cumsum(dt * f)
         shapes = self._shape.value_at(self._shape.progress + adv)
-        strides = stride_vectors(shapes, f, self._cmd.start, self._cmd.end,
+        strides = stride_vectors(shapes, f, self._gained(self._cmd.start),
+                                 self._gained(self._cmd.end),
                                  self._cmd.weight_at(self._cmd.progress + adv), adjust)
         self._freq.move_to(f_prog[-1])
         self._shape.advance(adv[-1])
@@ -350,10 +365,10 @@ class LegOutput:
 
     def save(self):
         return (self._shape.save(), self._freq.save(), self._cmd.save(), self.gait,
-                dict(self.overrides), self.duty_limit)
+                dict(self.overrides), self.duty_limit, self.step_gain)
 
     def restore(self, saved):
-        shape, freq, cmd, self.gait, overrides, self.duty_limit = saved
+        shape, freq, cmd, self.gait, overrides, self.duty_limit, self.step_gain = saved
         self._shape.restore(shape)
         self._freq.restore(freq)
         self._cmd.restore(cmd)

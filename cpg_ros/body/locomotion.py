@@ -164,6 +164,10 @@ class Locomotion:
         else:
             self.follow.set_damping(damping)
 
+    def set_step_gain(self, gain):
+        """The forward step drawn ``gain`` times the command's (``LegOutput.set_step_gain``)."""
+        self.output.set_step_gain(gain)
+
     def set_overrides(self, **values):
         """The shaping the node's parameters override (``LegOutput.set_overrides``; the
         duty governor's tables drawn again for it)."""

@@ -134,6 +134,12 @@ class CpgNode(LifecycleNode):
     def stride_frequency(self):
         return float(self.get_parameter('stride_frequency_hz').value)
 
+    def set_step_gain(self, gain):
+        """``gait:=auto``'s step gain (``LegOutput.set_step_gain``): from the last sample."""
+        if self.source is not None:
+            self._rewind()
+            self.source.set_step_gain(gain)
+
     def _command(self, vx, vy, wz):
         """A body velocity from ``cmd_vel`` (or its time-out): from the last sample."""
         self.gait_io.commanded = float(vx)

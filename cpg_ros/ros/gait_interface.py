@@ -29,6 +29,7 @@ class GaitInterface:
         self.timer = None
         if auto is not None:
             auto.request, auto.set_frequency = self._auto_request, self._auto_frequency
+            auto.set_step_gain = self._auto_step_gain
             self.services.append(node.create_service(Trigger, f'~/set_gait/{AUTO}',
                                                      self.auto_service))
             self.timer = node.create_timer(AUTO_S, self._auto_step)   # the node's clock
@@ -66,6 +67,13 @@ class GaitInterface:
         if abs(hz - now) > step * now:
             self.node.set_parameters([Parameter('stride_frequency_hz', Parameter.Type.DOUBLE,
                                                 float(hz))])
+
+    def _auto_step_gain(self, gain, step):
+        """The cost table's step gain for the gait and speed, if it differs from the one
+        in use by more than ``step`` (relative)."""
+        now = getattr(self.node.source, 'step_gain', None)
+        if now is not None and abs(gain - now) > step * now:
+            self.node.set_step_gain(gain)
 
     def changed(self):
         """(Deferred) the target may have changed: the ``gait`` parameter follows it (its

@@ -162,6 +162,13 @@ class RobotSource(_Source):
     def set_command(self, vx, vy, wz):
         self.locomotion.set_command(vx, vy, wz)
 
+    @property
+    def step_gain(self):
+        return self.locomotion.output.step_gain
+
+    def set_step_gain(self, gain):
+        self.locomotion.set_step_gain(gain)
+
     def set_overrides(self, **values):
         self.locomotion.set_overrides(**values)
 

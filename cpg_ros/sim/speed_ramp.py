@@ -99,11 +99,15 @@ def ramp_run(profile, gait='auto', top=1.0, low=0.1, seconds=60.0, stride_freque
     def frequency(hz, step):
         if abs(hz - loco.stride_frequency) > step * loco.stride_frequency:
             loco.set_stride_frequency(hz)
+
+    def step_gain(g, step):
+        if abs(g - loco.output.step_gain) > step * loco.output.step_gain:
+            loco.set_step_gain(g)
     t_now = [0.0]
     auto = None
     if gait == 'auto':
         chooser = chooser_for(profile, list(loco.cycles), table)
-        auto = AutoGait(chooser, request, frequency)
+        auto = AutoGait(chooser, request, frequency, step_gain)
         auto.speed = low
         first = chooser.preferred(low)
         if first != loco.gait:
