@@ -91,7 +91,7 @@ def test_without_walk_trot_and_a_gallop_the_rule_cannot_choose():
                                                           'stand']) is None
 
 
-def test_a_cost_table_draws_the_step_longer_by_its_shortfall_within_the_reach():
+def test_a_cost_table_draws_the_step_longer_by_its_shortfall_short_of_the_reach():
     # the trot commanded 0.63 m/s made 0.6 (gain 1.05), 1.0 made 1.0; reach 0.8 of 1.0
     pts = (CostPoint(0.6, 1.0, 2.0, 0.63, ''), CostPoint(1.0, 1.0, 2.0, 1.0, ''))
     t = CostTable('t', {'trot': CostCurve('trot', pts, 1.0)}, reach=0.8)
@@ -103,6 +103,10 @@ def test_a_cost_table_draws_the_step_longer_by_its_shortfall_within_the_reach():
     auto.step(0.7, 0.1, 2.0)                  # 0.7 m/s: a quarter of the way to 1.0
     assert rec.gains[-1] == pytest.approx(1.0375)
     assert 'step x1.038' in auto.why()
+    # fading over the last tenth of the reach's speed (0.72 to 0.8 m/s): at 0.76 half of
+    # the table's 1.03
+    auto.step(0.76, 0.1, 2.0)
+    assert rec.gains[-1] == pytest.approx(1.015)
     auto.step(0.85, 0.1, 2.0)                 # beyond the reach (0.8 m/s): as commanded
     assert rec.gains[-1] == 1.0
     auto.step(0.6, 0.1, 2.0)

@@ -405,7 +405,7 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
     rest the chooser takes the cheaper first point of those two (the rotary gallop, 2.381,
     against the trot's 3.786; the canter's 2.080 is not among them); at 1.1 m/s only the
     trot's curve reaches (top 1.129 m/s; the next fastest, the rotary gallop, 0.950), and
-    the stride frequency becomes that of the trot's point nearest 1.1 m/s;
+    the stride frequency becomes the trot's points' interpolated at 1.1 m/s;
     ~/gait says 'auto: <gait>', the diagnostics why; setting a gait ends auto,
     ~/set_gait/auto takes it up again (from the gait running if the chooser has it; the
     pace is not among the covering gaits: the trot at once)."""
@@ -415,7 +415,11 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
     from cpg_ros.share import config_path
     with open(config_path('cost_tables', 'unitree_go2.yaml'), encoding='utf-8') as fh:
         trot = yaml.safe_load(fh)['gaits']['trot']['points']
-    nearest = min(trot, key=lambda p: abs(p['speed'] - 1.1))['stride_frequency']
+    # the trot's points either side of 1.1 m/s: 0.997 m/s at 2 strides/s, 1.112 at 2.5
+    below = max((p for p in trot if p['speed'] <= 1.1), key=lambda p: p['speed'])
+    above = min((p for p in trot if p['speed'] > 1.1), key=lambda p: p['speed'])
+    w = (1.1 - below['speed']) / (above['speed'] - below['speed'])
+    between = (1 - w) * below['stride_frequency'] + w * above['stride_frequency']
     said = rig.collect(String, rig.ns + '/gait', LATCHED)
     pub = rig.probe.create_publisher(Twist, rig.space + '/cmd_vel', 10)
     assert rig.spin_until(lambda: said and said[-1].data == 'auto: rotary_gallop', 30.0)
@@ -440,7 +444,9 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
     assert rig.node.gaits.running == 'trot'
     # 1.1 m/s is past the trot's reach (0.96 m/s): the step as commanded
     assert command_until(lambda: rig.node.source.step_gain == 1.0, 1.0)
-    assert rig.node.get_parameter('stride_frequency_hz').value == nearest
+    # (a change smaller than 5 % is not made: the rotary gallop's 2.5 at 1.1 m/s may stay)
+    hz = rig.node.get_parameter('stride_frequency_hz').value
+    assert hz == pytest.approx(between, rel=0.05)
     why = status_of(rig.node)['gait_choice']
     assert why.startswith('auto: trot at 1.10 m/s: cost of transport trot '), why
     # the trot's points of the table up to its reach (0.85 of its top speed 1.129 m/s):

@@ -255,3 +255,13 @@ def test_the_step_gain_is_the_tables_command_over_its_speed():
     fast = CostCurve('trot', (CostPoint(0.4, 1.0, 2.0, 0.2, ''),), 0.4)
     assert slow.step_gain(0.2) == STEP_GAIN[1] and fast.step_gain(0.4) == STEP_GAIN[0]
     assert STEP_GAIN[0] < 1.0 < STEP_GAIN[1]
+
+
+def test_the_stride_frequency_is_interpolated_between_the_points():
+    pts = tuple(CostPoint(v, 1.0, f, v, '') for v, f in [(0.2, 1.0), (0.4, 2.0), (0.6, 2.5)])
+    curve = CostCurve('trot', pts, 0.6)
+    assert curve.stride_frequency(0.1) == 1.0            # below the first point: its own
+    assert curve.stride_frequency(0.25) == pytest.approx(1.25)
+    assert curve.stride_frequency(0.5) == pytest.approx(2.25)
+    assert curve.stride_frequency(0.8) == 2.5
+    assert CostCurve('trot', (), 0.0).stride_frequency(0.3) is None

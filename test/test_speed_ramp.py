@@ -2,15 +2,16 @@
 closed loop) under a forward command from 0.1 to 1.0 m/s and back over 60 s with
 gait:=auto on its cost table (config/cost_tables/unitree_go2.yaml, its cover keeping the
 rotary gallop and the trot, its reach leaving each gait at 85 % of its top speed, its
-points' shortfall drawing the step up to 5 % longer). The bounds are near what
-BENCHMARKS.md states (Gait by speed, the 56, 60 and 64 s ramps: no fall, one change each
-way, 93-97 % of the 2 s windows within 15 % of the command, the worst 0.81-0.84, the
-heading within 7-10 deg of the start's; the cost of transport -3 to +3 % of the table's
-cheapest fixed gait at 0.2 m/s, 4-6 % below it at 1.0 m/s, and 5-11 % above it at 0.5 m/s,
-where issue 19's 10 % is missed on the way up). The ramp is run over 56, 60 and 64 s: the
-switch into the trot falls elsewhere in the stride each time, and without the reach (the
-switch made at the rotary gallop's top speed) the 56 s ramp fell and the 64 s ramp turned
-70 degrees at the switch while the 60 s ramp passed."""
+points' stride frequencies interpolated at the speed, their shortfall drawing the step up
+to 5 % longer short of the reach). The bounds are near what BENCHMARKS.md states (Gait by
+speed, the 56, 60 and 64 s ramps: no fall, one change each way, 93-100 % of the 2 s windows
+within 15 % of the command, the worst 0.80-0.90, the heading within 8-10 deg of the
+start's; on the 60 s ramp the cost of transport 2 % above and 2 % below the table's
+cheapest fixed gait at 0.2 m/s, 6 % below it at 1.0 m/s, 5-7 % above it at 0.5 m/s). The
+ramp is run over 56, 60 and 64 s: the switch into the trot falls elsewhere in the stride
+each time, and without the reach (the switch made at the rotary gallop's top speed) the 56
+s ramp fell and the 64 s ramp turned 70 degrees at the switch while the 60 s ramp
+passed."""
 
 import pytest
 
@@ -63,16 +64,16 @@ def test_auto_on_the_ramp_holds_the_speed(ramps):
 
 
 def test_auto_on_the_ramp_keeps_its_heading(ramps):
-    # BENCHMARKS: within 7-10 deg of the start heading in every window (16 deg off at the
+    # BENCHMARKS: within 8-10 deg of the start heading in every window (16 deg off at the
     # end when the yaw loop forgot the heading at the switches and the start)
     r, _ = ramps
-    assert max(abs(w['heading_deg']) for w in r.windows) <= 14.0, r.windows
+    assert max(abs(w['heading_deg']) for w in r.windows) <= 13.0, r.windows
 
 
 @pytest.mark.parametrize('speed, fixed, share', [
     (0.2, 'rotary_gallop', 1.1),       # issue 19: within 10 % of the cheapest fixed gait
     (1.0, 'trot', 1.1),
-    (0.5, 'canter', 1.15),             # missed on the way up: 11 % above the canter's
+    (0.5, 'canter', 1.1),
 ])
 def test_auto_costs_about_what_the_cheapest_fixed_gait_does(ramp, speed, fixed, share):
     r, profile = ramp

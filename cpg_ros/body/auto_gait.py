@@ -4,13 +4,14 @@
 Froude-number rule) and is stepped by the node with the commanded forward speed and the
 time since the last step. When the chooser changes its gait (after its hysteresis), the
 node's gait controller is asked to switch (the steered switch of any other change). With a
-cost table the stride frequency follows too: that of the table's measured point of the
-gait nearest the commanded speed (the frequency the sweep found cheapest there), so that
-cmd_vel sets the stride frequency and the step together; and the step is drawn longer
-than the command by the table's command over its measured speed there
-(``CostCurve.step_gain``: the closed loop of the sweep fell that much short, the rotary
-gallop's 9-13 % from 0.6 m/s up on the Go2). ``why`` says the reason of the choice for
-the diagnostics.
+cost table the stride frequency follows too: the frequencies the sweep found cheapest at
+the gait's measured points, interpolated at the commanded speed (a step from one point's
+to the next's cost the Go2's rotary gallop a fifth of its speed for a stride: 1.5 to 1
+stride/s at 0.25 m/s), so that cmd_vel sets the stride frequency and the step together;
+and the step is drawn longer than the command by the table's command over its measured
+speed there (``CostCurve.step_gain``: the closed loop of the sweep fell that much short,
+the rotary gallop's 9-13 % from 0.6 m/s up on the Go2; at most 5 %, fading to none at the
+gait's reach). ``why`` says the reason of the choice for the diagnostics.
 """
 
 from cpg_ros.body.gait_choice import (GaitChooser, froude, leg_length, load_cost_table)
@@ -18,6 +19,7 @@ from cpg_ros.body.gait_choice import (GaitChooser, froude, leg_length, load_cost
 AUTO = 'auto'            # the gait parameter's value
 FREQUENCY_STEP = 0.05    # relative: a smaller change of the stride frequency is not made
 GAIN_STEP = 0.01         # relative: nor a smaller change of the step gain
+GAIN_FADE = 0.1          # of the reach's speed: the step gain fades to 1 over it
 
 
 class AutoGait:
@@ -90,10 +92,12 @@ class AutoGait:
         if curve is None or not curve.points:
             return
         if self.set_frequency is not None:
-            self.set_frequency(curve.nearest(self.speed).stride_frequency, FREQUENCY_STEP)
-        # past the gait's reach the table's shortfall is no guide: the step as commanded
+            self.set_frequency(curve.stride_frequency(self.speed), FREQUENCY_STEP)
+        # towards the gait's reach the step as commanded (past it the table's shortfall is
+        # no guide), the gain fading over the last GAIN_FADE of the reach's speed
         reach = self.chooser.reach * curve.top_speed
-        self.step_gain = curve.step_gain(self.speed) if self.speed <= reach else 1.0
+        fade = min(max((reach - self.speed) / (GAIN_FADE * reach), 0.0), 1.0) if reach > 0 else 0.0
+        self.step_gain = 1.0 + fade * (curve.step_gain(self.speed) - 1.0)
         if self.set_step_gain is not None:
             self.set_step_gain(self.step_gain, GAIN_STEP)
 

@@ -120,6 +120,14 @@ class CostCurve:
         """The measured point nearest ``speed`` (its stride frequency and command)."""
         return min(self.points, key=lambda p: abs(p.speed - speed))
 
+    def stride_frequency(self, speed):
+        """The points' stride frequency at ``speed``: linear between the points by measured
+        speed, the end points' beyond them (None without points)."""
+        if not self.points:
+            return None
+        return float(np.interp(speed, [p.speed for p in self.points],
+                               [p.stride_frequency for p in self.points]))
+
     def step_gain(self, speed):
         """The points' command over their measured speed at ``speed`` (linear between the
         points by measured speed, the end points' beyond them), within ``STEP_GAIN``: how
