@@ -125,8 +125,7 @@ class CostCurve:
         speed, the end points' beyond them (None without points)."""
         if not self.points:
             return None
-        return float(np.interp(speed, [p.speed for p in self.points],
-                               [p.stride_frequency for p in self.points]))
+        return self._between(speed, [p.stride_frequency for p in self.points])
 
     def step_gain(self, speed):
         """The points' command over their measured speed at ``speed`` (linear between the
@@ -135,9 +134,13 @@ class CostCurve:
         at the table's stride frequency (the sweep's closed loop fell short by that)."""
         if not self.points:
             return 1.0
-        g = float(np.interp(speed, [p.speed for p in self.points],
-                            [p.command / p.speed for p in self.points]))
+        g = self._between(speed, [p.command / p.speed for p in self.points])
         return min(max(g, STEP_GAIN[0]), STEP_GAIN[1])
+
+    def _between(self, speed, values):
+        """``values`` (one a point) at ``speed``: linear between the points by measured
+        speed, the end points' beyond them."""
+        return float(np.interp(speed, [p.speed for p in self.points], values))
 
     def usable(self, reach=1.0):
         """What the gait can do, from the points measured up to ``reach`` times its top

@@ -239,11 +239,6 @@ class LegOutput:
             raise ValueError(f'step gain must be > 0, got {gain!r}')
         self.step_gain = float(gain)
 
-    def _gained(self, cmd):
-        if cmd is None or self.step_gain == 1.0:
-            return cmd
-        return (cmd[0] * self.step_gain,) + tuple(cmd[1:])
-
     @property
     def stride_frequency(self):
         return self._freq.value
@@ -272,7 +267,7 @@ class LegOutput:
         if self._cmd.end is None:
             out = np.array([shape[SHAPE_INDEX['step_length']], 0.0, 0.0])
         else:
-            out = np.asarray(self._gained(self._cmd.end), dtype=float) / self._freq.end
+            out = np.asarray(gained(self._cmd.end, self.step_gain), dtype=float) / self._freq.end
         return out * shape[SHAPE_INDEX['moving']]
 
     # -- the batch ----------------------------------------------------------------------
@@ -295,8 +290,8 @@ class LegOutput:
         f = self._freq.value_at(f_prog)
         adv = np.cumsum(dt * f)
         shapes = self._shape.value_at(self._shape.progress + adv)
-        strides = stride_vectors(shapes, f, self._gained(self._cmd.start),
-                                 self._gained(self._cmd.end),
+        strides = stride_vectors(shapes, f, gained(self._cmd.start, self.step_gain),
+                                 gained(self._cmd.end, self.step_gain),
                                  self._cmd.weight_at(self._cmd.progress + adv), adjust)
         self._freq.move_to(f_prog[-1])
         self._shape.advance(adv[-1])
@@ -373,6 +368,13 @@ class LegOutput:
         self._freq.restore(freq)
         self._cmd.restore(cmd)
         self.overrides = dict(overrides)
+
+
+def gained(cmd, gain):
+    """A command triple with its forward velocity times ``gain`` (None stays None)."""
+    if cmd is None or gain == 1.0:
+        return cmd
+    return (cmd[0] * gain,) + tuple(cmd[1:])
 
 
 def command_now(ramp, f, step):
