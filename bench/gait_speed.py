@@ -3,7 +3,8 @@ per gait.
 
 ``python bench/gait_speed.py [--robot unitree_go2] [--joint-damping D] [--gaits a,b]
 [--workers 2] [--png docs/gait_speed_go2.png] [--table FILE] [--json FILE]``;
-``--ramp TOP [--ramp-seconds S] [--feedback on]``; ``--margins TOP``; ``--usable``
+``--ramp TOP [--ramp-seconds S] [--feedback on] [--switch-phase G=P,...|none]``;
+``--margins TOP``; ``--usable``
 
 Every gait of the library for the robot's leg count (the six primary gaits of Table 5 and
 the Table 4 secondary gaits ``cpg design`` found), from 0.1 m/s in steps of 0.1 m/s to
@@ -19,8 +20,10 @@ BENCHMARKS.md) and writes the PNG.
 ``--ramp TOP`` instead runs issue 19's acceptance ramp (``cpg_ros.sim.speed_ramp``): the
 command from 0.1 m/s to TOP and back over ``--ramp-seconds`` (60) with ``gait:=auto``
 (the robot's cost table, else the Froude rule), and prints the speed held per window, the
-gait changes each way, and the cost of transport at 0.2, 0.5 and 1.0 m/s beside the
-cheapest fixed gait's of the cost table.
+gait changes each way, the slowest stride after each switch, and the cost of transport at
+0.2, 0.5 and 1.0 m/s beside the cheapest fixed gait's of the cost table.
+``--switch-phase`` replaces the table's ``switch_phase`` (``rotary_gallop=0.35``; ``none``:
+every switch at once), to measure where a switch is best begun.
 """
 
 import argparse
@@ -121,9 +124,28 @@ def usable(profile):
     return 0
 
 
-def ramp(profile, top, seconds, feedback):
+def switch_phases(text):
+    """``--switch-phase``: 'none' -> {}, 'g=p,h=q' -> {g: p, h: q}."""
+    if text.strip() == 'none':
+        return {}
+    out = {}
+    for item in text.split(','):
+        gait, _, value = item.partition('=')
+        out[gait.strip()] = float(value)
+    return out
+
+
+def ramp(profile, top, seconds, feedback, phases=None):
+    from dataclasses import replace
+
+    from cpg_ros.body.gait_choice import parse_cost_table
     from cpg_ros.sim.speed_ramp import ramp_run
     table = load_cost_table(profile.name)
+    if table is not None and phases is not None:
+        # validated as the file's field is
+        parse_cost_table({'gaits': {g: {'top_speed': 1.0, 'points': []} for g in table.curves},
+                          'switch_phase': phases}, '--switch-phase')
+        table = replace(table, switch_phase=phases)
     r = ramp_run(profile, 'auto', top=top, seconds=seconds, table=table, feedback=feedback)
     how = table.path if table is not None else 'no cost table: the Froude rule'
     print(f'# gait_speed --ramp {top:g}: {profile.name}, gait auto ({how}), 0.1 -> {top:g} '
@@ -138,6 +160,11 @@ def ramp(profile, top, seconds, feedback):
           f'{r.changes_up}, down {r.changes_down}: {r.gaits_used}; windows within 15 %: '
           f'{100 * r.within(0.15):.0f} %, worst ratio {worst["ratio"]:.2f} at '
           f'{worst["command"]:.2f} m/s')
+    phase = table.switch_phase if table is not None else {}
+    for d in r.dips:
+        print(f"after the switch to {d['gait']} at {d['t']:.1f} s (begun at "
+              f"{phase.get(d['gait'], 'once chosen')}): slowest 0.5 s {d['ratio']:.2f} of the "
+              f'command')
     for v, (up, down) in r.cot.items():
         best = table.cheapest(v) if table is not None else (None, float('nan'))
         print(f'CoT at {v:g} m/s: up {up:.3f}, down {down:.3f}; cheapest fixed gait of the '
@@ -160,6 +187,8 @@ def main(argv=None):
     p.add_argument('--ramp-seconds', type=float, default=60.0)
     p.add_argument('--feedback', choices=('on', 'off'), default='off',
                    help='with --ramp: close the loop (body.feedback)')
+    p.add_argument('--switch-phase', default=None, metavar='G=P,...|none',
+                   help='with --ramp: the switch phases instead of the cost table\'s')
     p.add_argument('--margins', type=float, default=None, metavar='TOP',
                    help='no simulation: the gaits the cost table\'s chooser takes on the ramp '
                    'to TOP and back at each hysteresis margin (the table\'s margin)')
@@ -172,7 +201,8 @@ def main(argv=None):
     if args.margins is not None:
         return margins(profile, args.margins, args.ramp_seconds)
     if args.ramp is not None:
-        return ramp(profile, args.ramp, args.ramp_seconds, args.feedback == 'on')
+        return ramp(profile, args.ramp, args.ramp_seconds, args.feedback == 'on',
+                    None if args.switch_phase is None else switch_phases(args.switch_phase))
     if args.table:
         table = load_cost_table(args.table)
         result = from_table(table)

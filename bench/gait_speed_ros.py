@@ -15,8 +15,8 @@ trunk's pose from cpg_sim's ``~/odom``, the mechanical power sum |tau q_dot| fro
 ``joint_states`` (effort and velocity), the gait from cpg_node's ``~/gait`` (``auto: G``)
 and its stride frequency parameter; then the measures of ``sim/speed_ramp.py`` (2 s
 windows of speed against command, the cost of transport around 0.2, 0.5 and 1.0 m/s, the
-gait changes up and down), and cpg_sim's fall count. Prints one summary; ``--json`` writes
-the windows.
+gait changes up and down, the slowest stride after each switch), and cpg_sim's fall
+count. Prints one summary; ``--json`` writes the windows.
 """
 
 import argparse
@@ -65,13 +65,16 @@ def main(argv=None):
     print(f'windows within 15 %: {100 * res.within(0.15):.0f} % of {len(res.windows)}; '
           f'worst {worst["ratio"]:.2f} at {worst["command"]:.2f} m/s ({worst["gait"]})'
           if worst else 'no windows')
+    for d in res.dips:
+        print(f"after the switch to {d['gait']} at {d['t']:.1f} s: slowest 0.5 s "
+              f"{d['ratio']:.2f} of the command")
     for v, (up, down) in sorted(res.cot.items()):
         print(f'CoT at {v} m/s: up {up:.3f}, down {down:.3f}')
     if args.json:
         with open(args.json, 'w') as fh:
             json.dump({'windows': res.windows, 'gaits': res.gaits_used,
                        'changes': [res.changes_up, res.changes_down],
-                       'cot': {str(k): v for k, v in res.cot.items()},
+                       'cot': {str(k): v for k, v in res.cot.items()}, 'dips': res.dips,
                        'fell_at': None if not res.fell else res.fell_at,
                        'wall': wall, 'simulated': end - start}, fh, indent=1,
                       default=lambda x: None if isinstance(x, float) and math.isnan(x) else x)

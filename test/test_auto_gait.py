@@ -112,3 +112,44 @@ def test_a_cost_table_draws_the_step_longer_by_its_shortfall_short_of_the_reach(
     auto.step(0.6, 0.1, 2.0)
     auto.disable()                            # off: as commanded again
     assert rec.gains[-2:] == [pytest.approx(1.05), 1.0]
+
+
+def test_a_switch_phase_starts_the_switch_when_cell_1_reaches_it():
+    # the table's switch_phase {walk: 0.55}: the chooser takes the walk at once, the
+    # request waits for cell 1's phase to pass x.55 (here 3.20 -> 3.55), then goes
+    t = table()
+    t.switch_phase['walk'] = 0.55
+    rec = Recorder()
+    auto = AutoGait(GaitChooser(t, hold_strides=0.0), rec.request, rec.frequency)
+    auto.speed = 0.8
+    auto.enable('trot')
+    assert rec.frequencies == [2.4]
+    auto.step(0.2, 0.02, 2.4, phase=3.20)           # chosen here, at phase 3.20
+    assert auto.gait == 'walk' and rec.requests == []
+    assert 'walk from cell 1\'s phase 0.55' in auto.why()
+    assert rec.frequencies[-1] == 2.4               # the trot plays on at its frequency
+    for phase in (3.30, 3.40, 3.54):
+        auto.step(0.2, 0.02, 2.4, phase=phase)
+    assert rec.requests == []
+    auto.step(0.2, 0.02, 2.4, phase=3.56)
+    assert rec.requests == ['walk'] and rec.frequencies[-1] == 1.2
+    # into the trot (no switch_phase): at once, whatever the phase
+    auto.step(0.8, 0.02, 1.2, phase=3.60)
+    assert rec.requests == ['walk', 'trot']
+
+
+def test_a_switch_due_at_a_phase_is_dropped_if_the_choice_goes_back():
+    t = table()
+    t.switch_phase['walk'] = 0.9
+    rec = Recorder()
+    auto = AutoGait(GaitChooser(t, hold_strides=0.0), rec.request, rec.frequency)
+    auto.speed = 0.8
+    auto.enable('trot')
+    auto.step(0.2, 0.02, 2.4, phase=0.1)            # the walk, due at 0.9
+    auto.step(0.8, 0.02, 2.4, phase=0.2)            # the trot again, before it
+    for phase in (0.5, 0.95, 1.95):
+        auto.step(0.8, 0.02, 2.4, phase=phase)
+    assert rec.requests == [] and auto.gait == 'trot'
+    # without a phase (a caller that has none) the switch goes at once
+    auto.step(0.2, 0.02, 2.4)
+    assert rec.requests == ['walk']

@@ -265,3 +265,17 @@ def test_the_stride_frequency_is_interpolated_between_the_points():
     assert curve.stride_frequency(0.5) == pytest.approx(2.25)
     assert curve.stride_frequency(0.8) == 2.5
     assert CostCurve('trot', (), 0.0).stride_frequency(0.3) is None
+
+
+def test_the_tables_switch_phase_names_its_gaits_and_phases_in_a_cycle():
+    gallop = _points('gallop', 1.0, [(0.2, 1.0, 1.0)])
+    trot = _points('trot', 1.2, [(0.2, 1.3, 1.0)])
+    doc = {'robot': 'r', 'gaits': {'gallop': gallop, 'trot': trot}}
+    assert parse_cost_table(doc).switch_phase == {}
+    assert parse_cost_table(dict(doc, switch_phase={'gallop': 0.55})).switch_phase == {
+        'gallop': 0.55}
+    for bad, why in (({'walk': 0.5}, "'walk' is not a gait of the table"),
+                     ({'gallop': 1.0}, r'must be in \[0, 1\), got 1.0'),
+                     ({'gallop': 'x'}, 'finite number'), ([0.5], 'must map gaits')):
+        with pytest.raises(CostTableError, match=why):
+            parse_cost_table(dict(doc, switch_phase=bad), 'f.yaml')

@@ -63,6 +63,16 @@ def test_auto_on_the_ramp_holds_the_speed(ramps):
     assert r.worst_ratio()['ratio'] >= 0.75, r.worst_ratio()
 
 
+def test_the_switch_back_begun_late_in_the_first_legs_stance_keeps_the_speed(ramps):
+    # the cost table's switch_phase (rotary gallop 0.65): the slowest 0.5 s of the 5 s after
+    # the switch back 0.78-0.83 of the command on these ramps, 0.30, 0.63 and 0.73 with the
+    # switch begun as soon as it was chosen (BENCHMARKS, Gait by speed)
+    r, _ = ramps
+    back = r.dips[-1]
+    assert back['gait'] == 'rotary_gallop' and back['t'] > 0.5 * r.seconds, r.dips
+    assert back['ratio'] >= 0.75, r.dips
+
+
 def test_auto_on_the_ramp_keeps_its_heading(ramps):
     # BENCHMARKS: within 8-10 deg of the start heading in every window (16 deg off at the
     # end when the yaw loop forgot the heading at the switches and the start)

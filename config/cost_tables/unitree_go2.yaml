@@ -41,6 +41,17 @@ cover: 0.15
 # the three fell or turned more than 20 degrees (`python bench/gait_speed.py --ramp 1.0
 # --ramp-seconds S --feedback on`, S = 56, 60, 64; 2026-12-22).
 reach: 0.85
+# Where the switch into the rotary gallop begins: cell 1's phase (the left fore leg's, 0 at
+# its touch-down; 0.65 is late in its stance). The trot -> rotary gallop switch on the way
+# down (at 0.67 m/s), begun wherever the chooser took it, slowed the trunk to 0.42-0.72 of
+# the command for a stride (the slowest 0.5 s of the 5 s after it) on six ramps of 50-70 s;
+# begun at phase 0.35: 0.41-0.57, 0.45: 0.64-0.70, 0.55: 0.71-0.75, 0.6: 0.75-0.81, 0.65:
+# 0.79-0.84, 0.7: 0.75-0.83, 0.75: 0.66-0.80 (`python bench/gait_speed.py --ramp 1.0
+# --ramp-seconds S --feedback on --switch-phase rotary_gallop=P`, S = 50, 54, ..., 70;
+# 2026-12-22; on the 56, 60 and 64 s ramps 0.78-0.83 at 0.65, 0.30-0.73 at once). The
+# switch up into the trot starts at once: begun anywhere it never fell.
+switch_phase:
+  rotary_gallop: 0.65
 gaits:
   pronk:
     top_speed: 0.5421

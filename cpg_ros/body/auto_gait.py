@@ -11,8 +11,13 @@ stride/s at 0.25 m/s), so that cmd_vel sets the stride frequency and the step to
 and the step is drawn longer than the command by the table's command over its measured
 speed there (``CostCurve.step_gain``: the closed loop of the sweep fell that much short,
 the rotary gallop's 9-13 % from 0.6 m/s up on the Go2; at most 5 %, fading to none at the
-gait's reach). ``why`` says the reason of the choice for the diagnostics.
+gait's reach). A gait with a ``switch_phase`` in the table is switched to when cell 1's
+phase (``step``'s ``phase``) next reaches it, at most a stride after the choice
+(``body.gait_choice``); until then the gait playing keeps its frequency and gain. ``why``
+says the reason of the choice for the diagnostics.
 """
+
+import math
 
 from cpg_ros.body.gait_choice import (GaitChooser, froude, leg_length, load_cost_table)
 
@@ -34,6 +39,8 @@ class AutoGait:
         self.on = False
         self.speed = 0.0
         self.step_gain = 1.0
+        self.playing = chooser.current    # the gait last requested
+        self.due = None                   # (gait, cell 1's phase at which to request it)
 
     @classmethod
     def for_profile(cls, profile, gait_names, request=None, set_frequency=None,
@@ -59,36 +66,57 @@ class AutoGait:
         """Auto from now on, the chooser starting from the gait ``running``: the gait it
         prefers at the last commanded speed is taken after its hysteresis, as always."""
         self.on = True
+        self.due = None
         if running in self.chooser.gaits:
             self.chooser.current = running
         else:
             self.chooser.current = self.chooser.preferred(self.speed)
             self.request(self.chooser.current)
+        self.playing = self.chooser.current
         self.chooser.candidate, self.chooser.pending = None, 0.0
         self._frequency()
 
     def disable(self):
         self.on = False
+        self.due = None
         self.step_gain = 1.0
         if self.set_step_gain is not None and self.chooser.table is not None:
             self.set_step_gain(1.0, 0.0)
 
-    def step(self, speed, seconds, stride_frequency):
+    def step(self, speed, seconds, stride_frequency, phase=None):
         """``speed``: the commanded forward speed (m/s); ``seconds`` since the last step at
-        ``stride_frequency`` strides/s."""
+        ``stride_frequency`` strides/s; ``phase``: cell 1's phase now (strides, counted
+        since the start; None: switches are requested at once)."""
         self.speed = abs(float(speed))
         if not self.on:
             return
         before = self.chooser.current
         gait = self.chooser.update(self.speed, seconds * stride_frequency)
         if gait != before:
-            self.request(gait)
+            self.due = None
+            at = self._switch_phase(gait)
+            if at is not None and phase is not None and math.isfinite(phase):
+                self.due = (gait, phase + (at - phase) % 1.0)
+            else:
+                self._switch(gait)
+        if self.due is not None and phase is not None and phase >= self.due[1]:
+            self._switch(self.due[0])
         self._frequency()
+
+    def _switch_phase(self, gait):
+        table = self.chooser.table
+        return None if table is None else table.switch_phase.get(gait)
+
+    def _switch(self, gait):
+        self.due = None
+        if gait != self.playing:
+            self.playing = gait
+            self.request(gait)
 
     def _frequency(self):
         if self.chooser.table is None:
             return
-        curve = self.chooser.table.curves.get(self.chooser.current)
+        curve = self.chooser.table.curves.get(self.playing)
         if curve is None or not curve.points:
             return
         if self.set_frequency is not None:
@@ -127,4 +155,7 @@ class AutoGait:
                     f'{c.leg:.3f} m; no cost table)')
         if c.candidate is not None:
             text += f'; {c.candidate} after {c.hold - c.pending:.2f} more strides'
+        if self.due is not None:
+            text += (f'; {self.due[0]} from cell 1\'s phase '
+                     f'{self._switch_phase(self.due[0]):g}')
         return text

@@ -23,6 +23,13 @@ still within their reach, and one of those takes over without the margin (the ho
 applies). ``CostCurve.usable`` gives each gait's usable speeds, stride frequencies and
 steps (the table's points up to its reach): what the profile's table says the gait can do.
 
+A horse changes gait at a set point of its stride, not at any moment. The table's
+``switch_phase`` (gait -> the phase of cell 1's cycle, 0..1) makes a switch into that
+gait start when cell 1 (the first leg) reaches that phase, at most a stride after the
+chooser took it (``body.auto_gait``): on the Go2 the steered switch from the trot into the
+rotary gallop, begun wherever it was chosen, slowed the trunk for a stride to 0.42-0.72 of
+the command, and begun at 0.65 to 0.79-0.84.
+
 A profile without a table falls back on the Froude number Fr = v^2 / (g h), h the leg
 length (the hip height: the stance's body height, ``leg_length``): walk below 0.35 (the
 walk-trot transition of horses, Griffin, Main & Farley, J. Exp. Biol. 2004), trot to 2.5
@@ -42,6 +49,7 @@ The table's format (every number with the command that measured it)::
     margin: 0.2                       # optional: the hysteresis (default 0.1)
     cover: 0.15                       # optional: only the gaits covering the cheapest
     reach: 0.85                       # optional: a gait is used up to this times its top
+    switch_phase: {rotary_gallop: 0.65}   # optional: where a switch into the gait starts
     gaits:
       trot:
         top_speed: 0.9                # m/s: fastest measured before it fell or stopped
@@ -166,6 +174,7 @@ class CostTable:
     margin: float = None      # the hysteresis this robot's curves need (None: MARGIN)
     cover: float = None       # use the gaits within this of the cheapest (None: all)
     reach: float = None       # a gait is used up to this times its top speed (None: 1)
+    switch_phase: dict = field(default_factory=dict)   # gait -> cell 1's phase to start at
 
     def gaits(self):
         return list(self.curves)
@@ -239,7 +248,28 @@ def parse_cost_table(data, path='<data>'):
     margin, cover = (_fraction(path, data, key) for key in ('margin', 'cover'))
     reach = _fraction(path, data, 'reach', share=True)
     return CostTable(str(data.get('robot', '')), curves, str(data.get('source', '')),
-                     dict(data.get('conditions') or {}), str(path), margin, cover, reach)
+                     dict(data.get('conditions') or {}), str(path), margin, cover, reach,
+                     _switch_phases(path, data, curves))
+
+
+def _switch_phases(path, data, curves):
+    """The table's optional ``switch_phase``: a mapping of its gaits to phases in [0, 1)."""
+    given = data.get('switch_phase')
+    if given is None:
+        return {}
+    if not isinstance(given, dict):
+        raise CostTableError(f'{path}: switch_phase must map gaits to phases, got {given!r}')
+    out = {}
+    for gait, v in given.items():
+        if gait not in curves:
+            raise CostTableError(f'{path}: switch_phase: {gait!r} is not a gait of the table '
+                                 f'({", ".join(curves)})')
+        v = _number(path, 'switch_phase', given, gait)
+        if not 0.0 <= v < 1.0:
+            raise CostTableError(f'{path}: switch_phase: {gait!r} must be in [0, 1), '
+                                 f'got {v!r}')
+        out[str(gait)] = v
+    return out
 
 
 def _fraction(path, data, key, share=False):

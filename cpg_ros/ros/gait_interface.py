@@ -12,7 +12,9 @@ from std_srvs.srv import Trigger
 from cpg_ros.body.auto_gait import AUTO
 from cpg_ros.ros.qos import LATCHED
 
-AUTO_S = 0.1      # how often gait:=auto looks at the commanded speed
+# how often gait:=auto looks at the commanded speed and cell 1's phase (a switch due at a
+# phase starts within 0.04 of a stride of it at 2 strides/s)
+AUTO_S = 0.02
 
 
 class GaitInterface:
@@ -52,7 +54,9 @@ class GaitInterface:
 
     def _auto_step(self):
         if self.node.active and self.auto.on:
-            self.auto.step(self.commanded, AUTO_S, self.node.stride_frequency())
+            ahead = self.node.lookahead
+            self.auto.step(self.commanded, AUTO_S, self.node.stride_frequency(),
+                           None if ahead is None else ahead.theta)
 
     def _auto_request(self, gait):
         if self.gaits.source is None:

@@ -11,7 +11,8 @@ Measured, over windows of ``window`` s from the start of the ramp: the speed alo
 initial heading against the mean command (their ratio), the mechanical cost of transport
 (``metrics`` module: sum |tau q_dot| / (m g v)) in the windows centred where the command
 passes each of ``cot_speeds``, the gait changes on the way up and on the way down, and
-whether and when the robot fell.
+whether and when the robot fell, and after each switch the slowest 0.5 s of the next 5 s
+(``dips``, its speed against the command).
 """
 
 import math
@@ -30,6 +31,7 @@ from cpg_ros.sim.world import World, stand
 BATCH = 12
 HOLD_S = 4.0           # at the lowest speed before the ramp: the start and its blend
 WINDOW_S = 2.0
+DIP_S = (5.0, 0.5, 0.05)   # after a switch: over 5 s, the slowest 0.5 s (a stride at 2/s)
 
 
 @dataclass
@@ -45,6 +47,7 @@ class RampResult:
     changes_down: int = 0
     gaits_used: List[Tuple[float, str]] = field(default_factory=list)   # (t, gait)
     cot: dict = field(default_factory=dict)     # speed -> [cot up, cot down]
+    dips: List[dict] = field(default_factory=list)   # per switch: t, gait, ratio (DIP_S)
 
     @property
     def fell(self):
@@ -131,7 +134,7 @@ def ramp_run(profile, gait='auto', top=1.0, low=0.1, seconds=60.0, stride_freque
         v = command_at(t, low, top, seconds) if i >= n_hold else low
         loco.set_command(v, 0.0, 0.0, ramp=False)
         if auto is not None and i >= n_hold:
-            auto.step(v, BATCH * dt, loco.stride_frequency)
+            auto.step(v, BATCH * dt, loco.stride_frequency, loco.generator.theta)
         if fb is not None:
             sensors.feed(world, fb)
         n = min(BATCH, steps - i)
@@ -164,6 +167,13 @@ def _measure(res, trace, series, done, n_hold, dt, window, cot_speeds, switches)
         res.windows.append({'t': round((a - n_hold) * dt, 3), 'command': c, 'speed': w[0],
                             'ratio': w[0] / c, 'gait': gait_at[a + k],
                             'heading_deg': math.degrees(path.yaw[a + k] - path.heading0)})
+    span, width, every = (int(round(x / dt)) for x in DIP_S)
+    for t, g in switches:
+        a0 = n_hold + int(round(t / dt))
+        ratios = [path.window(a, a + width)[0]
+                  / max(float(np.mean(cmd[a + 1:a + width + 1])), 1e-9)
+                  for a in range(a0, min(a0 + span, done) - width + 1, every)]
+        res.dips.append({'t': t, 'gait': g, 'ratio': min(ratios, default=float('nan'))})
     half = 0.5 * res.seconds
     res.gaits_used = [(0.0, gait_at[n_hold + 1])] + list(switches)
     res.changes_up = sum(t <= half for t, _ in switches)
