@@ -3,11 +3,12 @@ closed loop) under a forward command from 0.1 to 1.0 m/s and back over 60 s with
 gait:=auto on its cost table (config/cost_tables/unitree_go2.yaml, its cover keeping the
 rotary gallop and the trot, its reach leaving each gait at 85 % of its top speed, its
 points' stride frequencies interpolated at the speed, their shortfall drawing the step up
-to 5 % longer short of the reach). The bounds are near what BENCHMARKS.md states (Gait by
-speed, the 56, 60 and 64 s ramps: no fall, one change each way, 93-100 % of the 2 s windows
-within 15 % of the command, the worst 0.80-0.90, the heading within 8-10 deg of the
-start's; on the 60 s ramp the cost of transport 2 % above and 2 % below the table's
-cheapest fixed gait at 0.2 m/s, 6 % below it at 1.0 m/s, 5-7 % above it at 0.5 m/s). The
+to 5 % longer short of the reach, its switch_phase starting the switch back into the
+rotary gallop at cell 1's phase 0.65). The bounds are near what BENCHMARKS.md states (Gait
+by speed, the 56, 60 and 64 s ramps: no fall, one change each way, 96-100 % of the 2 s
+windows within 15 % of the command, the worst 0.80-0.90, the heading within 8-10 deg of
+the start's; on the 60 s ramp the cost of transport 2 % above and 2 % below the table's
+cheapest fixed gait at 0.2 m/s, 6 % below it at 1.0 m/s, 6-7 % above it at 0.5 m/s). The
 ramp is run over 56, 60 and 64 s: the switch into the trot falls elsewhere in the stride
 each time, and without the reach (the switch made at the rotary gallop's top speed) the 56
 s ramp fell and the 64 s ramp turned 70 degrees at the switch while the 60 s ramp
@@ -58,9 +59,11 @@ def test_auto_on_the_ramp_never_falls_and_changes_gait_at_most_twice_each_way(ra
 
 
 def test_auto_on_the_ramp_holds_the_speed(ramps):
+    # 96-100 % of the windows, the worst 0.80-0.90 (93-100 % with the switch back begun at
+    # once; BENCHMARKS, Gait by speed)
     r, _ = ramps
-    assert r.within(0.15) >= 0.9, r.windows
-    assert r.worst_ratio()['ratio'] >= 0.75, r.worst_ratio()
+    assert r.within(0.15) >= 0.95, r.windows
+    assert r.worst_ratio()['ratio'] >= 0.78, r.worst_ratio()
 
 
 def test_the_switch_back_begun_late_in_the_first_legs_stance_keeps_the_speed(ramps):

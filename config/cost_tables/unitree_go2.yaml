@@ -49,7 +49,9 @@ reach: 0.85
 # 0.79-0.84, 0.7: 0.75-0.83, 0.75: 0.66-0.80 (`python bench/gait_speed.py --ramp 1.0
 # --ramp-seconds S --feedback on --switch-phase rotary_gallop=P`, S = 50, 54, ..., 70;
 # 2026-12-22; on the 56, 60 and 64 s ramps 0.78-0.83 at 0.65, 0.30-0.73 at once). The
-# switch up into the trot starts at once: begun anywhere it never fell.
+# switch up into the trot starts at once: at 0.55 it slowed less offline (0.84-0.90 on nine
+# ramps, 0.69-0.90 at once; `--switch-phase rotary_gallop=0.65,trot=0.55`) but one of eight
+# ramps over ROS then fell in the trot at the top (`python bench/gait_speed_ros.py`).
 switch_phase:
   rotary_gallop: 0.65
 gaits:
