@@ -5,10 +5,11 @@ time. What it asserts is what every run of this tree did (BENCHMARKS.md, Gait by
 over ROS: sixteen bench runs, 2026-12-22): the rotary gallop, the trot and the rotary
 gallop again, no fall, 90-100 % of the 2 s windows within 15 % of the command, the slowest
 0.5 s after the switch back into the rotary gallop 0.77-0.85 of the command (two of five
-runs stumbled there and one fell with the switch begun at once), the cost of transport -2
-to +10 % over the table's cheapest fixed gait at 0.2 m/s and +8-14 % at 0.5. One run of
-the sixteen slowed in the trot at the top (0.69 of the command, its cost at 1.0 m/s +23 %;
-the others -5 to -1 %), so the bounds there are loose."""
+runs stumbled there and one fell with the switch begun at once), the cost of transport
+(in the fourteen runs whose costs were read) -2 to +10 % over the table's cheapest fixed
+gait at 0.2 m/s and +8-14 % at 0.5. One run of the sixteen slowed in the trot at the top
+(0.69 of the command, its cost at 1.0 m/s +23 %; the others -5 to -1 %), so the bounds
+there are loose."""
 
 from types import SimpleNamespace
 
