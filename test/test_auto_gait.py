@@ -114,15 +114,21 @@ def test_a_cost_table_draws_the_step_longer_by_its_shortfall_short_of_the_reach(
     assert rec.gains[-2:] == [pytest.approx(1.05), 1.0]
 
 
-def test_a_switch_phase_starts_the_switch_when_cell_1_reaches_it():
-    # the table's switch_phase {walk: 0.55}: the chooser takes the walk at once, the
-    # request waits for cell 1's phase to pass x.55 (here 3.20 -> 3.55), then goes
+def trotting_with_walk_due_at(phase):
+    """AutoGait on the table with switch_phase {walk: phase}, trotting at 0.8 m/s, no hold."""
     t = table()
-    t.switch_phase['walk'] = 0.55
+    t.switch_phase['walk'] = phase
     rec = Recorder()
     auto = AutoGait(GaitChooser(t, hold_strides=0.0), rec.request, rec.frequency)
     auto.speed = 0.8
     auto.enable('trot')
+    return auto, rec
+
+
+def test_a_switch_phase_starts_the_switch_when_cell_1_reaches_it():
+    # the table's switch_phase {walk: 0.55}: the chooser takes the walk at once, the
+    # request waits for cell 1's phase to pass x.55 (here 3.20 -> 3.55), then goes
+    auto, rec = trotting_with_walk_due_at(0.55)
     assert rec.frequencies == [2.4]
     auto.step(0.2, 0.02, 2.4, phase=3.20)           # chosen here, at phase 3.20
     assert auto.gait == 'walk' and rec.requests == []
@@ -139,12 +145,7 @@ def test_a_switch_phase_starts_the_switch_when_cell_1_reaches_it():
 
 
 def test_a_switch_due_at_a_phase_is_dropped_if_the_choice_goes_back():
-    t = table()
-    t.switch_phase['walk'] = 0.9
-    rec = Recorder()
-    auto = AutoGait(GaitChooser(t, hold_strides=0.0), rec.request, rec.frequency)
-    auto.speed = 0.8
-    auto.enable('trot')
+    auto, rec = trotting_with_walk_due_at(0.9)
     auto.step(0.2, 0.02, 2.4, phase=0.1)            # the walk, due at 0.9
     auto.step(0.8, 0.02, 2.4, phase=0.2)            # the trot again, before it
     for phase in (0.5, 0.95, 1.95):
