@@ -9,7 +9,9 @@ runs stumbled there and one fell with the switch begun at once), the cost of tra
 (in the fourteen runs whose costs were read) -2 to +10 % over the table's cheapest fixed
 gait at 0.2 m/s and +8-14 % at 0.5. One run of the sixteen and a CI run slowed in the trot
 at the top (to 0.69 and 0.59 of the command, the cost at 1.0 m/s +23 and +35 %; the
-others -5 to -1 %), so the bounds there are loose."""
+others -5 to -1 %), so the bounds there are loose. A CI run fell at 28.3 s after the
+switch up into the trot: one fall in twenty ramps of this code, a real failure of issue
+19's "never falls" when it happens."""
 
 from types import SimpleNamespace
 
