@@ -8,7 +8,7 @@ import pytest
 from cpg_ros.body.gait_choice import (CostCurve, CostPoint, CostTable, GaitChooser,
                                       leg_length)
 from cpg_ros.body.robot_profile import load_profile
-from cpg_ros.body.auto_gait import AutoGait
+from cpg_ros.body.auto_gait import AutoGait, longest_steps
 
 # the Go2's hip height is 0.28 m (its profile's stance): the Froude rule's walk-trot
 # speed sqrt(0.35 g h) = 0.980 m/s, trot-gallop sqrt(2.5 g h) = 2.620 m/s
@@ -91,6 +91,35 @@ def test_without_walk_trot_and_a_gallop_the_rule_cannot_choose():
                                                           'stand']) is None
 
 
+def test_the_stride_frequency_rises_where_the_step_would_not_fit_the_reach():
+    # the table's trot: 2 strides/s up to 0.8 m/s, 2.5 at its top; steps of at most 0.4 m
+    pts = (CostPoint(0.5, 1.0, 2.0, 0.5, ''), CostPoint(0.8, 1.0, 2.0, 0.8, ''),
+           CostPoint(1.2, 1.0, 2.5, 1.2, ''))
+    t = CostTable('t', {'trot': CostCurve('trot', pts, 1.2)})
+    rec = Recorder()
+    auto = AutoGait(GaitChooser(t), rec.request, rec.frequency, rec.gain,
+                    longest_step={'trot': 0.4})
+    auto.speed = 0.6
+    auto.enable('trot')
+    assert rec.frequencies == [2.0]           # 0.3 m a stride fits
+    auto.step(0.9, 0.1, 2.0)                  # the table's 2.125; 0.9 / 0.4 = 2.25
+    assert rec.frequencies[-1] == pytest.approx(2.25)
+    auto.step(1.4, 0.1, 2.25)                 # 3.5 needed: no faster than the table's 2.5
+    assert rec.frequencies[-1] == pytest.approx(2.5)
+    # without a limit for the gait: the table's
+    free = AutoGait(GaitChooser(t), rec.request, rec.frequency, rec.gain, longest_step={})
+    free.speed = 0.9
+    free.enable('trot')
+    assert rec.frequencies[-1] == pytest.approx(2.125)
+
+
+def test_the_go2s_longest_steps_are_its_output_stages_limits():
+    # config/robots/unitree_go2.yaml: reach_x 0.14 m; trot duty 0.7, rotary gallop 0.75;
+    # the limit 2 reach_x / duty (leg_output.stride_vectors)
+    steps = longest_steps(load_profile('unitree_go2'), ['trot', 'rotary_gallop'])
+    assert steps == {'trot': pytest.approx(0.4), 'rotary_gallop': pytest.approx(0.28 / 0.75)}
+
+
 def test_a_cost_table_draws_the_step_longer_by_its_shortfall_short_of_the_reach():
     # the trot commanded 0.63 m/s made 0.6 (gain 1.05), 1.0 made 1.0; reach 0.8 of 1.0
     pts = (CostPoint(0.6, 1.0, 2.0, 0.63, ''), CostPoint(1.0, 1.0, 2.0, 1.0, ''))
@@ -102,7 +131,7 @@ def test_a_cost_table_draws_the_step_longer_by_its_shortfall_short_of_the_reach(
     assert rec.gains == [pytest.approx(1.05)]
     auto.step(0.7, 0.1, 2.0)                  # 0.7 m/s: a quarter of the way to 1.0
     assert rec.gains[-1] == pytest.approx(1.0375)
-    assert 'step x1.038' in auto.why()
+    assert 'step x1.038 at 2.00 strides/s' in auto.why()
     # fading over the last tenth of the reach's speed (0.72 to 0.8 m/s): at 0.76 half of
     # the table's 1.03
     auto.step(0.76, 0.1, 2.0)

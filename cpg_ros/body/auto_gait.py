@@ -11,10 +11,17 @@ stride/s at 0.25 m/s), so that cmd_vel sets the stride frequency and the step to
 and the step is drawn longer than the command by the table's command over its measured
 speed there (``CostCurve.step_gain``: the closed loop of the sweep fell that much short,
 the rotary gallop's 9-13 % from 0.6 m/s up on the Go2; at most 5 %, fading to none at the
-gait's reach). A gait with a ``switch_phase`` in the table is switched to when cell 1's
-phase (``step``'s ``phase``) next reaches it, at most a stride after the choice
-(``body.gait_choice``); until then the gait playing keeps its frequency and gain. ``why``
-says the reason of the choice for the diagnostics.
+gait's reach). The stride frequency is raised where the step would not fit the leg's
+reach: to at least the gained command over the gait's longest step (``longest_step``, the
+output stage's limit 2 reach_x / duty, ``leg_output.stride_vectors``), at most to the
+highest of the gait's points. Past that limit the step is cut short, and the sweep's
+cheapest run there made its speed on cut steps: the Go2's trot at 2 strides/s (step limit
+0.4 m) made 0.92 of 1.0 m/s commanded, rolling 7 deg; at 2.5 strides/s 1.0, rolling 3 deg
+(``cpg sim --robot unitree_go2 --gait trot --stride-frequency F --cmd-vel 1.0,0,0
+--seconds 8 --feedback on``). A gait with a ``switch_phase`` in the table is switched to
+when cell 1's phase (``step``'s ``phase``) next reaches it, at most a stride after the
+choice (``body.gait_choice``); until then the gait playing keeps its frequency and gain.
+``why`` says the reason of the choice for the diagnostics.
 """
 
 import math
@@ -31,14 +38,19 @@ class AutoGait:
     """``chooser``: a ``GaitChooser``; ``request(gait)``: switch the engine to ``gait``;
     ``set_frequency(hz, step)``: the stride frequency, unless within ``step`` (relative) of
     the one in use; ``set_step_gain(gain, step)``: the step gain likewise (both called only
-    with a cost table; the gain back to 1 when auto is turned off)."""
+    with a cost table; the gain back to 1 when auto is turned off); ``longest_step``: gait
+    -> its longest forward step a stride, m (``longest_steps``; a gait not in it: no
+    limit)."""
 
-    def __init__(self, chooser, request, set_frequency=None, set_step_gain=None):
+    def __init__(self, chooser, request, set_frequency=None, set_step_gain=None,
+                 longest_step=None):
         self.chooser, self.request, self.set_frequency = chooser, request, set_frequency
         self.set_step_gain = set_step_gain
+        self.longest_step = dict(longest_step or {})
         self.on = False
         self.speed = 0.0
         self.step_gain = 1.0
+        self.stride_frequency = None      # the one last set (None: not set yet)
         self.playing = chooser.current    # the gait last requested
         self.due = None                   # (gait, cell 1's phase at which to request it)
 
@@ -56,7 +68,8 @@ class AutoGait:
                 chooser = GaitChooser(leg_length=leg_length(profile), gaits=gait_names)
         except ValueError:
             return None
-        return cls(chooser, request, set_frequency, set_step_gain)
+        return cls(chooser, request, set_frequency, set_step_gain,
+                   longest_steps(profile, chooser.gaits))
 
     @property
     def gait(self):
@@ -119,13 +132,20 @@ class AutoGait:
         curve = self.chooser.table.curves.get(self.playing)
         if curve is None or not curve.points:
             return
-        if self.set_frequency is not None:
-            self.set_frequency(curve.stride_frequency(self.speed), FREQUENCY_STEP)
         # towards the gait's reach the step as commanded (past it the table's shortfall is
         # no guide), the gain fading over the last GAIN_FADE of the reach's speed
         reach = self.chooser.reach * curve.top_speed
         fade = min(max((reach - self.speed) / (GAIN_FADE * reach), 0.0), 1.0) if reach > 0 else 0.0
         self.step_gain = 1.0 + fade * (curve.step_gain(self.speed) - 1.0)
+        self.stride_frequency = curve.stride_frequency(self.speed)
+        longest = self.longest_step.get(self.playing)
+        if longest:
+            top = max(p.stride_frequency for p in curve.points)
+            need = self.step_gain * self.speed / longest
+            self.stride_frequency = max(self.stride_frequency,
+                                        min(need, max(top, self.stride_frequency)))
+        if self.set_frequency is not None:
+            self.set_frequency(self.stride_frequency, FREQUENCY_STEP)
         if self.set_step_gain is not None:
             self.set_step_gain(self.step_gain, GAIN_STEP)
 
@@ -148,7 +168,9 @@ class AutoGait:
             costs = ', '.join(f'{g} {c.table.cost(g, v):.2f}' for g in c.gaits
                               if c.table.cost(g, v) < float('inf'))
             text = (f'{c.current} at {v:.2f} m/s: cost of transport {costs or "none"} '
-                    f'({c.table.path}); step x{self.step_gain:.3f}')
+                    f'({c.table.path}); step x{self.step_gain:.3f}'
+                    + (f' at {self.stride_frequency:.2f} strides/s'
+                       if self.stride_frequency is not None else ''))
         else:
             text = (f'{c.current} at {v:.2f} m/s: Froude number {froude(v, c.leg):.2f} '
                     f'(walk below {c.thresholds[0]:g}, trot below {c.thresholds[1]:g}; leg '
@@ -159,3 +181,14 @@ class AutoGait:
             text += (f'; {self.due[0]} from cell 1\'s phase '
                      f'{self._switch_phase(self.due[0]):g}')
         return text
+
+
+def longest_steps(profile, gaits):
+    """{gait: its longest forward step a stride, m}: the output stage's limit 2 reach_x /
+    duty (``leg_output.stride_vectors``) from ``profile``'s shape of each of ``gaits``."""
+    out = {}
+    for g in gaits:
+        shape = profile.shaping.gait_shape(g)
+        if shape.duty > 0 and shape.reach[0] > 0:
+            out[g] = 2.0 * shape.reach[0] / shape.duty
+    return out

@@ -21,7 +21,7 @@ from typing import List, Tuple
 
 import numpy as np
 
-from cpg_ros.body.auto_gait import AutoGait
+from cpg_ros.body.auto_gait import AutoGait, longest_steps
 from cpg_ros.body.gait_choice import GaitChooser, leg_length, load_cost_table
 from cpg_ros.body.feedback.feedback import Feedback
 from cpg_ros.body.locomotion import Locomotion
@@ -110,7 +110,8 @@ def ramp_run(profile, gait='auto', top=1.0, low=0.1, seconds=60.0, stride_freque
     auto = None
     if gait == 'auto':
         chooser = chooser_for(profile, list(loco.cycles), table)
-        auto = AutoGait(chooser, request, frequency, step_gain)
+        auto = AutoGait(chooser, request, frequency, step_gain,
+                        longest_steps(profile, chooser.gaits))
         auto.speed = low
         first = chooser.preferred(low)
         if first != loco.gait:
