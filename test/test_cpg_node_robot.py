@@ -402,10 +402,12 @@ def test_compensated_setpoints_are_the_path_plus_the_torque_it_needs_over_kp():
 def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed(rig):
     """gait:=auto on the Go2 with its cost table (config/cost_tables/unitree_go2.yaml, read
     here as a file): the table's cover (0.15) keeps the rotary gallop and the trot, and at
-    rest the chooser takes the cheaper first point of those two (the rotary gallop, 2.381,
-    against the trot's 3.786; the canter's 2.080 is not among them); at 1.1 m/s only the
-    trot's curve reaches (top 1.129 m/s; the next fastest, the rotary gallop, 0.950), and
-    the stride frequency becomes the trot's points' interpolated at 1.1 m/s;
+    rest the chooser takes the cheaper first point of those two (the rotary gallop, 2.348,
+    against the trot's 3.786; the canter's 2.079 is not among them); at 1.1 m/s only the
+    trot's curve reaches (top 1.136 m/s; the next fastest, the rotary gallop, 1.009), and
+    the stride frequency becomes the trot's points' interpolated at 1.1 m/s (2.25) raised
+    for the step to fit the leg's reach (1.1 / 0.4 m = 2.75 strides/s), to no more than
+    the trot's fastest point's 2.5;
     ~/gait says 'auto: <gait>', the diagnostics why; setting a gait ends auto,
     ~/set_gait/auto takes it up again (from the gait running if the chooser has it; the
     pace is not among the covering gaits: the trot at once)."""
@@ -415,11 +417,7 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
     from cpg_ros.share import config_path
     with open(config_path('cost_tables', 'unitree_go2.yaml'), encoding='utf-8') as fh:
         trot = yaml.safe_load(fh)['gaits']['trot']['points']
-    # the trot's points either side of 1.1 m/s: 0.997 m/s at 2 strides/s, 1.112 at 2.5
-    below = max((p for p in trot if p['speed'] <= 1.1), key=lambda p: p['speed'])
-    above = min((p for p in trot if p['speed'] > 1.1), key=lambda p: p['speed'])
-    w = (1.1 - below['speed']) / (above['speed'] - below['speed'])
-    between = (1 - w) * below['stride_frequency'] + w * above['stride_frequency']
+    fastest = max(p['stride_frequency'] for p in trot)
     said = rig.collect(String, rig.ns + '/gait', LATCHED)
     pub = rig.probe.create_publisher(Twist, rig.space + '/cmd_vel', 10)
     assert rig.spin_until(lambda: said and said[-1].data == 'auto: rotary_gallop', 30.0)
@@ -433,7 +431,7 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
             if cond():
                 return True
         return False
-    # 0.7 m/s, the rotary gallop's: its points commanded 0.7 and 0.8 m/s made 0.635 and
+    # 0.7 m/s, the rotary gallop's: its points commanded 0.7 and 0.8 m/s made 0.639 and
     # 0.735, so the step is drawn 9 % longer than commanded, bounded at 5 % (STEP_GAIN)
     fast.linear.x = 0.7
     assert command_until(lambda: rig.node.source.step_gain != 1.0, 2.0)
@@ -444,15 +442,16 @@ def test_auto_chooses_the_gait_and_its_stride_frequency_from_the_commanded_speed
     assert rig.node.gaits.running == 'trot'
     # 1.1 m/s is past the trot's reach (0.96 m/s): the step as commanded
     assert command_until(lambda: rig.node.source.step_gain == 1.0, 1.0)
-    # (a change smaller than 5 % is not made: the rotary gallop's 2.5 at 1.1 m/s may stay)
+    # the step's limit 2 reach_x / duty = 2 x 0.14 / 0.7 m (config/robots/unitree_go2.yaml)
+    assert 1.1 / 0.4 > fastest == 2.5
     hz = rig.node.get_parameter('stride_frequency_hz').value
-    assert hz == pytest.approx(between, rel=0.05)
+    assert hz == pytest.approx(fastest, rel=0.05)
     why = status_of(rig.node)['gait_choice']
     assert why.startswith('auto: trot at 1.10 m/s: cost of transport trot '), why
-    # the trot's points of the table up to its reach (0.85 of its top speed 1.129 m/s):
-    # 0.101 m/s at 1 stride/s (the shortest step) to 0.9154 m/s at 2 (0.458 m)
+    # the trot's points of the table up to its reach (0.85 of its top speed 1.136 m/s):
+    # 0.101 m/s at 1 stride/s (the shortest step) to 0.9207 m/s at 2 (0.460 m)
     assert status_of(rig.node)['gait_usable'] == \
-        'trot: 0.10-0.96 m/s, 1-2 strides/s, steps 0.101-0.458 m'
+        'trot: 0.10-0.97 m/s, 1-2 strides/s, steps 0.101-0.460 m'
     rig.node.set_parameters([Parameter('gait', value='pace')])
     assert command_until(lambda: said[-1].data == 'pace', 2.0)
     assert 'gait_choice' not in status_of(rig.node)

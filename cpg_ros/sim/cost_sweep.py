@@ -25,7 +25,7 @@ document (``body.gait_choice``'s format), every point with the command that meas
 import concurrent.futures
 import math
 
-FREQUENCIES = (1.0, 1.5, 2.0, 2.5)   # strides/s tried at every speed
+FREQUENCIES = (1.0, 1.5, 1.75, 2.0, 2.25, 2.5)   # strides/s tried at every speed
 START, STEP = 0.1, 0.1               # m/s
 TOP = 3.0                            # m/s: no command beyond this
 SECONDS = 8.0                        # per run; the first (3 + 1) / f s are not measured
