@@ -9,9 +9,9 @@ per gait.
 Every gait of the library for the robot's leg count (the six primary gaits of Table 5 and
 the Table 4 secondary gaits ``cpg design`` found), from 0.1 m/s in steps of 0.1 m/s to
 the gait's top speed (where every run fell or none gained speed), each speed at the
-stride frequencies 1, 1.5, 1.75, 2, 2.25 and 2.5 strides/s with the speed commanded, the cheapest run
-kept (``cpg_ros.sim.cost_sweep``; the mechanical cost of transport sum |tau q_dot| /
-(m g v) over whole strides, ``sim/metrics.py``). Runs in parallel (``--workers``
+stride frequencies 1, 1.5, 1.75, 2, 2.25 and 2.5 strides/s with the speed commanded, the
+cheapest run kept (``cpg_ros.sim.cost_sweep``; the mechanical cost of transport sum
+|tau q_dot| / (m g v) over whole strides, ``sim/metrics.py``). Runs in parallel (``--workers``
 processes). ``--joint-damping`` replaces the profile's joint damping (N m s/rad) in the
 model and in what the joint compensation is told. ``--table`` draws an existing cost table
 (``cpg sim --cost-table --write``) without simulating. Prints a markdown table (for
