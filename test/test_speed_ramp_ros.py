@@ -2,12 +2,12 @@
 it): cpg_sim's Go2 in lockstep with cpg_node (``gait:=auto``, feedback on,
 ``use_sim_time``), a forward cmd_vel from 0.1 to 1.0 m/s and back over 60 s of simulated
 time. What it asserts is what every run of this tree did (BENCHMARKS.md, Gait by speed,
-over ROS: eight bench runs, 2026-12-22): the rotary gallop, the trot and the rotary
-gallop again, no fall, 93-97 % of the 2 s windows within 15 % of the command and none
-below 0.83, the cost of transport 9-18 % over the table's cheapest fixed gait at 0.2 m/s,
-6-17 % at 0.5 and 17-21 % at 1.0 (issue 19 asks for 10 %: not met). The switch back into
+over ROS: sixteen bench runs, 2026-12-22): the rotary gallop, the trot and the rotary
+gallop again, no fall, 90-100 % of the 2 s windows within 15 % of the command and none
+below 0.83, the cost of transport 4-18 % over the table's cheapest fixed gait at 0.2 m/s,
+5-18 % at 0.5 and 16-22 % at 1.0 (issue 19 asks for 10 %: not met). The switch back into
 the rotary gallop, begun at the table's phase, is asserted offline (test_speed_ramp): over
-ROS its slowest 0.5 s was 0.77-0.84 of the command in seven runs and 0.43 in one."""
+ROS its slowest 0.5 s was 0.73-0.87 of the command in fifteen runs and 0.43 in one."""
 
 from types import SimpleNamespace
 

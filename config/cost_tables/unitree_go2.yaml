@@ -42,7 +42,7 @@ cover: 0.15
 # cost 2.79-2.80 at 1.0 m/s, but over ROS one of four ramps fell in it at 0.91 m/s
 # (`python bench/gait_speed_ros.py`; the table before this one, 1-2.5 strides/s in steps of
 # 0.5, fell offline on one of three ramps switching at the rotary gallop's top speed).
-# With 0.85 none of nine ramps offline or eight over ROS fell (`python bench/gait_speed.py
+# With 0.85 none of nine ramps offline or sixteen over ROS fell (`python bench/gait_speed.py
 # --ramp 1.0 --ramp-seconds S --feedback on`; 2026-12-22).
 reach: 0.85
 # Where a switch into the rotary gallop begins: cell 1's phase (the left fore leg's, 0 at
