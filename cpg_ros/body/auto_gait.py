@@ -13,7 +13,7 @@ speed there (``CostCurve.step_gain``: the closed loop of the sweep fell that muc
 the rotary gallop's 9-13 % from 0.6 m/s up on the Go2; at most 5 %, fading to none at the
 gait's reach). The stride frequency is raised where the step would not fit the leg's
 reach: to at least the gained command over the gait's longest step (``longest_step``, the
-output stage's limit 2 reach_x / duty, ``leg_output.stride_vectors``), at most to the
+output stage's limit 2 reach_x / duty, ``leg_output.stride_limit``), at most to the
 highest of the gait's points. Past that limit the step is cut short, and the sweep's
 cheapest run there made its speed on cut steps: the Go2's trot at 2 strides/s (step limit
 0.4 m) made 0.92 of 1.0 m/s commanded, rolling 7 deg; at 2.5 strides/s 1.0, rolling 3 deg
@@ -27,6 +27,7 @@ choice (``body.gait_choice``); until then the gait playing keeps its frequency a
 import math
 
 from cpg_ros.body.gait_choice import (GaitChooser, froude, leg_length, load_cost_table)
+from cpg_ros.body.leg_output import stride_limit
 
 AUTO = 'auto'            # the gait parameter's value
 FREQUENCY_STEP = 0.05    # relative: a smaller change of the stride frequency is not made
@@ -142,8 +143,7 @@ class AutoGait:
         if longest:
             top = max(p.stride_frequency for p in curve.points)
             need = self.step_gain * self.speed / longest
-            self.stride_frequency = max(self.stride_frequency,
-                                        min(need, max(top, self.stride_frequency)))
+            self.stride_frequency = max(self.stride_frequency, min(need, top))
         if self.set_frequency is not None:
             self.set_frequency(self.stride_frequency, FREQUENCY_STEP)
         if self.set_step_gain is not None:
@@ -184,11 +184,11 @@ class AutoGait:
 
 
 def longest_steps(profile, gaits):
-    """{gait: its longest forward step a stride, m}: the output stage's limit 2 reach_x /
-    duty (``leg_output.stride_vectors``) from ``profile``'s shape of each of ``gaits``."""
+    """{gait: its longest forward step a stride, m}: the output stage's limit
+    (``leg_output.stride_limit``) from ``profile``'s shape of each of ``gaits``."""
     out = {}
     for g in gaits:
         shape = profile.shaping.gait_shape(g)
         if shape.duty > 0 and shape.reach[0] > 0:
-            out[g] = 2.0 * shape.reach[0] / shape.duty
+            out[g] = stride_limit(shape.reach[0], shape.duty)
     return out

@@ -392,6 +392,12 @@ def command_now(ramp, f, step):
     return tuple((1.0 - r) * x + r * y for x, y in zip(a, b))
 
 
+def stride_limit(reach, duty):
+    """The longest stride (m) a leg draws with its foot at most ``reach`` either way of its
+    stance point over a stance share ``duty`` of the stride (scalars or arrays)."""
+    return 2.0 * reach / duty
+
+
 def stride_vectors(shapes, f, start, end, weight, adjust=None):
     """Stride vectors (n, 3): (Sx, Sy, Syaw) a stride for shaping vectors (n, len(PARAMS)) at
     stride frequencies ``f`` (n,), the command ramp from ``start`` to ``end`` (velocity
@@ -408,14 +414,12 @@ def stride_vectors(shapes, f, start, end, weight, adjust=None):
 
     s = (1.0 - weight)[:, None] * of(start) + weight[:, None] * of(end)
     duty = shapes[:, SHAPE_INDEX['duty']]
+    lim_x = stride_limit(shapes[:, SHAPE_INDEX['reach_x']], duty)
+    lim_y = stride_limit(shapes[:, SHAPE_INDEX['reach_y']], duty)
     if adjust is not None:
-        reach = np.stack([2.0 * shapes[:, SHAPE_INDEX['reach_x']] / duty,
-                          2.0 * shapes[:, SHAPE_INDEX['reach_y']] / duty], axis=1)
-        s = adjust.correct_strides(s, f, reach)
-    s[:, 0] = np.clip(s[:, 0], -2.0 * shapes[:, SHAPE_INDEX['reach_x']] / duty,
-                      2.0 * shapes[:, SHAPE_INDEX['reach_x']] / duty)
-    s[:, 1] = np.clip(s[:, 1], -2.0 * shapes[:, SHAPE_INDEX['reach_y']] / duty,
-                      2.0 * shapes[:, SHAPE_INDEX['reach_y']] / duty)
+        s = adjust.correct_strides(s, f, np.stack([lim_x, lim_y], axis=1))
+    s[:, 0] = np.clip(s[:, 0], -lim_x, lim_x)
+    s[:, 1] = np.clip(s[:, 1], -lim_y, lim_y)
     lim = shapes[:, SHAPE_INDEX['max_yaw_step']]
     s[:, 2] = np.clip(s[:, 2], -lim, lim)
     s *= shapes[:, SHAPE_INDEX['moving'], None]
